@@ -1,4 +1,4 @@
-// The fragment stage of a draw call, run per 64×64 tile (DESIGN.md data flow, second half):
+// The fragment stage of a draw call, run per 64×64 tile (docs/pipeline.md, the second half of a draw):
 //   coverage → early depth (when the shader allows) → fragment shading in 2×2 quads
 //   → depth test/write → blend unit → colour buffer.
 // Templated on the varyings and the fragment shader, so the shader is inlined into the loop.

@@ -1,4 +1,4 @@
-// The geometry stage of a draw call (DESIGN.md data flow, first half):
+// The geometry stage of a draw call (docs/pipeline.md, the first half of a draw):
 //   vertex shading → primitive assembly → homogeneous clipping → triangle setup.
 // Its output, a BinnedDraw, is binned into tiles by RenderPass.
 #pragma once

@@ -1,5 +1,5 @@
 // Shaders are plain C++ callables, inlined into the pipeline's per-tile loops: no virtual call
-// per vertex or fragment (DESIGN.md "Shaders").
+// per vertex or fragment (docs/pipeline.md).
 //
 // A vertex shader is a type with
 //     using Varyings = V;                       // what it hands to the fragment shader
@@ -15,7 +15,8 @@
 //     void operator()(const V& in, const FragmentIn& frag, FragmentOut& out) const;
 // or, when it needs screen-space derivatives (texture LOD, dFdx/dFdy), a quad shader with
 //     void operator()(const FragmentQuad<V>& quad, FragmentQuadOut& out) const;
-// which is called once per 2×2 quad (DESIGN.md "Shaders"). Both may have the optional traits that tell the pipeline what it does, so early depth testing can be used
+// which is called once per 2×2 quad. Both may have the optional traits that tell the pipeline
+// what it does, so early depth testing can be used
 // when it is invisible (GL 4.5 §14.9 / §15: early tests are allowed when the shader neither
 // discards nor writes depth):
 //     static constexpr bool may_discard = true;   // it may call out.discard()

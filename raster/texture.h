@@ -326,7 +326,7 @@ void generate_mipmaps(Texture2D<Texel>& tex);
 // files store them; flipped here so that row 0 = t = 0 is the file's bottom row). With srgb,
 // R, G, B are decoded sRGB → linear (§8.24, as GL does for SRGB8_ALPHA8) and alpha stays linear;
 // otherwise all four are unorm8 (§2.3.5.1). Alpha is not premultiplied here (the loader does
-// that: DESIGN.md, colour is premultiplied inside the pipeline). Throws std::invalid_argument for a size outside 1..max_image_size.
+// that: colour is premultiplied inside the pipeline, docs/conventions.md). Throws std::invalid_argument for a size outside 1..max_image_size.
 Texture2D<glm::vec4> texture_from_rgba8(const std::uint8_t* data, int width, int height, bool srgb);
 
 }  // namespace rk

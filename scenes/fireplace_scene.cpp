@@ -1,4 +1,4 @@
-// The fireplace scene (sheet 07 task 2, figure 1b) and the blend-mode panels of the slides.
+// The fireplace scene (the exercise's second task and its figure) and the blend-mode panels of the slides.
 // See fireplace_scene.h for what is drawn with which blend state; docs/blending.md for the
 // figures and the formulas.
 #include "scenes/fireplace_scene.h"
@@ -328,7 +328,7 @@ public:
 
     std::string name() const override { return "fireplace"; }
     std::string description() const override {
-        return "sheet 07 task 2: smoke (alpha), fire (additive), smoke+fire (premultiplied) over three log piles; "
+        return "the exercise's second task: smoke (alpha), fire (additive), smoke+fire (premultiplied) over three log piles; "
                "the blend-mode panels of the slides";
     }
     std::vector<NamedItem> frames() const override {

@@ -3,7 +3,7 @@
 // (GL's default front face), in its own object space; place it with transformed().
 #pragma once
 
-#include "pipeline/shadow_pass.h"  // Bounds
+#include "pipeline/bounds.h"
 
 #include <glm/glm.hpp>
 

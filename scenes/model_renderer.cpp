@@ -1,7 +1,7 @@
 #include "scenes/model_renderer.h"
 
 #include "pipeline/render_pass.h"
-#include "pipeline/shadow_pass.h"
+#include "pipeline/techniques/shadow_pass.h"
 #include "raster/blend.h"
 #include "raster/color.h"
 #include "raster/framebuffer.h"

@@ -3,7 +3,7 @@
 // render --model` and by the tests, so both render exactly the same thing.
 //
 // Per frame:
-//   [shadow map]  with --stage: the model's depth from the sun (pipeline/shadow_pass.h)
+//   [shadow map]  with --stage: the model's depth from the sun (pipeline/techniques/shadow_pass.h)
 //   colour        opaque and MASK draws (and the stage's ground), then BLEND draws back to
 //                 front with premultiplied-alpha blending and depth writes off
 //   [aov …]       one pass per requested AOV, replaying the colour pass's opaque draws

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "pipeline/shader.h"
-#include "pipeline/shadow_pass.h"
+#include "pipeline/techniques/shadow_pass.h"
 #include "raster/color.h"
 #include "raster/shadow_sampler.h"
 #include "raster/texture.h"

@@ -1,8 +1,8 @@
 #include "scenes/shadow_scene.h"
 
 #include "pipeline/render_pass.h"
-#include "pipeline/shadow_pass.h"
-#include "pipeline/texture_space.h"
+#include "pipeline/techniques/shadow_pass.h"
+#include "pipeline/techniques/texture_space.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -16,7 +16,7 @@ namespace rk {
 
 ShadowSceneSetup shadow_scene_setup() {
     ShadowSceneSetup s;
-    // The spot light and camera of ../shared/seed/README.md (scene 1).
+    // The course's spot light and camera (docs/shadow-mapping.md lists the numbers).
     s.light.position = {17.20f, 18.57f, -3.54f};
     s.light.direction = glm::normalize(glm::vec3(-0.742f, -0.660f, 0.119f));
     s.light.up = {0.0f, 1.0f, 0.0f};
@@ -320,7 +320,7 @@ std::vector<NamedCamera> scene_cameras(const ShadowSceneSetup& setup) {
     pcf.fov_y_degrees = 34.0f;
     pcf.near_plane = 0.1f;
     pcf.far_plane = 100.0f;
-    return {{"sheet", "the sheet's view (../shared/seed/README.md)", setup.camera},
+    return {{"sheet", "the course's view of the scene (the exercise's figure)", setup.camera},
             {"closeup", "close to the cylinder and the sphere: acne and detached shadows", closeup},
             {"pcf", "looking down at the torus's shadow (the lit hole in it), for the PCF comparison", pcf}};
 }
@@ -338,7 +338,7 @@ public:
 
     std::string name() const override { return "shadow"; }
     std::string description() const override {
-        return "the course's shadow-mapping scene: spot light, shadow map, bias, PCF (sheet 7, task 1)";
+        return "the course's shadow-mapping scene: spot light, shadow map, bias, PCF (the exercise's first task)";
     }
     std::vector<NamedItem> frames() const override {
         std::vector<NamedItem> items;

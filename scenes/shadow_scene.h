@@ -1,4 +1,4 @@
-// The "shadow" scene: the course's shadow-mapping scene (sheet 7, task 1; figure 1a) re-created
+// The "shadow" scene: the course's shadow-mapping scene (the exercise's first task and its figure) re-created
 // with the project's own procedural geometry — an 80×80 slab, a torus standing up, a cylinder
 // (r = 1, h = 6) and a sphere where the course has Blender's monkey head — lit by the course's
 // spot light, with the light's frustum drawn as a wire box whose near face shows the
@@ -7,8 +7,8 @@
 #pragma once
 
 #include "pipeline/camera.h"
-#include "pipeline/shadow_bias.h"
-#include "pipeline/spot_light.h"
+#include "pipeline/techniques/shadow_bias.h"
+#include "pipeline/techniques/spot_light.h"
 #include "raster/shadow_sampler.h"
 #include "scenes/meshes.h"
 #include "scenes/scene.h"
@@ -21,7 +21,7 @@ namespace rk {
 // What the scene is made of — shared with the tests, which render the same scene through
 // OpenGL and compare.
 struct ShadowSceneSetup {
-    SpotLight light;                    // ../shared/seed/README.md, scene 1
+    SpotLight light;                    // the course's spot light (docs/shadow-mapping.md)
     Camera camera;                      // the sheet's view
     std::vector<TriangleMesh> objects;  // world space: slab, torus, cylinder, sphere
     float albedo = 0.8f;                // grey; 0.8 matches the figure's brightness

@@ -128,7 +128,7 @@ TEST_CASE("oracle: a rectangle with edges on integer window coordinates covers e
 TEST_CASE("oracle: llvmpipe's fill rule includes left and bottom edges through pixel centres") {
     // Edges on pixel centres (x = 4.5, 8.5; y = 2.5, 6.5): GL leaves the tie to the
     // implementation (GL 4.5 §14.6.1); llvmpipe's top-left rule, with GL's lower-left origin,
-    // keeps the left and bottom edges. rasterkit copies this (DESIGN.md).
+    // keeps the left and bottom edges. rasterkit copies this (docs/conventions.md).
     const GlFrame f = oracle().render(spec(16, 16), {rect(16, 16, 4.5f, 2.5f, 8.5f, 6.5f, 0, {1, 1, 1, 1})});
     CHECK(count_pixels(f, [](int x, int y, glm::vec4 p) {
               const bool inside = x >= 4 && x < 8 && y >= 2 && y < 6;

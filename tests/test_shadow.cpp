@@ -1,4 +1,4 @@
-// Shadow mapping end to end (pipeline/shadow_pass.*, shadow_bias.h, texture_space.h, spot_light.h
+// Shadow mapping end to end (pipeline/techniques/shadow_pass.*, shadow_bias.h, texture_space.h, spot_light.h
 // and the "shadow" scene):
 //   - the homogeneous texture-space matrix and the projected lookup land exactly on the light
 //     pass's pixel centres and depths (dyadic inputs);
@@ -7,10 +7,10 @@
 //     shadow except within one shadow-map texel of the analytic boundary;
 //   - the course's scene against OpenGL: GL renders the same light pass and the same lookup
 //     (sampler2DShadow in GLSL) and the shadow masks agree except within one texel of shadow edges.
-#include "pipeline/shadow_bias.h"
-#include "pipeline/shadow_pass.h"
-#include "pipeline/spot_light.h"
-#include "pipeline/texture_space.h"
+#include "pipeline/techniques/shadow_bias.h"
+#include "pipeline/techniques/shadow_pass.h"
+#include "pipeline/techniques/spot_light.h"
+#include "pipeline/techniques/texture_space.h"
 #include "scenes/meshes.h"
 #include "scenes/shadow_scene.h"
 

@@ -1,10 +1,10 @@
-// Shadow mapping, pass 1 and the glue to pass 2 (slides "Shadow Mapping"; sheet 7, task 1):
+// Shadow mapping, pass 1 and the glue to pass 2 (slides "Shadow Mapping"; the course exercise's first task):
 //   1. the light pass renders the casters' depth from the light into a depth texture, the
 //      shadow map (perspective for a spot light, orthographic for a directional one);
 //   2. the camera pass takes each visible point into the light's homogeneous texture space,
 //      dehomogenises, and compares its light depth with the stored one (shadow_visibility,
 //      with the comparison sampler of raster/shadow_sampler.h and the biases of
-//      pipeline/shadow_bias.h).
+//      pipeline/techniques/shadow_bias.h).
 //
 //   ShadowMap map = make_shadow_map(1024, spot_light_matrices(light));
 //   ShadowPass pass(map);                     // clears the map to depth 1
@@ -14,9 +14,10 @@
 //      with q = map.world_to_texture() · p interpolated from the vertex shader.
 #pragma once
 
+#include "pipeline/bounds.h"
 #include "pipeline/render_pass.h"
-#include "pipeline/spot_light.h"
-#include "pipeline/texture_space.h"
+#include "pipeline/techniques/spot_light.h"
+#include "pipeline/techniques/texture_space.h"
 #include "raster/shadow_sampler.h"
 
 #include <glm/glm.hpp>
@@ -24,11 +25,6 @@
 #include <span>
 
 namespace rk {
-
-// An axis-aligned box, for fitting a directional light's projection to the scene.
-struct Bounds {
-    glm::vec3 lo{0.0f}, hi{0.0f};
-};
 
 // A light's view and projection (the camera the light pass renders from).
 struct LightMatrices {
@@ -68,7 +64,7 @@ float shadow_texel_world_size(const ShadowMap& map, const glm::vec3& p);
 // Linearised light depth: a window depth z_w of the map turned back into the light's view
 // distance z_v, mapped to [0, 1] from near to far — (z_v − n)/(f − n), what the course shows on
 // the frustum's near face. A perspective light's z_w is hyperbolic in z_v, so
-//   z_v / f = 2n / (f + n − z_ndc·(f − n)),  z_ndc = 2·z_w − 1   (the seed's formula)
+//   z_v / f = 2n / (f + n − z_ndc·(f − n)),  z_ndc = 2·z_w − 1   (the course's formula)
 // and then (z_v − n)/(f − n). An orthographic light's z_w is already (z_v − n)/(f − n).
 float linear_light_depth(const LightMatrices& light, float window_depth);
 
@@ -92,7 +88,7 @@ inline float shadow_visibility(const Image2D<float>& map, const ShadowSampler& s
 class ShadowPass {
 public:
     // Clears map.depth to 1. polygon_offset is glPolygonOffset for the whole pass (a bias
-    // variant, pipeline/shadow_bias.h); cull = CullFace::front renders back faces only
+    // variant, pipeline/techniques/shadow_bias.h); cull = CullFace::front renders back faces only
     // (another remedy for acne on closed casters; the course culls nothing).
     explicit ShadowPass(ShadowMap& map, const PolygonOffset& polygon_offset = {}, CullFace cull = CullFace::none,
                         int threads = 0);

@@ -1,4 +1,4 @@
-#include "pipeline/shadow_pass.h"
+#include "pipeline/techniques/shadow_pass.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -10,7 +10,7 @@
 // i.e. NDC [−1, 1] becomes [0, 1]. It works *before* the division because it is linear in
 // homogeneous coordinates: (0.5·a' + 0.5·d)/d = 0.5·(a'/d) + 0.5. So it can be folded into the
 // matrix that takes a world point to the light's (or the reflection camera's) clip space —
-// RVP_to_tex = T(0.5)·S(0.5)·P·V in the landscape task — and applied per vertex.
+// RVP_to_tex = T(0.5)·S(0.5)·P·V for the planar reflection — and applied per vertex.
 //
 // When the division is needed, and why: a perspective projection (a spot light) gives w ≠ 1
 // that varies across a triangle, and texture coordinates are x/w, y/w — not linear in the

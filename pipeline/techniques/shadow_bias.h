@@ -36,7 +36,7 @@ struct ShadowBias {
     float constant = 0.003f;             // b (window depth), the course's shadow_bias
     float slope_scale = 0.0f;            // k of max(k·(1 − N·L), b_min) (window depth)
     float slope_min = 0.0f;              // b_min
-    PolygonOffset polygon_offset;        // for the light pass (pipeline/shadow_pass.h)
+    PolygonOffset polygon_offset;        // for the light pass (pipeline/techniques/shadow_pass.h)
     float normal_offset_texels = 0.0f;   // k of p + k·w_texel·N; 0 = off
 };
 
@@ -56,7 +56,7 @@ inline float shadow_bias(const ShadowBias& b, float n_dot_l) {
 
 // The point the shadow map is looked up at: p + k·w_texel·N (normal offset), or p when k = 0.
 // texel_world_size is w_texel, the width of one shadow-map texel at p (shadow_texel_world_size
-// in pipeline/shadow_pass.h).
+// in pipeline/techniques/shadow_pass.h).
 inline glm::vec3 normal_offset_position(const ShadowBias& b, const glm::vec3& p, const glm::vec3& n,
                                         float texel_world_size) {
     if (b.normal_offset_texels == 0.0f) return p;

@@ -1,6 +1,6 @@
 // A spot light as the course's shadow scene uses it: a point light with inverse-square falloff,
 // a smooth cone (full intensity inside cos_inner, none outside cos_outer) and Lambert diffuse
-// shading. Its shadow-map matrices are in pipeline/shadow_pass.h.
+// shading. Its shadow-map matrices are in pipeline/techniques/shadow_pass.h.
 #pragma once
 
 #include <glm/glm.hpp>
