@@ -33,115 +33,115 @@ namespace rk {
 
 // The glTF metallic-roughness material reduced to what the rasterizer uses (glTF 2.0 §3.9).
 struct Material {
-  enum class AlphaMode { opaque, mask, blend };  // glTF 2.0 §3.9.4
+    enum class AlphaMode { opaque, mask, blend };  // glTF 2.0 §3.9.4
 
-  std::string name;
-  glm::vec4 base_color_factor{1.0f};  // linear RGBA, multiplies the texture and COLOR_0
-  int base_color_texture = -1;        // index into Model::textures, -1 = none
-  AlphaMode alpha_mode = AlphaMode::opaque;
-  float alpha_cutoff = 0.5f;          // only meaningful for AlphaMode::mask
-  bool double_sided = false;          // false = cull back faces (glTF 2.0 §3.9.5)
-  // Beer's-law attenuation coefficient per channel from KHR_materials_volume:
-  //   sigma_t = -ln(attenuationColor) / attenuationDistance   (per metre)
-  // Set when the extension is present (zero when attenuationDistance is absent = infinite).
-  std::optional<glm::vec3> sigma_t;
+    std::string name;
+    glm::vec4 base_color_factor{1.0f};  // linear RGBA, multiplies the texture and COLOR_0
+    int base_color_texture = -1;        // index into Model::textures, -1 = none
+    AlphaMode alpha_mode = AlphaMode::opaque;
+    float alpha_cutoff = 0.5f;  // only meaningful for AlphaMode::mask
+    bool double_sided = false;  // false = cull back faces (glTF 2.0 §3.9.5)
+    // Beer's-law attenuation coefficient per channel from KHR_materials_volume:
+    //   sigma_t = -ln(attenuationColor) / attenuationDistance   (per metre)
+    // Set when the extension is present (zero when attenuationDistance is absent = infinite).
+    std::optional<glm::vec3> sigma_t;
 };
 
 // A decoded image, 8-bit RGBA, rows top first as stored in the file.
 struct TextureImage {
-  enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };  // glTF 2.0 §3.8.4.3
+    enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };  // glTF 2.0 §3.8.4.3
 
-  std::string source;  // file path or a description of the embedded image, for messages
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba8;  // width * height * 4 bytes, straight alpha
-  bool srgb = true;                 // base colour textures are sRGB-encoded (glTF 2.0 §3.9.2)
-  Wrap wrap_s = Wrap::repeat;       // default sampler: repeat (glTF 2.0 §3.8.2)
-  Wrap wrap_t = Wrap::repeat;
+    std::string source;  // file path or a description of the embedded image, for messages
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba8;  // width * height * 4 bytes, straight alpha
+    bool srgb = true;                 // base colour textures are sRGB-encoded (glTF 2.0 §3.9.2)
+    Wrap wrap_s = Wrap::repeat;       // default sampler: repeat (glTF 2.0 §3.8.2)
+    Wrap wrap_t = Wrap::repeat;
 };
 
 // One drawable: a glTF mesh primitive, or the faces of one OBJ group that share a material.
 // Attribute arrays are either empty or have positions.size() elements.
 struct Mesh {
-  std::string name;
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;    // empty = none; the renderer computes flat normals
-  std::vector<glm::vec2> texcoords;  // TEXCOORD_0 / OBJ vt, origin top-left (see above)
-  std::vector<glm::vec4> colors;     // COLOR_0, linear RGBA (RGB inputs get alpha 1)
-  std::vector<std::uint32_t> indices;  // triangle list, every index < positions.size()
-  int material = -1;                   // index into Model::materials, -1 = default material
+    std::string name;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;      // empty = none; the renderer computes flat normals
+    std::vector<glm::vec2> texcoords;    // TEXCOORD_0 / OBJ vt, origin top-left (see above)
+    std::vector<glm::vec4> colors;       // COLOR_0, linear RGBA (RGB inputs get alpha 1)
+    std::vector<std::uint32_t> indices;  // triangle list, every index < positions.size()
+    int material = -1;                   // index into Model::materials, -1 = default material
 
-  std::size_t triangle_count() const { return indices.size() / 3; }
+    std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
 struct MeshInstance {
-  int mesh = -1;             // index into Model::meshes
-  glm::mat4 world{1.0f};     // object → world, composed down the node hierarchy
+    int mesh = -1;          // index into Model::meshes
+    glm::mat4 world{1.0f};  // object → world, composed down the node hierarchy
 
-  // A negative determinant turns counter-clockwise faces clockwise (glTF 2.0 §3.7.4).
-  bool mirrored() const { return glm::determinant(glm::mat3(world)) < 0.0f; }
+    // A negative determinant turns counter-clockwise faces clockwise (glTF 2.0 §3.7.4).
+    bool mirrored() const { return glm::determinant(glm::mat3(world)) < 0.0f; }
 };
 
 // A glTF camera placed by its node (glTF 2.0 §3.10).
 struct ModelCamera {
-  std::string name;
-  glm::mat4 world{1.0f};  // camera → world; the camera looks down its local -Z, +Y up
-  bool perspective = true;
-  float yfov_radians = 0.0f;  // perspective only
-  float aspect = 0.0f;        // width / height; 0 = use the image's
-  float znear = 0.0f;
-  float zfar = 0.0f;          // 0 = infinite (perspective only)
-  float xmag = 0.0f;          // orthographic half width and half height
-  float ymag = 0.0f;
+    std::string name;
+    glm::mat4 world{1.0f};  // camera → world; the camera looks down its local -Z, +Y up
+    bool perspective = true;
+    float yfov_radians = 0.0f;  // perspective only
+    float aspect = 0.0f;        // width / height; 0 = use the image's
+    float znear = 0.0f;
+    float zfar = 0.0f;  // 0 = infinite (perspective only)
+    float xmag = 0.0f;  // orthographic half width and half height
+    float ymag = 0.0f;
 
-  // world → view: the inverse of `world` with its scale removed (glTF 2.0 §3.10.2).
-  glm::mat4 view_matrix() const;
+    // world → view: the inverse of `world` with its scale removed (glTF 2.0 §3.10.2).
+    glm::mat4 view_matrix() const;
 };
 
 // A KHR_lights_punctual light placed by its node.
 struct ModelLight {
-  enum class Type { directional, point, spot };
+    enum class Type { directional, point, spot };
 
-  std::string name;
-  Type type = Type::point;
-  glm::vec3 color{1.0f};       // linear RGB
-  float intensity = 1.0f;      // candela (point, spot) or lux (directional)
-  float range = 0.0f;          // 0 = infinite
-  float inner_cone = 0.0f;     // spot only, radians from the axis
-  float outer_cone = 0.0f;     // spot only (the extension's default is pi/4)
-  glm::vec3 position{0.0f};    // world-space origin of the node
-  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world-space unit vector along the node's -Z
+    std::string name;
+    Type type = Type::point;
+    glm::vec3 color{1.0f};                   // linear RGB
+    float intensity = 1.0f;                  // candela (point, spot) or lux (directional)
+    float range = 0.0f;                      // 0 = infinite
+    float inner_cone = 0.0f;                 // spot only, radians from the axis
+    float outer_cone = 0.0f;                 // spot only (the extension's default is pi/4)
+    glm::vec3 position{0.0f};                // world-space origin of the node
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world-space unit vector along the node's -Z
 };
 
 struct Model {
-  std::string path;
-  std::vector<Mesh> meshes;
-  std::vector<MeshInstance> instances;
-  std::vector<Material> materials;
-  std::vector<TextureImage> textures;
-  std::vector<ModelCamera> cameras;
-  std::vector<ModelLight> lights;
-  std::vector<std::string> warnings;  // one line each: what was skipped or ignored, and why
-  // World-space bounds over the vertices that the instances draw; set by load_model, or
-  // recomputed by update_bounds() after editing.
-  glm::vec3 bounds_min{0.0f};
-  glm::vec3 bounds_max{0.0f};
+    std::string path;
+    std::vector<Mesh> meshes;
+    std::vector<MeshInstance> instances;
+    std::vector<Material> materials;
+    std::vector<TextureImage> textures;
+    std::vector<ModelCamera> cameras;
+    std::vector<ModelLight> lights;
+    std::vector<std::string> warnings;  // one line each: what was skipped or ignored, and why
+    // World-space bounds over the vertices that the instances draw; set by load_model, or
+    // recomputed by update_bounds() after editing.
+    glm::vec3 bounds_min{0.0f};
+    glm::vec3 bounds_max{0.0f};
 
-  // Triangles drawn: the sum over instances of their mesh's triangle count.
-  std::size_t triangle_count() const;
-  void update_bounds();
+    // Triangles drawn: the sum over instances of their mesh's triangle count.
+    std::size_t triangle_count() const;
+    void update_bounds();
 };
 
 // A model file that cannot be loaded. what() is one line: "<path>: <what is wrong>".
 class ModelError : public std::runtime_error {
- public:
-  ModelError(const std::string& path, const std::string& detail);
-  const std::string& path() const { return path_; }
-  const std::string& detail() const { return detail_; }
+public:
+    ModelError(const std::string& path, const std::string& detail);
+    const std::string& path() const { return path_; }
+    const std::string& detail() const { return detail_; }
 
- private:
-  std::string path_;
-  std::string detail_;
+private:
+    std::string path_;
+    std::string detail_;
 };
 
 // Loads a .gltf, .glb or .obj file (extension case-insensitive). Throws ModelError on any
@@ -163,7 +163,7 @@ bool read_image_file(const std::string& path, TextureImage& out, std::string& er
 // Bounds, and the "contains no triangles" check every loader shares.
 void finish_model(Model& model);
 
-// Collapses a multi-line message (tinygltf's, tinyobjloader's) into one line.
+// Collapses a multi-line message (nlohmann::json's, tinyobjloader's) into one line.
 std::string one_line(std::string_view text, std::size_t max_length = 400);
 
 // The directory part of a path, with a trailing '/', or "" for a bare file name.

@@ -167,8 +167,9 @@ void run_info(const InfoArgs& a) {
     for (const std::string& w : m.warnings) line("    " + w);
     line("  rasterkit renders: every triangle of the scene's meshes with POSITION, NORMAL (flat normals when "
          "missing), TEXCOORD_0 and COLOR_0; base colour factor x texture x COLOR_0; OPAQUE, MASK and BLEND; "
-         "double-sided; the cameras. Not used: lights, metallic-roughness, normal/occlusion/emissive maps, "
-         "KHR_materials_volume.");
+         "double-sided; texture wrap modes; the cameras. Not used: lights and KHR_materials_volume (checked and "
+         "listed above); metallic-roughness, normal/occlusion/emissive maps, texture filters, skins, animations, "
+         "morph targets and accessor min/max (not read, so not checked).");
 }
 
 }  // namespace rk::cli

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   g++ cmake make pkg-config
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
-  libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
+  nlohmann-json3-dev libtinyobjloader-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
 )
 missing=()

@@ -1,0 +1,570 @@
+// The checked glTF document as an rk::Model: base colour materials and their textures
+// (glTF 2.0 §3.8, §3.9), triangle primitives (§3.7.2), and the node hierarchy walked from the
+// scene's roots (§3.5), which places the instances, cameras (§3.10) and KHR_lights_punctual lights.
+#include "scenes/model_input/gltf_document.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+
+namespace rk::detail {
+namespace gltf {
+namespace {
+
+constexpr int mode_points = 0, mode_lines = 1, mode_line_loop = 2, mode_line_strip = 3, mode_triangles = 4,
+              mode_triangle_strip = 5, mode_triangle_fan = 6;  // glTF 2.0 §5.24.4
+
+const char* mode_name(int mode) {
+    switch (mode) {
+        case mode_points:
+            return "POINTS";
+        case mode_lines:
+            return "LINES";
+        case mode_line_loop:
+            return "LINE_LOOP";
+        case mode_line_strip:
+            return "LINE_STRIP";
+        case mode_triangles:
+            return "TRIANGLES";
+        case mode_triangle_strip:
+            return "TRIANGLE_STRIP";
+        case mode_triangle_fan:
+            return "TRIANGLE_FAN";
+        default:
+            return "unknown";
+    }
+}
+
+// The name of an object of the file, "" when it has none.
+std::string name_of(const json& object) { return object.value("name", std::string()); }
+
+class ModelBuilder {
+public:
+    ModelBuilder(const std::string& path, std::vector<std::uint8_t> bytes, bool binary)
+        : bytes_(std::move(bytes)), binary_(binary), diagnostics_(path, model_.warnings) {
+        model_.path = path;
+    }
+
+    Model load() {
+        try {
+            return load_checked();
+        } catch (const json::exception& e) {
+            // Every JSON access is preceded by a check; this is the net under a missed one.
+            fail(std::string("unexpected JSON structure: ") + e.what());
+        }
+    }
+
+private:
+    Model load_checked() {
+        const Container container = split_container(bytes_, binary_, diagnostics_);
+        doc_ = parse_json(container.json_text, diagnostics_);
+        counts_ = check_document(doc_, diagnostics_);
+        buffers_ = load_buffers(doc_, container, diagnostics_);
+        convert_materials();
+        convert_meshes();
+        check_node_hierarchy();
+        instantiate_scene();
+        return std::move(model_);
+    }
+
+    [[noreturn]] void fail(const std::string& what) const { diagnostics_.fail(what); }
+    void warn(const std::string& what) { diagnostics_.warn(what); }
+
+    const json& array(const char* key) const { return doc_.contains(key) ? doc_[key] : empty_; }
+    const json& node(int n) const { return doc_["nodes"][std::size_t(n)]; }
+    std::vector<int> children(int n) const { return node(n).value("children", std::vector<int>()); }
+
+    std::string mesh_label(int m) const {
+        const std::string name = name_of(doc_["meshes"][std::size_t(m)]);
+        return name.empty() ? "mesh " + std::to_string(m) : "mesh " + quoted_name(name);
+    }
+    std::string node_label(int n) const {
+        const std::string name = name_of(node(n));
+        return "node " + std::to_string(n) + (name.empty() ? "" : " (" + quoted_name(name) + ")");
+    }
+
+    // ---- materials and textures
+
+    TextureImage::Wrap wrap_mode(int gl) {
+        switch (gl) {
+            case 33071:
+                return TextureImage::Wrap::clamp_to_edge;
+            case 33648:
+                return TextureImage::Wrap::mirrored_repeat;
+            default:
+                return TextureImage::Wrap::repeat;
+        }
+    }
+
+    // The Model::textures index for glTF texture `t`, decoding its image on first use;
+    // -1 with a warning when the image cannot be had.
+    int texture_for(int t, const std::string& user) {
+        if (auto it = texture_map_.find(t); it != texture_map_.end()) return it->second;
+        int& slot = texture_map_[t];
+        slot = -1;
+        const json& texture = doc_["textures"][std::size_t(t)];
+        if (!texture.contains("source")) {
+            warn("texture " + std::to_string(t) + " has no source image (glTF 2.0 §3.8.2); " + user +
+                 " is drawn without it");
+            return -1;
+        }
+        const int source = texture["source"].get<int>();
+        const json& image = doc_["images"][std::size_t(source)];
+        const std::string image_label = "image " + std::to_string(source);
+        TextureImage result;
+        std::vector<std::uint8_t> encoded;
+        std::string error;
+        bool ok = true;
+        if (image.contains("uri")) {
+            const std::string uri = image["uri"];
+            if (starts_with(uri, "data:")) {
+                std::string media_type;
+                ok = decode_data_uri(uri, encoded, media_type, error);
+                result.source = diagnostics_.path() + " (" + image_label + ", data: URI)";
+            } else {
+                std::string resolved;
+                ok = read_uri_file(diagnostics_.path(), uri, encoded, resolved, error);
+                result.source = ok ? resolved : uri;
+            }
+        } else {
+            const int v = image["bufferView"];
+            const json& view = doc_["bufferViews"][std::size_t(v)];
+            const std::vector<std::uint8_t>& buffer = buffers_[view["buffer"].get<std::size_t>()];
+            const std::size_t offset = view.value("byteOffset", std::size_t(0));
+            const std::size_t length = view["byteLength"].get<std::size_t>();
+            encoded.assign(buffer.begin() + std::ptrdiff_t(offset), buffer.begin() + std::ptrdiff_t(offset + length));
+            result.source = diagnostics_.path() + " (" + image_label + ", bufferView " + std::to_string(v) + ")";
+        }
+        if (ok) ok = decode_image(encoded, result, error);
+        if (!ok) {
+            warn(image_label + " cannot be used: " + error + "; " + user + " is drawn without its base colour texture");
+            return -1;
+        }
+        if (texture.contains("sampler")) {
+            const json& sampler = doc_["samplers"][texture["sampler"].get<std::size_t>()];
+            result.wrap_s = wrap_mode(sampler.value("wrapS", 10497));
+            result.wrap_t = wrap_mode(sampler.value("wrapT", 10497));
+        }
+        result.srgb = true;  // only base colour textures are loaded (glTF 2.0 §3.9.2)
+        model_.textures.push_back(std::move(result));
+        slot = int(model_.textures.size()) - 1;
+        return slot;
+    }
+
+    void convert_materials() {
+        const json& materials = array("materials");
+        for (std::size_t i = 0; i < materials.size(); ++i) {
+            const json& source = materials[i];
+            Material material;
+            const std::string name = name_of(source);
+            material.name = name.empty() ? "material " + std::to_string(i) : name;
+            const json& pbr = source.contains("pbrMetallicRoughness") ? source["pbrMetallicRoughness"] : empty_object_;
+            if (pbr.contains("baseColorFactor")) {
+                const json& factor = pbr["baseColorFactor"];
+                material.base_color_factor = glm::vec4(float(factor[0].get<double>()), float(factor[1].get<double>()),
+                                                       float(factor[2].get<double>()), float(factor[3].get<double>()));
+            }
+            const std::string user = "material " + quoted_name(material.name);
+            if (pbr.contains("baseColorTexture")) {
+                const json& base = pbr["baseColorTexture"];
+                if (const int texcoord = base.value("texCoord", 0); texcoord != 0)
+                    warn(user + " samples its base colour with TEXCOORD_" + std::to_string(texcoord) +
+                         "; only TEXCOORD_0 is loaded, so it uses TEXCOORD_0");
+                material.base_color_texture = texture_for(base["index"].get<int>(), user);
+            }
+            const std::string alpha_mode = source.value("alphaMode", std::string("OPAQUE"));
+            material.alpha_mode = alpha_mode == "MASK"    ? Material::AlphaMode::mask
+                                  : alpha_mode == "BLEND" ? Material::AlphaMode::blend
+                                                          : Material::AlphaMode::opaque;
+            material.alpha_cutoff = float(source.value("alphaCutoff", 0.5));
+            material.double_sided = source.value("doubleSided", false);
+
+            // KHR_materials_volume: light travelling a distance d through the medium keeps the
+            // fraction attenuationColor of itself at d = attenuationDistance, so by Beer's law
+            //   T(d) = exp(-sigma_t d)  with  sigma_t = -ln(attenuationColor) / attenuationDistance.
+            const json& material_json = source;
+            if (material_json.contains("extensions") && material_json["extensions"].contains("KHR_materials_volume")) {
+                const json& volume = material_json["extensions"]["KHR_materials_volume"];
+                glm::vec3 color(1.0f);
+                if (volume.contains("attenuationColor"))
+                    for (int c = 0; c < 3; ++c) color[c] = volume["attenuationColor"][std::size_t(c)].get<float>();
+                const double distance = volume.value("attenuationDistance", std::numeric_limits<double>::infinity());
+                glm::vec3 sigma(0.0f);
+                for (int c = 0; c < 3; ++c) {
+                    // A channel of 0 absorbs everything; the smallest normal float keeps sigma_t finite
+                    // (about 87 / distance) so that exp(-sigma_t * 0) stays 1 rather than NaN.
+                    const double channel = std::max(double(color[c]), double(std::numeric_limits<float>::min()));
+                    sigma[c] = std::isinf(distance) ? 0.0f : float(-std::log(channel) / distance);
+                }
+                material.sigma_t = sigma;
+            }
+            model_.materials.push_back(std::move(material));
+        }
+    }
+
+    // ---- 5c. meshes (glTF 2.0 §3.7.2)
+
+    // Triangle lists from the vertex order of glTF 2.0 §3.7.2.1:
+    //   triangles p_i = {v_3i, v_3i+1, v_3i+2}
+    //   strips    p_i = {v_i, v_i+(1+i%2), v_i+(2-i%2)}   (keeps every triangle counter-clockwise)
+    //   fans      p_i = {v_i+1, v_i+2, v_0}
+    std::vector<std::uint32_t> assemble_triangles(int mode, const std::vector<std::uint32_t>& v,
+                                                  const std::string& label) {
+        std::vector<std::uint32_t> out;
+        const std::size_t n = v.size();
+        if (mode == mode_triangles) {
+            if (n % 3 != 0)
+                warn(label + ": " + std::to_string(n) +
+                     " TRIANGLES vertices is not a multiple of 3 "
+                     "(glTF 2.0 §3.7.2.1); the last " +
+                     std::to_string(n % 3) + " are ignored");
+            out.assign(v.begin(), v.begin() + std::ptrdiff_t(n - n % 3));
+            return out;
+        }
+        if (n < 3) {
+            warn(label + ": a " + mode_name(mode) + " needs at least 3 vertices, it has " + std::to_string(n) +
+                 " (glTF 2.0 §3.7.2.1)");
+            return out;
+        }
+        out.reserve((n - 2) * 3);
+        for (std::size_t i = 0; i + 2 < n; ++i) {
+            if (mode == mode_triangle_strip) {
+                out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+            } else {
+                out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+            }
+        }
+        return out;
+    }
+
+    void convert_meshes() {
+        const json& meshes = array("meshes");
+        mesh_map_.resize(meshes.size());
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+            const json& source = meshes[m];
+            for (std::size_t p = 0; p < source["primitives"].size(); ++p) {
+                const std::string label = mesh_label(int(m)) + " primitive " + std::to_string(p);
+                if (auto mesh = convert_primitive(source, int(m), p, label)) {
+                    mesh_map_[m].push_back(int(model_.meshes.size()));
+                    model_.meshes.push_back(std::move(*mesh));
+                }
+            }
+        }
+    }
+
+    std::optional<Mesh> convert_primitive(const json& source, int m, std::size_t p, const std::string& label) {
+        const json& primitives = source["primitives"];
+        const json& primitive = primitives[p];
+        const int mode = primitive.value("mode", mode_triangles);
+        if (mode != mode_triangles && mode != mode_triangle_strip && mode != mode_triangle_fan) {
+            warn(label + ": mode " + mode_name(mode) + " is skipped (only triangle modes are drawn)");
+            return std::nullopt;
+        }
+        const auto attribute = [&](const char* semantic) {
+            const json& attributes = primitive["attributes"];
+            return attributes.contains(semantic) ? attributes[semantic].get<int>() : -1;
+        };
+        const int position = attribute("POSITION");
+        if (position < 0) {
+            warn(label + " has no POSITION attribute and is skipped (glTF 2.0 §3.7.2.1)");
+            return std::nullopt;
+        }
+        if (primitive.contains("targets") && !primitive["targets"].empty())
+            warn(label + ": morph targets are ignored; the base shape is drawn");
+        const std::string of = " of " + label;
+
+        Mesh mesh;
+        const std::string name = name_of(source).empty() ? "mesh " + std::to_string(m) : name_of(source);
+        mesh.name = primitives.size() > 1 ? name + "#" + std::to_string(p) : name;
+        mesh.material = primitive.value("material", -1);
+
+        // POSITION and NORMAL: VEC3 float; TEXCOORD_0: VEC2, COLOR_0: VEC3/VEC4, float or
+        // normalized unsigned byte/short (glTF 2.0 §3.7.2.1).
+        AccessorReader accessors(doc_, buffers_, diagnostics_);
+        const AccessorView position_view = accessors.view(position, "POSITION" + of);
+        accessors.expect_format(position_view, {"VEC3"}, {component_float}, false);
+        const std::vector<float> positions = accessors.finite_floats(position_view);
+        const std::size_t vertex_count = position_view.count;
+        mesh.positions.resize(vertex_count);
+        std::memcpy(mesh.positions.data(), positions.data(), positions.size() * sizeof(float));
+
+        const auto same_count = [&](const AccessorView& view) {
+            if (view.count != vertex_count)
+                fail(view.label + " has " + std::to_string(view.count) + " elements but POSITION has " +
+                     std::to_string(vertex_count) +
+                     " (all attributes of a primitive must have the same "
+                     "count, glTF 2.0 §3.7.2.1)");
+        };
+        if (const int normal = attribute("NORMAL"); normal >= 0) {
+            const AccessorView view = accessors.view(normal, "NORMAL" + of);
+            accessors.expect_format(view, {"VEC3"}, {component_float}, false);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.normals.resize(vertex_count);
+            std::memcpy(mesh.normals.data(), values.data(), values.size() * sizeof(float));
+        }
+        if (const int texcoord = attribute("TEXCOORD_0"); texcoord >= 0) {
+            const AccessorView view = accessors.view(texcoord, "TEXCOORD_0" + of);
+            accessors.expect_format(view, {"VEC2"},
+                                    {component_float, component_unsigned_byte, component_unsigned_short}, true);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.texcoords.resize(vertex_count);
+            std::memcpy(mesh.texcoords.data(), values.data(), values.size() * sizeof(float));
+        }
+        if (const int color = attribute("COLOR_0"); color >= 0) {
+            const AccessorView view = accessors.view(color, "COLOR_0" + of);
+            accessors.expect_format(view, {"VEC3", "VEC4"},
+                                    {component_float, component_unsigned_byte, component_unsigned_short}, true);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.colors.resize(vertex_count);
+            const std::size_t n = std::size_t(view.components);
+            for (std::size_t i = 0; i < vertex_count; ++i)
+                mesh.colors[i] = glm::vec4(values[i * n], values[i * n + 1], values[i * n + 2],
+                                           n == 4 ? values[i * n + 3] : 1.0f);  // VEC3: alpha 1
+        }
+
+        std::vector<std::uint32_t> vertices;
+        if (primitive.contains("indices")) {
+            vertices = accessors.indices(primitive["indices"].get<int>(), "indices" + of, vertex_count);
+        } else {
+            vertices.resize(vertex_count);
+            for (std::size_t i = 0; i < vertex_count; ++i) vertices[i] = std::uint32_t(i);
+        }
+        mesh.indices = assemble_triangles(mode, vertices, label);
+        if (mesh.indices.empty()) {
+            warn(label + " has no triangles and is skipped");
+            return std::nullopt;
+        }
+        return mesh;
+    }
+
+    // ---- the node hierarchy (glTF 2.0 §3.5)
+
+    // glTF 2.0 §3.5.2: the hierarchy must be disjoint strict trees — no node with two parents,
+    // no cycles. Checked with parent links and an iterative walk, so a hostile file can neither
+    // hang the loader nor overflow its stack.
+    void check_node_hierarchy() {
+        const std::size_t count = counts_.nodes;
+        parent_.assign(count, -1);
+        for (std::size_t n = 0; n < count; ++n)
+            for (int child : children(int(n))) {
+                if (std::size_t(child) == n)
+                    fail(node_label(int(n)) +
+                         " is its own ancestor: it lists itself as a child "
+                         "(the node hierarchy must not contain cycles, glTF 2.0 §3.5.2)");
+                if (parent_[std::size_t(child)] >= 0)
+                    fail(node_label(child) + " is a child of both node " + std::to_string(parent_[std::size_t(child)]) +
+                         " and node " + std::to_string(n) +
+                         " (each node must have at most one parent, glTF 2.0 §3.5.2)");
+                parent_[std::size_t(child)] = int(n);
+            }
+        enum : std::uint8_t { unvisited, on_walk, done };
+        std::vector<std::uint8_t> state(count, unvisited);
+        std::vector<int> walk;
+        for (std::size_t start = 0; start < count; ++start) {
+            walk.clear();
+            int n = int(start);
+            while (n >= 0 && state[std::size_t(n)] == unvisited) {
+                state[std::size_t(n)] = on_walk;
+                walk.push_back(n);
+                n = parent_[std::size_t(n)];
+            }
+            if (n >= 0 && state[std::size_t(n)] == on_walk) {
+                // `n` was reached again through its own parents: report the loop n -> ... -> n.
+                std::string chain = std::to_string(n);
+                for (int a = parent_[std::size_t(n)];; a = parent_[std::size_t(a)]) {
+                    chain += " -> " + std::to_string(a);
+                    if (a == n || chain.size() > 200) break;
+                }
+                fail(node_label(n) + " is its own ancestor (parent chain " + chain +
+                     "; the node hierarchy must not contain cycles, glTF 2.0 §3.5.2)");
+            }
+            for (int w : walk) state[std::size_t(w)] = done;
+        }
+    }
+
+    // The local matrix of a node: `matrix`, or T * R * S (glTF 2.0 §3.5.3).
+    glm::dmat4 local_transform(int n) {
+        const json& source = node(n);
+        const auto numbers = [&](const char* key) { return source.value(key, std::vector<double>()); };
+        const std::vector<double> matrix = numbers("matrix"), translation = numbers("translation"),
+                                  rotation = numbers("rotation"), scale = numbers("scale");
+        if (matrix.size() == 16) {
+            if (!translation.empty() || !rotation.empty() || !scale.empty())
+                warn(node_label(n) + " has both matrix and TRS properties; the matrix is used");
+            const glm::dmat4 m = glm::make_mat4(matrix.data());  // column-major, as glTF
+            if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+                fail(node_label(n) +
+                     " has a matrix whose last row is not (0, 0, 0, 1); node matrices "
+                     "must be decomposable to TRS (glTF 2.0 §3.5.3)");
+            return m;
+        }
+        glm::dmat4 t(1.0), r(1.0), s(1.0);
+        if (translation.size() == 3)
+            t = glm::translate(glm::dmat4(1.0), glm::dvec3(translation[0], translation[1], translation[2]));
+        if (rotation.size() == 4) {
+            // glTF stores XYZW with W the scalar; glm::dquat takes (w, x, y, z).
+            glm::dquat q(rotation[3], rotation[0], rotation[1], rotation[2]);
+            const double length = glm::length(q);
+            if (!(length > 1e-12))
+                fail(node_label(n) +
+                     " has a zero rotation quaternion (it must be a unit quaternion, "
+                     "glTF 2.0 §3.5.3)");
+            if (std::fabs(length - 1.0) > 1e-3)
+                warn(node_label(n) + " rotation quaternion has length " + number_text(length) +
+                     "; it is normalized (glTF 2.0 §3.5.3 requires unit quaternions)");
+            r = glm::mat4_cast(q / length);
+        }
+        if (scale.size() == 3) s = glm::scale(glm::dmat4(1.0), glm::dvec3(scale[0], scale[1], scale[2]));
+        return t * r * s;
+    }
+
+    int choose_scene() {
+        if (counts_.scenes == 0) return -1;
+        return doc_.value("scene", 0);  // §3.5.1: `scene` may be undefined
+    }
+
+    void instantiate_scene() {
+        std::vector<int> roots;
+        const int scene = choose_scene();
+        if (scene >= 0) {
+            std::set<int> seen;
+            for (int root : doc_["scenes"][std::size_t(scene)].value("nodes", std::vector<int>())) {
+                if (parent_[std::size_t(root)] >= 0)
+                    fail("scene " + std::to_string(scene) + " lists " + node_label(root) +
+                         " as a root, but it is a child of node " + std::to_string(parent_[std::size_t(root)]) +
+                         " (scene nodes must be root nodes, glTF 2.0 §3.5.1)");
+                if (!seen.insert(root).second)
+                    fail("scene " + std::to_string(scene) + " lists " + node_label(root) + " twice");
+                roots.push_back(root);
+            }
+        } else if (counts_.nodes != 0) {
+            warn("the file has no scenes; drawing every root node");
+            for (std::size_t n = 0; n < counts_.nodes; ++n)
+                if (parent_[n] < 0) roots.push_back(int(n));
+        } else {
+            if (!model_.meshes.empty()) warn("the file has no nodes; drawing every mesh untransformed");
+            for (std::size_t m = 0; m < model_.meshes.size(); ++m)
+                model_.instances.push_back({int(m), glm::mat4(1.0f)});
+            return;
+        }
+
+        // Depth-first with an explicit stack: world = parent world * local (glTF 2.0 §3.5.3).
+        struct Pending {
+            int node;
+            glm::dmat4 parent_world;
+        };
+        std::vector<Pending> stack;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::dmat4(1.0)});
+        while (!stack.empty()) {
+            const Pending item = stack.back();
+            stack.pop_back();
+            const glm::dmat4 world = item.parent_world * local_transform(item.node);
+            const glm::mat4 world_f(world);
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r)
+                    if (!std::isfinite(world_f[c][r]))
+                        fail(node_label(item.node) + " has a world transform that is not finite");
+            visit_node(item.node, world_f);
+            const std::vector<int> below = children(item.node);
+            for (auto it = below.rbegin(); it != below.rend(); ++it) stack.push_back({*it, world});
+        }
+    }
+
+    void visit_node(int n, const glm::mat4& world) {
+        const json& node_json = node(n);
+        if (node_json.contains("mesh")) {
+            if (node_json.contains("skin"))
+                warn(node_label(n) + ": skinning is ignored; the mesh is drawn in its bind pose");
+            for (int mesh : mesh_map_[node_json["mesh"].get<std::size_t>()]) model_.instances.push_back({mesh, world});
+        }
+        if (node_json.contains("camera")) add_camera(n, world);
+        if (node_json.contains("extensions") && node_json["extensions"].contains("KHR_lights_punctual"))
+            add_light(node_json["extensions"]["KHR_lights_punctual"]["light"].get<int>(), n, world);
+    }
+
+    void add_camera(int n, const glm::mat4& world) {
+        const int index = node(n)["camera"].get<int>();
+        const json& source = doc_["cameras"][std::size_t(index)];
+        ModelCamera camera;
+        const std::string camera_name = name_of(source), node_name = name_of(node(n));
+        camera.name = !camera_name.empty() ? camera_name
+                      : !node_name.empty() ? node_name
+                                           : "camera " + std::to_string(index);
+        camera.world = world;
+        camera.perspective = source["type"] == "perspective";
+        if (camera.perspective) {
+            const json& p = source["perspective"];
+            camera.yfov_radians = float(p["yfov"].get<double>());
+            camera.aspect = float(p.value("aspectRatio", 0.0));  // 0 when absent
+            camera.znear = float(p["znear"].get<double>());
+            camera.zfar = float(p.value("zfar", 0.0));  // 0 when absent = infinite (§3.10.3)
+        } else {
+            const json& o = source["orthographic"];
+            camera.xmag = float(o["xmag"].get<double>());
+            camera.ymag = float(o["ymag"].get<double>());
+            camera.znear = float(o["znear"].get<double>());
+            camera.zfar = float(o["zfar"].get<double>());
+        }
+        model_.cameras.push_back(std::move(camera));
+    }
+
+    void add_light(int l, int n, const glm::mat4& world) {
+        const json& source = doc_["extensions"]["KHR_lights_punctual"]["lights"][std::size_t(l)];
+        ModelLight light;
+        const std::string node_name = name_of(node(n));
+        light.name = source.value("name", node_name.empty() ? "light " + std::to_string(l) : node_name);
+        const std::string type = source["type"];
+        light.type = type == "directional" ? ModelLight::Type::directional
+                     : type == "spot"      ? ModelLight::Type::spot
+                                           : ModelLight::Type::point;
+        if (source.contains("color"))
+            for (int c = 0; c < 3; ++c) light.color[c] = source["color"][std::size_t(c)].get<float>();
+        light.intensity = source.value("intensity", 1.0f);
+        light.range = source.value("range", 0.0f);
+        if (light.type == ModelLight::Type::spot) {
+            const json& spot = source["spot"];
+            light.inner_cone = spot.value("innerConeAngle", 0.0f);
+            light.outer_cone = spot.value("outerConeAngle", float(std::numbers::pi / 4.0));
+        }
+        // The light sits at the node's origin and shines along its local -Z.
+        light.position = glm::vec3(world[3]);
+        const glm::vec3 direction = glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f);
+        if (!(glm::length(direction) > 0.0f))
+            fail(node_label(n) + " places a light with a degenerate (zero-scale) transform");
+        light.direction = glm::normalize(direction);
+        model_.lights.push_back(std::move(light));
+    }
+
+    std::vector<std::uint8_t> bytes_;
+    bool binary_;
+    Model model_;
+    Diagnostics diagnostics_;
+    json doc_;
+    const json empty_ = json::array();
+    const json empty_object_ = json::object();
+    Counts counts_;
+    std::vector<std::vector<std::uint8_t>> buffers_;
+    std::vector<std::vector<int>> mesh_map_;  // glTF mesh → indices into model_.meshes
+    std::map<int, int> texture_map_;          // glTF texture → index into model_.textures
+    std::vector<int> parent_;
+};
+
+}  // namespace
+}  // namespace gltf
+
+Model load_gltf(const std::string& path, std::vector<std::uint8_t> bytes, bool binary) {
+    return gltf::ModelBuilder(path, std::move(bytes), binary).load();
+}
+
+}  // namespace rk::detail
