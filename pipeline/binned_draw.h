@@ -33,8 +33,4 @@ struct BinnedDraw {
     std::vector<std::uint32_t> tile_triangles;
 };
 
-// Fills draw.tile_begin / tile_triangles from the triangles' bounds (tiles_x × tiles_y tiles,
-// row-major, row 0 at the bottom). Each tile keeps the triangles in submission order.
-void bin_triangles(BinnedDraw& draw, int tiles_x, int tiles_y);
-
 }  // namespace rk

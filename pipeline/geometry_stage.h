@@ -21,36 +21,27 @@ namespace rk {
 
 namespace detail {
 
-// Sets up one triangle and, if it produces fragments, appends it with the planes of its
-// varyings (smooth: plane of v/w; noperspective: plane of v; flat: the provoking value).
 // The triangle a clipped piece came from: its clip positions, varyings and plane solver.
 struct ParentTriangle {
-    const glm::vec4 (&clip)[3];
+    ClippedFrom geometry;  // clip positions and plane solver, for setup
     const float* const (&varyings)[3];
-    const HomogeneousPlaneSolver& solver;
 };
 
 // Sets up one triangle and, if it produces fragments, appends it with the planes of its
 // varyings (smooth: plane of v/w; noperspective: plane of v; flat: the provoking value).
-// A piece of a clipped triangle takes its depth, 1/w and smooth planes from its parent.
+// A piece of a clipped triangle takes its smooth planes from its parent (setup does the same
+// for depth and 1/w).
 template <class V>
 void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3], int provoking,
                    const RenderState& state, const PixelRect& region, BinnedDraw& out, PassStats& stats,
                    const ParentTriangle* parent = nullptr) {
     TriangleSetup setup;
     bool culled = false;
-    if (!setup_triangle(w, state.raster, region, setup, &culled)) {
+    if (!setup_triangle(w, state.raster, region, setup, &culled, parent ? &parent->geometry : nullptr)) {
         if (culled) ++stats.triangles_culled;
         return;
     }
-    const bool from_parent = parent && parent->solver.valid;
-    if (from_parent) {
-        const Viewport& vp = state.raster.viewport;
-        setup.z = parent->solver.solve_depth(parent->clip, vp, setup.ref_x, setup.ref_y);
-        setup.inv_w = parent->solver.solve_over_w(1.0f, 1.0f, 1.0f, setup.ref_x, setup.ref_y);
-        const float max_abs_z = std::max(std::fabs(setup.z_min), std::fabs(setup.z_max));
-        setup.z_offset = polygon_offset(state.raster.polygon_offset, setup.z.dadx, setup.z.dady, max_abs_z);
-    }
+    const bool from_parent = parent && parent->geometry.solver.valid;
     ++stats.triangles_rasterized;
     out.triangles.push_back(setup);
     constexpr int n = varying_count<V>;
@@ -61,7 +52,7 @@ void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3]
             switch (interpolation_of<V>(k)) {
                 case Interpolation::smooth:
                     out.planes.push_back(
-                        from_parent ? parent->solver.solve_over_w(parent->varyings[0][k], parent->varyings[1][k],
+                        from_parent ? parent->geometry.solver.solve_over_w(parent->varyings[0][k], parent->varyings[1][k],
                                                                   parent->varyings[2][k], setup.ref_x, setup.ref_y)
                                     : solver.solve(v0 * w[0].inv_w, v1 * w[1].inv_w, v2 * w[2].inv_w));
                     break;
@@ -92,8 +83,8 @@ const float* floats_of(const V& v) {
 inline PixelRect draw_region(const RenderState& state, int fb_width, int fb_height) {
     const Viewport& vp = state.raster.viewport;
     PixelRect r{0, 0, fb_width, fb_height};
-    r = intersect(r, PixelRect{vp.x, vp.y, vp.x + vp.width, vp.y + vp.height});
-    if (state.raster.scissor_test) r = intersect(r, state.raster.scissor);
+    r = overlap(r, PixelRect{vp.x, vp.y, vp.x + vp.width, vp.y + vp.height});
+    if (state.raster.scissor_test) r = overlap(r, state.raster.scissor);
     return r;
 }
 
@@ -157,7 +148,7 @@ void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::u
                                             detail::floats_of(shaded[idx[1]].varyings),
                                             detail::floats_of(shaded[idx[2]].varyings)};
         const HomogeneousPlaneSolver solver(parent_clip, state.raster.viewport);
-        const detail::ParentTriangle parent{parent_clip, parent_var, solver};
+        const detail::ParentTriangle parent{{parent_clip, solver}, parent_var};
         for (int i = 1; i + 1 < n; ++i) {
             const WindowVertex w[3] = {pw[0], pw[i], pw[i + 1]};
             const float* const var[3] = {poly[0].varyings, poly[i].varyings, poly[i + 1].varyings};

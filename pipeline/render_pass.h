@@ -13,7 +13,7 @@
 // pass can then record and finish the next frame, reusing its storage.
 #pragma once
 
-#include "pipeline/binned_draw.h"
+#include "pipeline/binning.h"
 #include "pipeline/fragment_stage.h"
 #include "pipeline/geometry_stage.h"
 #include "pipeline/render_state.h"

@@ -76,9 +76,19 @@ struct FragmentIn {
     bool front_facing;     // gl_FrontFacing
 };
 
+// Multiple render targets (GL 4.5 §17.4.1 "Selecting Buffers for Writing", glDrawBuffers): a
+// fragment shader may write one colour per draw buffer. Output location 0 is color0 (and
+// color1, its second source for dual-source blending, §17.3.6.3: GL allows dual-source
+// blending with one draw buffer only); location 1 + i is extra_color[i] and goes to the
+// framebuffer's extra_color[i] attachment, replacing what is there (no blending; the colour
+// write mask applies, as glColorMask applies to every draw buffer).
+inline constexpr int max_draw_buffers = 4;
+inline constexpr int max_extra_draw_buffers = max_draw_buffers - 1;
+
 struct FragmentOut {
-    glm::vec4 color0{0.0f};  // output index 0: "Source Color 0"
-    glm::vec4 color1{0.0f};  // output index 1: "Source Color 1" (dual-source blending)
+    glm::vec4 color0{0.0f};  // output location 0, index 0: "Source Color 0"
+    glm::vec4 color1{0.0f};  // output location 0, index 1: "Source Color 1" (dual-source blending)
+    glm::vec4 extra_color[max_extra_draw_buffers] = {};  // output locations 1, 2, 3
     float depth = 0.0f;      // gl_FragDepth, initialised to gl_FragCoord.z
     bool discarded = false;
     void discard() { discarded = true; }

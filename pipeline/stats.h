@@ -12,7 +12,7 @@ struct PassStats {
     std::uint64_t triangles_rasterized = 0; // set up and binned (after clipping and culling)
     std::uint64_t fragments_shaded = 0;     // fragment shader invocations
     std::uint64_t fragments_depth_rejected = 0;
-    std::uint64_t fragments_blended = 0;    // written to the colour buffer
+    std::uint64_t fragments_written = 0;    // reached the colour attachments (blended or not)
     double geometry_ms = 0.0;  // vertex shading, clipping, setup, binning
     double raster_ms = 0.0;    // coverage, fragment shading, depth, blend (wall time)
 
@@ -23,7 +23,7 @@ struct PassStats {
         triangles_rasterized += o.triangles_rasterized;
         fragments_shaded += o.fragments_shaded;
         fragments_depth_rejected += o.fragments_depth_rejected;
-        fragments_blended += o.fragments_blended;
+        fragments_written += o.fragments_written;
         geometry_ms += o.geometry_ms;
         raster_ms += o.raster_ms;
         return *this;

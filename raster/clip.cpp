@@ -32,7 +32,7 @@ bool plane_enabled(int plane, const ClipConfig& config) {
 // The point at parameter t from `in` (inside) to `out` (outside): in + t (out − in).
 // Always computed from the inside vertex, so an edge shared by two triangles is cut at
 // bit-identical points whichever triangle it belongs to (watertight clipped edges).
-ClipVertex intersect(const ClipVertex& in, const ClipVertex& out, float t, const ClipConfig& config) {
+ClipVertex cut_edge(const ClipVertex& in, const ClipVertex& out, float t, const ClipConfig& config) {
     ClipVertex r;
     r.position = in.position + t * (out.position - in.position);
     for (int i = 0; i < config.clip_distance_count; ++i)
@@ -91,9 +91,9 @@ int clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
             if (in_cur != in_next) {
                 // t where the distance crosses zero, measured from the inside end.
                 if (in_cur)
-                    dst[n++] = intersect(cur, next, d_cur / (d_cur - d_next), config);
+                    dst[n++] = cut_edge(cur, next, d_cur / (d_cur - d_next), config);
                 else
-                    dst[n++] = intersect(next, cur, d_next / (d_next - d_cur), config);
+                    dst[n++] = cut_edge(next, cur, d_next / (d_next - d_cur), config);
             }
         }
         count = n;

@@ -1,7 +1,10 @@
-// Depth: the depth test (OpenGL 4.5 §17.3.5), depth clamping (§13.6), and polygon offset
-// (§14.6.5 "Depth Offset"). The depth buffer is 32-bit float (GL_DEPTH_COMPONENT32F),
-// cleared to 1.
+// Depth: the depth test and write (OpenGL 4.5 §17.3.5 "Depth Buffer Test"). The depth buffer
+// is 32-bit float (GL_DEPTH_COMPONENT32F), cleared to 1. Depth clamping to the depth range
+// (§13.6) happens where window depth is interpolated (pipeline/fragment_stage.h); polygon
+// offset has its own file (raster/polygon_offset.h).
 #pragma once
+
+#include "raster/polygon_offset.h"
 
 #include <cstdint>
 
@@ -30,19 +33,14 @@ inline bool depth_compare(CompareFunc f, float incoming, float stored) {
     return false;
 }
 
-// glPolygonOffset(factor, units) + glPolygonOffsetClamp(clamp).
-struct PolygonOffset {
-    bool enabled = false;  // GL_POLYGON_OFFSET_FILL
-    float factor = 0.0f;
-    float units = 0.0f;
-    float clamp = 0.0f;    // 0 = no clamp
-};
-
-// The offset o of one triangle (§14.6.5 "Depth Offset"):
-//     o = m · factor + r · units,   m = max(|∂z_w/∂x_w|, |∂z_w/∂y_w|)
-// For a floating-point depth buffer r = 2^(e − 23), e the exponent of the largest |z_w| of
-// the triangle (23 = mantissa bits of float). With a clamp c > 0 the result is min(o, c);
-// with c < 0, max(o, c).
-float polygon_offset(const PolygonOffset& offset, float dzdx, float dzdy, float max_abs_z);
+// The depth test of one fragment at depth z against the stored value, and the depth write
+// when it passes and glDepthMask is on (§17.3.5: a failing fragment is discarded and leaves
+// the depth buffer alone). Both the early test (before shading) and the late test (after a
+// shader that may discard or write gl_FragDepth) are this function.
+inline bool depth_test_and_write(CompareFunc f, bool write, float z, float& stored) {
+    if (!depth_compare(f, z, stored)) return false;
+    if (write) stored = z;
+    return true;
+}
 
 }  // namespace rk

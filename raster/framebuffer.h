@@ -6,6 +6,9 @@
 //   color8 — or instead an 8-bit unorm RGBA target (GL_RGBA8; GL_SRGB8_ALPHA8 when srgb8):
 //            blending clamps and rounds as GL does for fixed-point buffers (raster/blend.h).
 //   depth  — 32-bit float window depth (GL_DEPTH_COMPONENT32F), cleared to 1; may be null.
+//   extra_color — further float colour attachments (GL_COLOR_ATTACHMENT1..3 as draw buffers
+//            1..3), written by a fragment shader's extra outputs (pipeline/shader.h); each
+//            may be null. Clears and blending touch attachment 0 only.
 #pragma once
 
 #include "raster/color.h"
@@ -13,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <stdexcept>
 
 namespace rk {
@@ -22,18 +26,46 @@ struct Framebuffer {
     Image2D<float>* depth = nullptr;
     Image2D<Rgba8>* color8 = nullptr;
     bool srgb8 = false;  // color8 holds sRGB-encoded colour (GL_SRGB8_ALPHA8, GL_FRAMEBUFFER_SRGB on)
+    static constexpr int max_extra_color = 3;  // = max_extra_draw_buffers (pipeline/shader.h)
+    std::array<Image2D<glm::vec4>*, max_extra_color> extra_color{};
 
-    int width() const { return color ? color->width : color8 ? color8->width : depth ? depth->width : 0; }
-    int height() const { return color ? color->height : color8 ? color8->height : depth ? depth->height : 0; }
+    // The number of extra attachment slots in use: one past the last non-null one.
+    int extra_color_count() const {
+        int n = 0;
+        for (int i = 0; i < max_extra_color; ++i)
+            if (extra_color[static_cast<std::size_t>(i)]) n = i + 1;
+        return n;
+    }
+    int width() const {
+        return first_size([](const auto& image) { return image.width; });
+    }
+    int height() const {
+        return first_size([](const auto& image) { return image.height; });
+    }
 
     // Throws std::invalid_argument when there is no attachment, two colour attachments, or
     // attachments of different sizes.
     void validate() const {
-        if (!color && !color8 && !depth) throw std::invalid_argument("framebuffer has no attachment");
+        if (!color && !color8 && !depth && extra_color_count() == 0)
+            throw std::invalid_argument("framebuffer has no attachment");
         if (color && color8) throw std::invalid_argument("framebuffer has both a float and an 8-bit colour attachment");
         const int w = width(), h = height();
-        if ((color8 && (color8->width != w || color8->height != h)) || (depth && (depth->width != w || depth->height != h)))
-            throw std::invalid_argument("framebuffer attachments differ in size");
+        const auto differs = [&](const auto* image) { return image && (image->width != w || image->height != h); };
+        bool bad = differs(color8) || differs(depth);
+        for (const Image2D<glm::vec4>* e : extra_color) bad = bad || differs(e);
+        if (bad) throw std::invalid_argument("framebuffer attachments differ in size");
+    }
+
+private:
+    // The size of the first attachment present: colour, then depth, then the extra ones.
+    template <class Size>
+    int first_size(Size size) const {
+        if (color) return size(*color);
+        if (color8) return size(*color8);
+        if (depth) return size(*depth);
+        for (const Image2D<glm::vec4>* e : extra_color)
+            if (e) return size(*e);
+        return 0;
     }
 };
 

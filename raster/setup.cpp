@@ -1,11 +1,13 @@
 #include "raster/setup.h"
 
+#include "raster/fill_rule.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace rk {
 
-PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+PixelRect overlap(const PixelRect& a, const PixelRect& b) {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
@@ -83,21 +85,19 @@ EdgeFunction make_edge(std::int64_t xj, std::int64_t yj, std::int64_t xk, std::i
     const std::int64_t a = yj - yk;
     const std::int64_t b = xk - xj;
     const std::int64_t c = -(a * xj + b * yj);
-    // Fill rule: on the edge counts as inside for left edges (A > 0) and bottom edges
-    // (A = 0, B > 0); every other edge needs E > 0, i.e. E − 1 ≥ 0 in integers.
-    const bool owns_ties = a > 0 || (a == 0 && b > 0);
-    // Pixel centre (px, py) is at (256 px + 128, 256 py + 128) in sub-pixel units.
+    // Pixel centre (px, py) is at (256 px + 128, 256 py + 128) in sub-pixel units; the fill
+    // rule's tie-break is folded into the constant (raster/fill_rule.h).
     EdgeFunction e;
     e.dx = a * subpixel_one;
     e.dy = b * subpixel_one;
-    e.c = c + (a + b) * (subpixel_one / 2) - (owns_ties ? 0 : 1);
+    e.c = c + (a + b) * (subpixel_one / 2) + fill_rule_bias(a, b);
     return e;
 }
 
 }  // namespace
 
 bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const PixelRect& region,
-                    TriangleSetup& out, bool* culled) {
+                    TriangleSetup& out, bool* culled, const ClippedFrom* parent) {
     if (culled) *culled = false;
     // Positions must be finite and inside the range the 64-bit edge functions are exact for.
     constexpr float max_coord = 1 << 20;
@@ -137,15 +137,21 @@ bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const 
     const std::int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
     const auto ceil_px = [](std::int64_t s) { return int((s - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits); };
     const auto floor_px = [](std::int64_t s) { return int((s - subpixel_one / 2) >> subpixel_bits); };
-    out.bounds = intersect(region, PixelRect{ceil_px(xmin), ceil_px(ymin), floor_px(xmax) + 1, floor_px(ymax) + 1});
+    out.bounds = overlap(region, PixelRect{ceil_px(xmin), ceil_px(ymin), floor_px(xmax) + 1, floor_px(ymax) + 1});
     if (out.bounds.empty()) return false;
 
-    // Planes from the unsnapped window positions, as llvmpipe computes its interpolants.
-    const PlaneSolver solver(v);
     out.ref_x = v[0].x;
     out.ref_y = v[0].y;
-    out.z = solver.solve(v[0].z, v[1].z, v[2].z);
-    out.inv_w = solver.solve(v[0].inv_w, v[1].inv_w, v[2].inv_w);
+    if (parent && parent->solver.valid) {
+        // A clipped piece: the whole triangle's planes (1/w is the plane of f/w for f = 1).
+        out.z = parent->solver.solve_depth(parent->clip, state.viewport, out.ref_x, out.ref_y);
+        out.inv_w = parent->solver.solve_over_w(1.0f, 1.0f, 1.0f, out.ref_x, out.ref_y);
+    } else {
+        // Planes from the unsnapped window positions, as llvmpipe computes its interpolants.
+        const PlaneSolver solver(v);
+        out.z = solver.solve(v[0].z, v[1].z, v[2].z);
+        out.inv_w = solver.solve(v[0].inv_w, v[1].inv_w, v[2].inv_w);
+    }
     out.z_min = std::min({v[0].z, v[1].z, v[2].z});
     out.z_max = std::max({v[0].z, v[1].z, v[2].z});
     const float max_abs_z = std::max(std::fabs(out.z_min), std::fabs(out.z_max));

@@ -5,17 +5,15 @@
 //  2. Vertex snapping to 8 sub-pixel bits (1/256 px), round half to even — what llvmpipe does
 //     (FIXED_ORDER 8 in lp_rast.h), so coverage can match it exactly.
 //  3. Facing from the sign of the snapped area (§14.6.1) and face culling; zero area → nothing.
-//  4. Three integer edge functions with 64-bit constants and the fill rule (see below).
-//  5. Plane equations for window depth (with polygon offset) and for 1/w, the basis of
-//     perspective-correct interpolation (pipeline/ adds the varyings' planes).
-//
-// The fill rule (§14.6.1 only asks that shared edges are hit once; this is llvmpipe's rule,
-// stated in GL window coordinates, y up): a pixel centre exactly on an edge belongs to the
-// triangle when the edge is a *left* edge (the interior lies towards +x) or a *bottom*
-// horizontal edge (the interior lies towards +y).
+//  4. Three integer edge functions with 64-bit constants and the fill rule (raster/fill_rule.h).
+//  5. Plane equations for window depth and for 1/w, the basis of perspective-correct
+//     interpolation, and the triangle's polygon offset (raster/polygon_offset.h). This is the
+//     only place they are computed: for the piece of a clipped triangle, setup takes the
+//     planes from the whole triangle it was cut from (ClippedFrom). pipeline/ adds the
+//     varyings' planes.
 #pragma once
 
-#include "raster/depth.h"
+#include "raster/polygon_offset.h"
 
 #include <glm/glm.hpp>
 
@@ -37,7 +35,8 @@ struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     bool empty() const { return x0 >= x1 || y0 >= y1; }
 };
-PixelRect intersect(const PixelRect& a, const PixelRect& b);
+// The pixels in both rectangles.
+PixelRect overlap(const PixelRect& a, const PixelRect& b);
 
 enum class CullFace : std::uint8_t { none, front, back, front_and_back };  // none = GL_CULL_FACE off
 enum class FrontFace : std::uint8_t { ccw, cw };
@@ -115,10 +114,18 @@ struct TriangleSetup {
     bool front_facing;
 };
 
+// The whole triangle a clipped piece was cut from: its clip-space vertices and their plane
+// solver. A piece's depth and 1/w planes come from it, not from the piece's own vertices.
+struct ClippedFrom {
+    const glm::vec4 (&clip)[3];
+    const HomogeneousPlaneSolver& solver;
+};
+
 // Sets up one triangle (vertices in submission order) for drawing into `region` (framebuffer ∩
 // viewport ∩ scissor). Returns false when it produces no fragment: culled, zero snapped area,
 // non-finite, or no pixel centre of `region` inside its bounding box. `culled` tells why.
+// `parent` is set for a piece of a clipped triangle (and ignored when its solver is singular).
 bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const PixelRect& region,
-                    TriangleSetup& out, bool* culled = nullptr);
+                    TriangleSetup& out, bool* culled = nullptr, const ClippedFrom* parent = nullptr);
 
 }  // namespace rk

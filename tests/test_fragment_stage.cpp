@@ -186,3 +186,67 @@ TEST_CASE("a shader-written depth is tested and stored, clamped to the depth ran
         CHECK(rt.depth.at(10, 10) == std::clamp(d, 0.0f, 1.0f));
     }
 }
+
+namespace {
+
+// Writes three draw buffers: location 0 its colour (blended), location 1 its colour again and
+// location 3 gl_FragCoord (both replaced).
+struct MrtFS {
+    void operator()(const ColorV& in, const FragmentIn& f, FragmentOut& out) const {
+        out.color0 = in.color;
+        out.extra_color[0] = in.color;
+        out.extra_color[2] = f.frag_coord;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("multiple render targets: attachment 0 blends, extra draw buffers are replaced") {
+    constexpr int size = 32;
+    const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1), sentinel(-7.0f);
+    // Two overlapping triangles, red first, then green; the border stays uncovered.
+    const std::vector<Vtx> v = {{{-0.9f, -0.9f, 0, 1}, red},  {{0.9f, -0.9f, 0, 1}, red},  {{-0.9f, 0.9f, 0, 1}, red},
+                                {{0.9f, 0.9f, 0, 1}, green}, {{-0.9f, 0.2f, 0, 1}, green}, {{0.2f, -0.9f, 0, 1}, green}};
+    Image2D<glm::vec4> color(size, size, glm::vec4(0.0f)), extra1(size, size, sentinel), extra3(size, size, sentinel);
+    Framebuffer fb;
+    fb.color = &color;
+    fb.extra_color = {&extra1, nullptr, &extra3};
+    RenderPass pass(fb);
+    RenderState s;
+    s.blend.enabled = true;  // (ONE, ONE): attachment 0 adds up what covers it
+    s.blend.src_factor_rgb = s.blend.src_factor_alpha = BlendFactor::one;
+    s.blend.dst_factor_rgb = s.blend.dst_factor_alpha = BlendFactor::one;
+    pass.draw(std::span<const Vtx>(v), {}, PassVS{}, MrtFS{}, s);
+    pass.finish();
+
+    int red_only = 0, green_only = 0, both = 0, none = 0, wrong = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const glm::vec4 c = color.at(x, y);
+            const bool r = c.r == 1.0f, g = c.g == 1.0f;
+            // The last triangle written wins in the extra attachments; uncovered pixels keep theirs.
+            const glm::vec4 want1 = g ? green : r ? red : sentinel;
+            const glm::vec4 want3 = (r || g) ? glm::vec4(x + 0.5f, y + 0.5f, 0.5f, 1.0f) : sentinel;
+            if (extra1.at(x, y) != want1 || extra3.at(x, y) != want3) ++wrong;
+            red_only += r && !g, green_only += g && !r, both += r && g, none += !r && !g;
+        }
+    CHECK(wrong == 0);
+    // The test can only fail if every case occurs: overlap, each alone, and uncovered pixels.
+    CHECK(red_only > 0);
+    CHECK(green_only > 0);
+    CHECK(both > 0);
+    CHECK(none > 0);
+    CHECK(pass.stats().fragments_written == std::uint64_t(red_only + green_only + 2 * both));
+}
+
+TEST_CASE("a framebuffer rejects an extra colour attachment of another size") {
+    Image2D<glm::vec4> color(8, 8), extra(8, 9);
+    Framebuffer fb;
+    fb.color = &color;
+    fb.extra_color[1] = &extra;
+    CHECK_THROWS_AS(fb.validate(), std::invalid_argument);
+    Image2D<glm::vec4> same(8, 8);
+    fb.extra_color[1] = &same;
+    CHECK_NOTHROW(fb.validate());
+    CHECK(fb.extra_color_count() == 2);
+}

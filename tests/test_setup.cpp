@@ -1,6 +1,6 @@
 // Triangle setup in isolation: snapping, the fill rule's tie-breaks, facing, bounds, and the
 // polygon-offset formula.
-#include "raster/rasterize.h"
+#include "raster/coverage.h"
 #include "raster/setup.h"
 
 #include <doctest/doctest.h>

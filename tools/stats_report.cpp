@@ -11,7 +11,7 @@ void print_row(const char* name, const PassStats& s) {
                  (unsigned long long)s.triangles_submitted, (unsigned long long)s.triangles_clipped,
                  (unsigned long long)s.triangles_culled, (unsigned long long)s.triangles_rasterized,
                  (unsigned long long)s.fragments_shaded, (unsigned long long)s.fragments_depth_rejected,
-                 (unsigned long long)s.fragments_blended, s.geometry_ms, s.raster_ms);
+                 (unsigned long long)s.fragments_written, s.geometry_ms, s.raster_ms);
 }
 
 }  // namespace
@@ -19,7 +19,7 @@ void print_row(const char* name, const PassStats& s) {
 void print_stats(const std::string& title, const std::vector<PassReport>& passes, const StepTimes& times) {
     std::fprintf(stderr, "%s\n", title.c_str());
     std::fprintf(stderr, "  %-13s %10s %9s %9s %11s  %11s %10s %10s  %9s %9s\n", "pass", "triangles", "clipped", "culled",
-                 "rasterized", "fragments", "depth-rej", "blended", "geom ms", "raster ms");
+                 "rasterized", "fragments", "depth-rej", "written", "geom ms", "raster ms");
     PassStats total;
     for (const PassReport& p : passes) {
         print_row(p.name.c_str(), p.stats);

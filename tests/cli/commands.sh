@@ -46,7 +46,7 @@ run render --model "$MODELS/hierarchy.gltf" --stage --size 96x64 --aov all \
   --out "$SCRATCH/model/quad.png" --out "$SCRATCH/model/quad.exr" --stats
 expect_status 0 "render --model --stage --aov all"
 check "--stats goes to stderr, stdout stays empty" test -z "$out"
-for text in "pass" "triangles" "clipped" "culled" "rasterized" "fragments" "depth-rej" "blended" \
+for text in "pass" "triangles" "clipped" "culled" "rasterized" "fragments" "depth-rej" "written" \
             "shadow map" "colour" "aov normal" "aov position" "aov albedo" "total" "time: load"; do
   expect_stderr_has "$text" "--stats"
 done

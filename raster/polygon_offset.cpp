@@ -1,4 +1,4 @@
-#include "raster/depth.h"
+#include "raster/polygon_offset.h"
 
 #include <algorithm>
 #include <cmath>

@@ -65,7 +65,7 @@ inline std::uint16_t block_coverage(const TriangleSetup& t, int x, int y) {
 // pixels inside t.bounds are reported.
 template <class Emit>
 void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) {
-    const PixelRect r = intersect(area, t.bounds);
+    const PixelRect r = overlap(area, t.bounds);
     if (r.empty()) return;
     const auto align_down = [](int v, int a) { return v & ~(a - 1); };
 
