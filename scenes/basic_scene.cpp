@@ -80,20 +80,17 @@ public:
     }
 
     RenderedFrame render(const FrameRequest& req) const override {
-        if (!req.frame.empty() && req.frame != "default")
-            throw std::invalid_argument("scene 'basic' has no frame '" + req.frame + "' (frames: default)");
+        find_named(frames(), req.frame, "frame", name());
         Camera cam;
         if (req.custom_camera) {
             cam = *req.custom_camera;
-        } else if (req.camera.empty() || req.camera == "default") {
+        } else if (find_named(cameras(), req.camera, "camera", name()) == 0) {  // default
             cam.eye = {3.0f, 2.5f, 4.0f};
             cam.target = {0.0f, 0.5f, 0.0f};
-        } else if (req.camera == "low") {
+        } else {  // low
             cam.eye = {0.6f, 0.05f, 2.5f};
             cam.target = {0.0f, 0.4f, 0.0f};
             cam.near_plane = 0.2f;
-        } else {
-            throw std::invalid_argument("scene 'basic' has no camera '" + req.camera + "' (cameras: default, low)");
         }
         // Orbit the camera about the vertical axis with time (10° per second).
         const float angle = static_cast<float>(req.time) * glm::radians(10.0f);
@@ -113,7 +110,7 @@ public:
         pass.draw(std::span<const ColoredVertex>(vertices_), std::span<const std::uint32_t>(indices_), vs,
                   ColorFragmentShader{}, state);
         pass.finish();
-        f.stats = pass.stats();
+        f.passes.push_back({"colour", pass.stats()});
         return f;
     }
 

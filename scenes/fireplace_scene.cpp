@@ -345,20 +345,17 @@ public:
     }
 
     RenderedFrame render(const FrameRequest& req) const override {
-        if (req.frame.empty() || req.frame == "default") return render_fires(req);
-        if (req.frame == "particle-layer") return render_particle_layer(req);
-        for (const PanelFrame& p : panel_frames)
-            if (req.frame == p.frame) return render_panels(p.mode, req);
-        std::string names = "default, particle-layer";
-        for (const PanelFrame& p : panel_frames) names += std::string(", ") + p.frame;
-        throw std::invalid_argument("scene 'fireplace' has no frame '" + req.frame + "' (frames: " + names + ")");
+        // frames(): default, particle-layer, then the panels.
+        const std::size_t frame = find_named(frames(), req.frame, "frame", name());
+        if (frame == 0) return render_fires(req);
+        if (frame == 1) return render_particle_layer(req);
+        return render_panels(panel_frames[frame - 2].mode, req);
     }
 
 private:
     Camera request_camera(const FrameRequest& req) const {
         if (req.custom_camera) return *req.custom_camera;
-        if (!req.camera.empty() && req.camera != "default")
-            throw std::invalid_argument("scene 'fireplace' has no camera '" + req.camera + "' (cameras: default)");
+        find_named(cameras(), req.camera, "camera", name());
         return fireplace_camera();
     }
 
@@ -413,7 +410,7 @@ private:
         for (std::size_t i = 0; i < piles.size(); ++i)
             draw_particles(pass, sorted[i], view, vp, particle_shader(piles[i].output), piles[i].blend, buffers[i]);
         pass.finish();
-        f.stats = pass.stats();
+        f.passes.push_back({"colour", pass.stats()});
         return f;
     }
 
@@ -441,7 +438,7 @@ private:
             pass.clear(background, 1.0f);
             draw_opaque(pass, vp, req.time);
             pass.finish();
-            f.stats = pass.stats();
+            f.passes.push_back({"opaque", pass.stats()});
         }
         f.color = Image2D<glm::vec4>(req.width, req.height);
         Image2D<float> depth = f.depth;  // tested, never written: a copy keeps f.depth the opaque one
@@ -452,7 +449,7 @@ private:
             draw_particles(pass, sorted[i], view, vp, particle_shader(premultiplied[i]), blend_premultiplied_alpha(),
                            buffers[i]);
         pass.finish();
-        f.stats += pass.stats();
+        f.passes.push_back({"particle layer", pass.stats()});
         static constexpr const char* names[3] = {"opaque.R", "opaque.G", "opaque.B"};
         for (int c = 0; c < 3; ++c) {
             Image2D<float> channel(req.width, req.height);
@@ -482,22 +479,21 @@ private:
         const std::span<const PanelVertex> quad(panel_quad);
         const std::span<const std::uint32_t> no_indices;
 
-        PassStats stats;
-        const auto render_panel = [&](bool destination, bool source, const RenderState& sprite_state) {
+        RenderedFrame f;
+        const auto render_panel = [&](const char* name, bool destination, bool source, const RenderState& sprite_state) {
             Image2D<glm::vec4> image(side, side, glm::vec4(0.0f));
             RenderPass pass(Framebuffer{&image, nullptr}, req.threads);
             pass.clear_color(glm::vec4(0.0f));
             if (destination) pass.draw(quad, no_indices, PanelVertexShader{}, DestinationShader{}, replace);
             if (source) pass.draw(quad, no_indices, PanelVertexShader{}, sprite, sprite_state);
             pass.finish();
-            stats += pass.stats();
+            f.passes.push_back({name, pass.stats()});
             return image;
         };
-        const Image2D<glm::vec4> src = render_panel(false, true, replace);
-        const Image2D<glm::vec4> dst = render_panel(true, false, replace);
-        const Image2D<glm::vec4> final_color = render_panel(true, true, blended);
+        const Image2D<glm::vec4> src = render_panel("panel source", false, true, replace);
+        const Image2D<glm::vec4> dst = render_panel("panel destination", true, false, replace);
+        const Image2D<glm::vec4> final_color = render_panel("panel final", true, true, blended);
 
-        RenderedFrame f;
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.02f, 0.02f, 0.02f, 1.0f));
         f.depth = Image2D<float>(req.width, req.height, 1.0f);
         const auto opaque_rgb = [](const glm::vec4& c) { return glm::vec4(glm::vec3(c), 1.0f); };
@@ -515,7 +511,6 @@ private:
             blit(channel, from, x0 + 3 * step, y0, [c](const glm::vec4& v) { return v[c & 3]; });
             f.aovs.emplace_back(names[c], std::move(channel));
         }
-        f.stats = stats;
         return f;
     }
 

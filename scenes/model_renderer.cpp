@@ -248,10 +248,9 @@ ModelRenderer::ModelRenderer(const Model& model)
     std::erase_if(instances_, [&](const MeshInstance& i) { return i.mesh < 0 || std::size_t(i.mesh) >= meshes_.size(); });
 }
 
-ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, const ModelRenderOptions& opt) const {
+RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height, const ModelRenderOptions& opt) const {
     check_image_size(width, height);
-    ModelFrame out;
-    RenderedFrame& f = out.frame;
+    RenderedFrame f;
     f.color = Image2D<glm::vec4>(width, height, glm::vec4(0.0f));
     f.depth = Image2D<float>(width, height, 1.0f);
     const glm::mat4 vp = view.projection * view.view;
@@ -307,7 +306,7 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
             pass.finish();
             stats += pass.stats();
         }
-        out.passes.push_back({"shadow map", stats});
+        f.passes.push_back({"shadow map", stats});
         lighting.sun.map = &map;
         lighting.sun.world_to_shadow = map.world_to_texture();
         lighting.sun.to_sun = -stage.sun_direction;
@@ -338,7 +337,7 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
         draw_ground.operator()<SurfaceOutput::shaded>(pass);
         draws.draw_blended(pass, view.view);
         pass.finish();
-        out.passes.push_back({"colour", pass.stats()});
+        f.passes.push_back({"colour", pass.stats()});
     }
 
     // ---- AOVs: the colour pass's opaque draws replayed in the same order with the same state
@@ -352,15 +351,14 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
         draws.draw_opaque<Out>(pass);
         draw_ground.operator()<Out>(pass);
         pass.finish();
-        out.passes.push_back({name, pass.stats()});
+        f.passes.push_back({name, pass.stats()});
         add_channels(f, target, channels);
     };
     if (opt.normal_aov) aov_pass.operator()<SurfaceOutput::normal>("aov normal", {"N.X", "N.Y", "N.Z"});
     if (opt.position_aov) aov_pass.operator()<SurfaceOutput::position>("aov position", {"P.X", "P.Y", "P.Z"});
     if (opt.albedo_aov) aov_pass.operator()<SurfaceOutput::albedo>("aov albedo", {"albedo.R", "albedo.G", "albedo.B"});
 
-    for (const PassReport& p : out.passes) f.stats += p.stats;
-    return out;
+    return f;
 }
 
 }  // namespace rk

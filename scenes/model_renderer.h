@@ -46,17 +46,6 @@ struct ModelRenderOptions {
     glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear; the frame's clear colour (alpha 1)
 };
 
-// One pass's counters, for --stats.
-struct PassReport {
-    std::string name;
-    PassStats stats;
-};
-
-struct ModelFrame {
-    RenderedFrame frame;              // color, depth (the raw depth buffer), aovs
-    std::vector<PassReport> passes;   // in the order they ran
-};
-
 class ModelRenderer {
 public:
     // Builds the vertex arrays and the textures (decoded, with mipmaps) once, for every frame.
@@ -64,7 +53,7 @@ public:
     explicit ModelRenderer(const Model& model);
 
     // width, height: 1..max_image_size (Image2D checks). Throws std::invalid_argument otherwise.
-    ModelFrame render(const ModelView& view, int width, int height, const ModelRenderOptions& options) const;
+    RenderedFrame render(const ModelView& view, int width, int height, const ModelRenderOptions& options) const;
 
     const BoundingSphere& bounds() const { return sphere_; }
     // How far from the model's centre the stage's ground reaches (for the far plane).

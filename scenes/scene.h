@@ -10,6 +10,8 @@
 
 #include <memory>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,11 +27,24 @@ struct FrameRequest {
     int threads = 0;               // 0 = all hardware threads
 };
 
+// One pass's counters, for --stats.
+struct PassReport {
+    std::string name;
+    PassStats stats;
+};
+
 struct RenderedFrame {
     Image2D<glm::vec4> color;  // linear, premultiplied
     Image2D<float> depth;      // the raw depth buffer (window z, cleared to 1)
     std::vector<std::pair<std::string, Image2D<float>>> aovs;  // extra named channels
-    PassStats stats;
+    std::vector<PassReport> passes;                            // in the order they ran
+
+    // The sum over the passes.
+    PassStats total() const {
+        PassStats sum;
+        for (const PassReport& p : passes) sum += p.stats;
+        return sum;
+    }
 };
 
 struct NamedItem {
@@ -47,6 +62,12 @@ public:
     // Throws std::invalid_argument for an unknown frame or camera name.
     virtual RenderedFrame render(const FrameRequest& request) const = 0;
 };
+
+// The index in `items` of the one called `name`, 0 for an empty name: how every scene looks up
+// its frames and cameras. Throws std::invalid_argument naming the scene and the choices:
+//   "scene 'basic' has no camera 'x' (cameras: default, low)"
+std::size_t find_named(std::span<const NamedItem> items, const std::string& name, const char* kind,
+                       const std::string& scene);
 
 std::vector<std::unique_ptr<Scene>> builtin_scenes();
 // nullptr when there is no scene of that name.

@@ -14,6 +14,17 @@ std::vector<std::unique_ptr<Scene>> builtin_scenes() {
     return s;
 }
 
+std::size_t find_named(std::span<const NamedItem> items, const std::string& name, const char* kind,
+                       const std::string& scene) {
+    if (name.empty() && !items.empty()) return 0;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        if (items[i].name == name) return i;
+    std::string list;
+    for (const NamedItem& item : items) list += (list.empty() ? "" : ", ") + item.name;
+    throw std::invalid_argument("scene '" + scene + "' has no " + kind + " '" + name + "' (" + kind + "s: " + list +
+                                ")");
+}
+
 std::unique_ptr<Scene> find_scene(const std::string& name) {
     for (auto& s : builtin_scenes())
         if (s->name() == name) return std::move(s);

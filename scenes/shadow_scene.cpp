@@ -366,7 +366,7 @@ public:
             for (const TriangleMesh& m : setup_.objects)
                 pass.draw(std::span<const MeshVertex>(m.vertices), std::span<const std::uint32_t>(m.indices));
             pass.finish();
-            f.stats += pass.stats();
+            f.passes.push_back({"shadow map", pass.stats()});
         }
 
         // Pass 2: the camera pass, once for the colour and once per group of EXR channels.
@@ -380,9 +380,10 @@ public:
             View view;
             glm::vec4 clear;
             bool overlay;
-        } targets[3] = {{&f.color, &f.depth, spec.view, glm::vec4(0, 0, 0, 1), true},
-                        {&aov_light, &aov_depth, View::aov_light, glm::vec4(1, 0, 1, 0), false},
-                        {&aov_lit, &aov_depth, View::aov_lit, glm::vec4(0), false}};
+            const char* name;
+        } targets[3] = {{&f.color, &f.depth, spec.view, glm::vec4(0, 0, 0, 1), true, "camera"},
+                        {&aov_light, &aov_depth, View::aov_light, glm::vec4(1, 0, 1, 0), false, "aov light"},
+                        {&aov_lit, &aov_depth, View::aov_lit, glm::vec4(0), false, "aov lit"}};
         for (const auto& t : targets) {
             RenderPass pass(Framebuffer{t.color, t.depth}, req.threads);
             pass.clear(t.clear, 1.0f);
@@ -397,7 +398,7 @@ public:
                 draw_view(pass, vp, camera, map, spec, spec.pcf_panels[static_cast<std::size_t>(i)], t.view, t.overlay);
             }
             pass.finish();
-            f.stats += pass.stats();
+            f.passes.push_back({t.name, pass.stats()});
         }
 
         const auto channel = [&](const Image2D<glm::vec4>& src, int c) {
@@ -415,20 +416,12 @@ public:
     }
 
 private:
-    const FrameSpec& find_frame(const std::string& name) const {
-        if (name.empty()) return frames_.front();
-        for (const FrameSpec& f : frames_)
-            if (name == f.name) return f;
-        std::string list;
-        for (const FrameSpec& f : frames_) list += (list.empty() ? "" : ", ") + std::string(f.name);
-        throw std::invalid_argument("scene 'shadow' has no frame '" + name + "' (frames: " + list + ")");
+    // frames() and cameras() list frames_ and cameras_ in order.
+    const FrameSpec& find_frame(const std::string& frame) const {
+        return frames_[find_named(frames(), frame, "frame", name())];
     }
-    Camera find_camera(const std::string& name) const {
-        for (const NamedCamera& c : cameras_)
-            if (name == c.name) return c.camera;
-        std::string list;
-        for (const NamedCamera& c : cameras_) list += (list.empty() ? "" : ", ") + std::string(c.name);
-        throw std::invalid_argument("scene 'shadow' has no camera '" + name + "' (cameras: " + list + ")");
+    Camera find_camera(const std::string& camera) const {
+        return cameras_[find_named(cameras(), camera, "camera", name())].camera;
     }
     // The directional frame's sun: along the spot light's axis, so its shadows compare with the spot's.
     glm::vec3 sun_direction() const { return setup_.light.direction; }

@@ -327,7 +327,7 @@ TEST_CASE("the default frame is deterministic: twice, and with 1 vs 2 threads, b
     const auto start = std::chrono::steady_clock::now();
     const RenderedFrame a = render_frame("default", 512, 512, 2);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    MESSAGE("default frame 512x512, 2 threads: " << ms << " ms (" << a.stats.fragments_shaded << " fragments)");
+    MESSAGE("default frame 512x512, 2 threads: " << ms << " ms (" << a.total().fragments_shaded << " fragments)");
     const RenderedFrame b = render_frame("default", 512, 512, 2);
     const RenderedFrame c = render_frame("default", 512, 512, 1);
     CHECK(bit_identical(a.color, b.color));

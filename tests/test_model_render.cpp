@@ -55,7 +55,7 @@ ModelView front_view() {
     return v;
 }
 
-ModelFrame render(const Model& model, ModelRenderOptions options = {}) {
+RenderedFrame render(const Model& model, ModelRenderOptions options = {}) {
     options.background = glm::vec3(0.0f);
     return ModelRenderer(model).render(front_view(), size, size, options);
 }
@@ -85,14 +85,14 @@ TEST_CASE("a base colour texture shows the right way up (glTF's top-left texture
     Model m = model_of({quad(0, 0, 1, 1, 0, 0)}, {material(glm::vec4(1.0f))});
     m.materials[0].base_color_texture = 0;
     m.textures.push_back(t);
-    const ModelFrame f = render(m);
+    const RenderedFrame f = render(m);
     // Pixels 15 and 48 of 64 are within a sixtieth of a texel of the centres of the outer texels
     // (beyond them towards the edge, where clamping reads the same texel). GL's y is up: y = 48
     // is the upper half.
-    check_color(f.frame.color.at(15, 48), {1, 0, 0});  // top left: red
-    check_color(f.frame.color.at(48, 48), {0, 1, 0});  // top right: green
-    check_color(f.frame.color.at(15, 15), {0, 0, 1});  // bottom left: blue
-    check_color(f.frame.color.at(48, 15), {1, 1, 1});  // bottom right: white
+    check_color(f.color.at(15, 48), {1, 0, 0});  // top left: red
+    check_color(f.color.at(48, 48), {0, 1, 0});  // top right: green
+    check_color(f.color.at(15, 15), {0, 0, 1});  // bottom left: blue
+    check_color(f.color.at(48, 15), {1, 1, 1});  // bottom right: white
 }
 
 TEST_CASE("sRGB texels are decoded to linear and multiplied by the factor and COLOR_0") {
@@ -104,48 +104,48 @@ TEST_CASE("sRGB texels are decoded to linear and multiplied by the factor and CO
     Model m = model_of({q}, {material(glm::vec4(1.0f, 0.5f, 1.0f, 1.0f))});
     m.materials[0].base_color_texture = 0;
     m.textures.push_back(t);
-    const ModelFrame f = render(m);
-    check_color(f.frame.color.at(30, 30), {srgb8_to_linear(128) * 0.5f, srgb8_to_linear(64) * 0.5f, 1.0f});
+    const RenderedFrame f = render(m);
+    check_color(f.color.at(30, 30), {srgb8_to_linear(128) * 0.5f, srgb8_to_linear(64) * 0.5f, 1.0f});
 }
 
 TEST_CASE("alpha modes: OPAQUE ignores alpha, MASK cuts at alphaCutoff, BLEND is premultiplied over") {
     const glm::vec3 blue(0.0f, 0.0f, 0.8f);
     SUBCASE("OPAQUE: alpha 0.1 still draws fully") {
-        const ModelFrame f = render(model_of({quad(0, 0, 1, 1, 0, 0)}, {material(glm::vec4(blue, 0.1f))}));
-        check_color(f.frame.color.at(30, 30), blue);
-        CHECK(f.frame.color.at(30, 30).a == 1.0f);
+        const RenderedFrame f = render(model_of({quad(0, 0, 1, 1, 0, 0)}, {material(glm::vec4(blue, 0.1f))}));
+        check_color(f.color.at(30, 30), blue);
+        CHECK(f.color.at(30, 30).a == 1.0f);
     }
     SUBCASE("MASK: alpha 0.4 is discarded at cutoff 0.5, drawn opaque at cutoff 0.3") {
         Material mask = material(glm::vec4(blue, 0.4f), Material::AlphaMode::mask);
         mask.alpha_cutoff = 0.5f;
-        const ModelFrame cut = render(model_of({quad(0, 0, 1, 1, 0, 0)}, {mask}));
-        CHECK(cut.frame.depth.at(30, 30) == 1.0f);
-        check_color(cut.frame.color.at(30, 30), {0, 0, 0});
+        const RenderedFrame cut = render(model_of({quad(0, 0, 1, 1, 0, 0)}, {mask}));
+        CHECK(cut.depth.at(30, 30) == 1.0f);
+        check_color(cut.color.at(30, 30), {0, 0, 0});
         mask.alpha_cutoff = 0.3f;
-        const ModelFrame kept = render(model_of({quad(0, 0, 1, 1, 0, 0)}, {mask}));
-        check_color(kept.frame.color.at(30, 30), blue);
-        CHECK(kept.frame.color.at(30, 30).a == 1.0f);
+        const RenderedFrame kept = render(model_of({quad(0, 0, 1, 1, 0, 0)}, {mask}));
+        check_color(kept.color.at(30, 30), blue);
+        CHECK(kept.color.at(30, 30).a == 1.0f);
     }
     SUBCASE("BLEND in front of an opaque quad: c = a·src + (1 − a)·dst, no depth write") {
         // The blended quad is listed first: it must still be drawn after the opaque one.
         const Model m = model_of({quad(0, 0, 0.5f, 1, 0.5f, 1), quad(0, 0, 1, 1, 0, 0)},
                                  {material(glm::vec4(blue, 1.0f)),
                                   material(glm::vec4(1.0f, 1.0f, 1.0f, 0.25f), Material::AlphaMode::blend)});
-        const ModelFrame f = render(m);
-        check_color(f.frame.color.at(10, 30), 0.25f * glm::vec3(1.0f) + 0.75f * blue);
-        CHECK(f.frame.color.at(10, 30).a == doctest::Approx(1.0f));
-        check_color(f.frame.color.at(50, 30), blue);  // the right half has no glass
+        const RenderedFrame f = render(m);
+        check_color(f.color.at(10, 30), 0.25f * glm::vec3(1.0f) + 0.75f * blue);
+        CHECK(f.color.at(10, 30).a == doctest::Approx(1.0f));
+        check_color(f.color.at(50, 30), blue);  // the right half has no glass
         // Depth holds the opaque quad (z = 0 is the middle of near 1 .. far 10 at distance 5).
-        CHECK(f.frame.depth.at(10, 30) == doctest::Approx(f.frame.depth.at(50, 30)));
+        CHECK(f.depth.at(10, 30) == doctest::Approx(f.depth.at(50, 30)));
     }
     SUBCASE("BLEND back to front: the far pane first, whatever the file's order") {
         const Model m = model_of({quad(0, 0, 1, 1, 0.5f, 0), quad(0, 0, 1, 1, 0.0f, 1)},
                                  {material(glm::vec4(1, 0, 0, 0.5f), Material::AlphaMode::blend),
                                   material(glm::vec4(0, 1, 0, 0.5f), Material::AlphaMode::blend)});
-        const ModelFrame f = render(m);
+        const RenderedFrame f = render(m);
         // green (far) over black, then red (near) over that: r = 0.5, g = 0.5·0.5 (drawn the
         // other way round it would be r = 0.25, g = 0.5).
-        check_color(f.frame.color.at(30, 30), {0.5f, 0.25f, 0.0f});
+        check_color(f.color.at(30, 30), {0.5f, 0.25f, 0.0f});
     }
 }
 
@@ -153,23 +153,23 @@ TEST_CASE("culling: one-sided back faces vanish, double-sided ones are lit from 
     ModelRenderOptions aov;
     aov.normal_aov = true;
     SUBCASE("a clockwise (back-facing) one-sided quad is culled") {
-        const ModelFrame f = render(model_of({quad(0, 0, 1, 1, 0, 0, true)}, {material(glm::vec4(1.0f))}), aov);
-        CHECK(f.frame.depth.at(30, 30) == 1.0f);
+        const RenderedFrame f = render(model_of({quad(0, 0, 1, 1, 0, 0, true)}, {material(glm::vec4(1.0f))}), aov);
+        CHECK(f.depth.at(30, 30) == 1.0f);
     }
     SUBCASE("double-sided: drawn, its normal turned towards the viewer") {
-        const ModelFrame f =
+        const RenderedFrame f =
             render(model_of({quad(0, 0, 1, 1, 0, 0, true)}, {material(glm::vec4(1.0f), Material::AlphaMode::opaque, true)}), aov);
-        CHECK(f.frame.depth.at(30, 30) < 1.0f);
+        CHECK(f.depth.at(30, 30) < 1.0f);
         CHECK(channel(f.frame, "N.Z").at(30, 30) == doctest::Approx(1.0f));
-        check_color(f.frame.color.at(30, 30), {1, 1, 1});  // N·V = 1
+        check_color(f.color.at(30, 30), {1, 1, 1});  // N·V = 1
     }
     SUBCASE("a mirrored instance (scale x −1) of a front-facing quad still faces the camera") {
         Model m = model_of({quad(-1, 0, 0, 1, 0, 0)}, {material(glm::vec4(1.0f))});
         m.instances[0].world = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));  // → [0, 1]², clockwise
         m.update_bounds();
         REQUIRE(m.instances[0].mirrored());
-        const ModelFrame f = render(m, aov);
-        CHECK(f.frame.depth.at(30, 30) < 1.0f);
+        const RenderedFrame f = render(m, aov);
+        CHECK(f.depth.at(30, 30) < 1.0f);
         CHECK(channel(f.frame, "N.Z").at(30, 30) == doctest::Approx(1.0f));  // (M⁻¹)ᵀ·n keeps it outward
     }
 }
@@ -181,7 +181,7 @@ TEST_CASE("missing normals: flat normals of each triangle") {
     ModelRenderOptions aov;
     aov.normal_aov = true;
     aov.position_aov = true;
-    const ModelFrame f = render(model_of({q}, {material(glm::vec4(1.0f))}), aov);
+    const RenderedFrame f = render(model_of({q}, {material(glm::vec4(1.0f))}), aov);
     const float s = std::sqrt(0.5f);
     CHECK(channel(f.frame, "N.X").at(20, 40) == doctest::Approx(0.0f));
     CHECK(channel(f.frame, "N.Y").at(20, 40) == doctest::Approx(s));
@@ -191,7 +191,7 @@ TEST_CASE("missing normals: flat normals of each triangle") {
     CHECK(channel(f.frame, "P.Y").at(20, 40) == doctest::Approx(y).epsilon(1e-4));
     CHECK(channel(f.frame, "P.Z").at(20, 40) == doctest::Approx(0.5f - y).epsilon(1e-4));
     // Lambert with the headlight along +z: E = 0.15 + 0.85·cos 45°.
-    check_color(f.frame.color.at(20, 40), glm::vec3(0.15f + 0.85f * s));
+    check_color(f.color.at(20, 40), glm::vec3(0.15f + 0.85f * s));
 }
 
 TEST_CASE("frames do not depend on the number of threads") {
@@ -202,9 +202,9 @@ TEST_CASE("frames do not depend on the number of threads") {
     three.threads = 3;
     one.stage = three.stage = true;
     one.albedo_aov = three.albedo_aov = true;
-    const ModelFrame a = render(m, one), b = render(m, three);
-    CHECK(a.frame.color.texels == b.frame.color.texels);
-    CHECK(a.frame.depth.texels == b.frame.depth.texels);
+    const RenderedFrame a = render(m, one), b = render(m, three);
+    CHECK(a.color.texels == b.color.texels);
+    CHECK(a.depth.texels == b.depth.texels);
     CHECK(channel(a.frame, "albedo.R").texels == channel(b.frame, "albedo.R").texels);
 }
 
@@ -242,7 +242,7 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     top.view = glm::lookAt(glm::vec3(0.0f, 20.0f, 0.0f), glm::vec3(0.0f), glm::vec3(0, 0, -1));
     top.projection = glm::ortho(-4.0f, 4.0f, -4.0f, 4.0f, 1.0f, 40.0f);
     top.orthographic = true;
-    const ModelFrame f = renderer.render(top, size, size, options);
+    const RenderedFrame f = renderer.render(top, size, size, options);
     // The box's shadow centre: its centre (0, 1.5, 0) moved along the sun to the ground.
     const glm::vec3 d = stage_sun_direction;
     const glm::vec3 shadow = glm::vec3(0, 1.5f, 0) + (1.5f / -d.y) * d;
@@ -254,7 +254,7 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     // Both pixels see the ground (not the box), one in the shadow, the other in the sun.
     CHECK(channel(f.frame, "P.Y").at(in_shadow.x, in_shadow.y) == doctest::Approx(0.0f).epsilon(1e-4));
     CHECK(channel(f.frame, "P.Y").at(lit.x, lit.y) == doctest::Approx(0.0f).epsilon(1e-4));
-    const float shadowed = f.frame.color.at(in_shadow.x, in_shadow.y).g, sunny = f.frame.color.at(lit.x, lit.y).g;
+    const float shadowed = f.color.at(in_shadow.x, in_shadow.y).g, sunny = f.color.at(lit.x, lit.y).g;
     INFO("shadowed ", shadowed, ", sunny ", sunny);
     CHECK(shadowed < 0.6f * sunny);
     REQUIRE(f.passes.size() == 3);

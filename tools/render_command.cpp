@@ -1,7 +1,7 @@
 // rasterkit render: one frame or a sequence, of a built-in scene or a model file.
 #include "pipeline/image_output.h"
 #include "scenes/model.h"
-#include "scenes/model_renderer.h"
+#include "scenes/model_scene.h"
 #include "scenes/scene.h"
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
@@ -15,7 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
+#include <memory>
 #include <iostream>
 
 namespace rk::cli {
@@ -39,8 +39,13 @@ Examples:
   rasterkit render --model bunny.obj --eye 0,1,3 --target 0,0.5,0 --fov 35 --out bunny.png
   rasterkit render --model bunny.obj --frames 1-48 --out frames/bunny_####.png)";
 
-// One rendered frame and its passes, whatever rendered it.
-using FrameSource = std::function<ModelFrame(double time)>;
+// What the frames are rendered from: a built-in scene or a model file behind the same interface,
+// and the request each frame starts from (its time is set per frame).
+struct FrameSource {
+    std::unique_ptr<Scene> scene;
+    FrameRequest request;
+    double load_ms = 0.0;  // reading and preparing the model
+};
 
 std::string aov_list_text() {
     std::string s;
@@ -71,10 +76,9 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
     }
 }
 
-// The model's frames: loaded and prepared once, rendered per frame from the chosen view,
-// orbiting with time.
-FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height,
-                         double& load_ms) {
+// The model file as a ModelScene: loaded and prepared once, rendered per frame from the chosen
+// view, orbiting with time.
+FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height) {
     for (const std::string& name : aovs)
         if (name != "all" && std::find(standard_aov_names().begin(), standard_aov_names().end(), name) ==
                                  standard_aov_names().end())
@@ -89,17 +93,6 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
         width = aspect > 0.0f ? std::clamp(static_cast<int>(std::lround(default_height * aspect)), 1, max_image_size)
                               : default_height;
     }
-    // Shared by the copies of the returned function; the model itself is not needed after this.
-    auto renderer = std::make_shared<const ModelRenderer>(model);
-    load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-    const BoundingSphere sphere = renderer->bounds();
-    const float reach = a.stage ? renderer->stage_reach() : sphere.radius;
-    const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height));
-    // After the flags were found usable, so that a usage error stays the only line on stderr.
-    for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
-    // Orbit about what the camera looks at: the --target, else the model's centre.
-    const glm::vec3 pivot = a.camera.target.empty() ? sphere.centre : parse_vec3("--target", a.camera.target);
     const auto has = [&](const char* n) {
         return std::find(aovs.begin(), aovs.end(), n) != aovs.end() || std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
     };
@@ -108,40 +101,51 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     options.normal_aov = has("normal");
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
-    options.threads = a.threads;
-    const int w = width, h = height;
-    return [renderer, view, pivot, options, w, h](double time) {
-        const float angle = glm::radians(model_orbit_degrees_per_second * static_cast<float>(time));
-        return renderer->render(orbit(view, pivot, angle), w, h, options);
-    };
+    auto scene = std::make_unique<ModelScene>(model, options);
+    FrameSource source;
+    source.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    const BoundingSphere sphere = scene->renderer().bounds();
+    const float reach = a.stage ? scene->renderer().stage_reach() : sphere.radius;
+    const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height));
+    // After the flags were found usable, so that a usage error stays the only line on stderr.
+    for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
+    // Orbit about what the camera looks at: the --target, else the model's centre.
+    const glm::vec3 pivot = a.camera.target.empty() ? sphere.centre : parse_vec3("--target", a.camera.target);
+    scene->set_view(view, pivot);
+    source.scene = std::move(scene);
+    source.request.width = width;
+    source.request.height = height;
+    source.request.threads = a.threads;
+    return source;
 }
 
 FrameSource scene_source(const RenderArgs& a, int width, int height) {
-    std::shared_ptr<const Scene> scene = find_scene(a.scene);
-    if (!scene) {
+    FrameSource source;
+    source.scene = find_scene(a.scene);
+    if (!source.scene) {
         std::string names;
         for (const auto& s : builtin_scenes()) names += (names.empty() ? "" : ", ") + s->name();
         throw UsageError("--scene " + a.scene + ": no such scene (scenes: " + names + ")");
     }
-    FrameRequest request;
+    FrameRequest& request = source.request;
     request.frame = a.frame;
     request.camera = a.camera.camera;
     if (a.camera.any_look_at()) request.custom_camera = scene_camera(a.camera);
     request.width = width;
     request.height = height;
     request.threads = a.threads;
-    return [scene, request](double time) {
-        FrameRequest r = request;
-        r.time = time;
-        ModelFrame out;
-        try {
-            out.frame = scene->render(r);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(e.what());  // an unknown frame or camera name
-        }
-        out.passes.push_back({"all passes", out.frame.stats});  // a Scene reports one sum
-        return out;
-    };
+    return source;
+}
+
+RenderedFrame render_at(const FrameSource& source, double time) {
+    FrameRequest request = source.request;
+    request.time = time;
+    try {
+        return source.scene->render(request);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());  // an unknown frame or camera name
+    }
 }
 
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
@@ -203,8 +207,7 @@ void run_render(const RenderArgs& a) {
     // A missing output folder is found before the model is even loaded.
     for (const std::string& p : paths_of(range.first)) check_output_path(p);
 
-    double load_ms = 0.0;
-    const FrameSource render = is_model ? model_source(a, aovs, width, height, load_ms) : scene_source(a, width, height);
+    const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, width, height);
 
     ProgressBar progress(range.count());
     for (int n = range.first; n <= range.last; ++n) {
@@ -212,12 +215,12 @@ void run_render(const RenderArgs& a) {
         for (const std::string& p : paths) check_output_path(p);
         const double time = a.frames.empty() ? a.time : n / a.fps;
         StepTimes times;
-        times.load_ms = n == range.first ? load_ms : 0.0;
+        times.load_ms = n == range.first ? source.load_ms : 0.0;
         auto start = std::chrono::steady_clock::now();
-        const ModelFrame frame = render(time);
+        const RenderedFrame frame = render_at(source, time);
         times.render_ms = elapsed_ms(start);
         start = std::chrono::steady_clock::now();
-        write_frame(frame.frame, paths, aovs, a.half);
+        write_frame(frame, paths, aovs, a.half);
         times.write_ms = elapsed_ms(start);
         if (a.stats) {
             std::string title = paths.front() + " (" + std::to_string(width) + "x" + std::to_string(height);

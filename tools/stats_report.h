@@ -2,7 +2,7 @@
 // stderr as a table (stdout stays free for a command's real output).
 #pragma once
 
-#include "scenes/model_renderer.h"  // PassReport
+#include "scenes/scene.h"  // PassReport
 
 #include <string>
 #include <vector>

@@ -1,0 +1,40 @@
+#include "scenes/model_scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace rk {
+
+namespace {
+const NamedItem model_frame{"model", "the model file's scene"};
+const NamedItem model_camera{"view", "the camera the model was opened with, orbiting with time"};
+}  // namespace
+
+ModelScene::ModelScene(const Model& model, const ModelRenderOptions& options)
+    : path_(model.path), renderer_(model), options_(options) {
+    Camera camera = framing_camera(renderer_.bounds(), 1.0f, 45.0f);
+    fit_depth_range(camera, renderer_.bounds(), options.stage ? renderer_.stage_reach() : renderer_.bounds().radius);
+    view_ = look_at_view(camera, 1.0f);
+    pivot_ = renderer_.bounds().centre;
+}
+
+void ModelScene::set_view(const ModelView& view, const glm::vec3& pivot) {
+    view_ = view;
+    pivot_ = pivot;
+}
+
+std::vector<NamedItem> ModelScene::frames() const { return {model_frame}; }
+std::vector<NamedItem> ModelScene::cameras() const { return {model_camera}; }
+
+RenderedFrame ModelScene::render(const FrameRequest& request) const {
+    find_named(std::span<const NamedItem>(&model_frame, 1), request.frame, "frame", name());
+    find_named(std::span<const NamedItem>(&model_camera, 1), request.camera, "camera", name());
+    const ModelView view = request.custom_camera
+                               ? look_at_view(*request.custom_camera, float(request.width) / float(request.height))
+                               : view_;
+    ModelRenderOptions options = options_;
+    options.threads = request.threads;
+    const float angle = glm::radians(model_orbit_degrees_per_second * static_cast<float>(request.time));
+    return renderer_.render(orbit(view, pivot_, angle), request.width, request.height, options);
+}
+
+}  // namespace rk

@@ -1,0 +1,40 @@
+// A loaded model file as one more Scene: the command line renders it through the same interface
+// as the built-in scenes, with the same per-pass statistics. Its one frame is the model; its one
+// camera is the view it was given (framed automatically, a glTF camera, or look-at flags), which
+// orbits the pivot with time (scenes/model_framing.h). A request's custom look-at camera
+// replaces that view.
+#pragma once
+
+#include "scenes/model.h"
+#include "scenes/model_framing.h"
+#include "scenes/model_renderer.h"
+#include "scenes/scene.h"
+
+#include <glm/glm.hpp>
+
+namespace rk {
+
+class ModelScene : public Scene {
+public:
+    // Prepares the model's draws once (ModelRenderer). The view starts as the automatic framing
+    // for a square image; set_view() replaces it. options.threads is taken from each request.
+    ModelScene(const Model& model, const ModelRenderOptions& options);
+
+    void set_view(const ModelView& view, const glm::vec3& pivot);
+    const ModelRenderer& renderer() const { return renderer_; }
+
+    std::string name() const override { return "model"; }
+    std::string description() const override { return path_; }
+    std::vector<NamedItem> frames() const override;
+    std::vector<NamedItem> cameras() const override;
+    RenderedFrame render(const FrameRequest& request) const override;
+
+private:
+    std::string path_;
+    ModelRenderer renderer_;
+    ModelRenderOptions options_;
+    ModelView view_;
+    glm::vec3 pivot_{0.0f};
+};
+
+}  // namespace rk
