@@ -7,6 +7,7 @@
 #include "raster/color.h"
 #include "raster/framebuffer.h"
 #include "scenes/meshes.h"
+#include "scenes/noise.h"
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,8 +19,8 @@
 
 namespace rk {
 
-using particle_noise::fbm;
-using particle_noise::hash01;
+using noise::fbm;
+using noise::hash01;
 
 namespace {
 
@@ -42,15 +43,16 @@ struct FireLight {
     glm::vec3 intensity;  // linear RGB
 };
 
-struct SurfaceVaryings {
+// The opaque surfaces lit by the fires: the logs' bark and the ground.
+struct FireLitVaryings {
     glm::vec3 world;   // world-space position (lighting)
     glm::vec3 normal;  // world-space normal
     glm::vec3 local;   // object-space position (the bark pattern moves with the log)
 };
 
 // model is rigid (rotation + translation), so normals transform by its rotation part.
-struct SurfaceVertexShader {
-    using Varyings = SurfaceVaryings;
+struct FireLitVertexShader {
+    using Varyings = FireLitVaryings;
     glm::mat4 view_projection;
     glm::mat4 model;
     void operator()(const MeshVertex& in, VertexOut<Varyings>& out) const {
@@ -68,7 +70,7 @@ enum class Surface : std::uint8_t { bark, ground };
 // procedural pattern (bark furrows along the log's axis, patches of ash on the ground). The
 // ground also "emits" the background colour, so that away from the fires it has exactly the
 // clear colour and no horizon shows (the figure has none).
-struct SurfaceFragmentShader {
+struct FireLitShader {
     std::array<FireLight, 3> lights;
     glm::vec3 ambient;
     glm::vec3 albedo;
@@ -76,7 +78,7 @@ struct SurfaceFragmentShader {
     Surface surface;
     std::uint32_t seed;
 
-    void operator()(const SurfaceVaryings& in, const FragmentIn&, FragmentOut& out) const {
+    void operator()(const FireLitVaryings& in, const FragmentIn&, FragmentOut& out) const {
         const glm::vec3 n = glm::normalize(in.normal);
         glm::vec3 irradiance = ambient;
         for (const FireLight& light : lights) {
@@ -88,7 +90,7 @@ struct SurfaceFragmentShader {
         out.color0 = glm::vec4(albedo * pattern(in) * irradiance + emission, 1.0f);
     }
 
-    float pattern(const SurfaceVaryings& in) const {
+    float pattern(const FireLitVaryings& in) const {
         if (surface == Surface::bark) {
             // The cylinder's axis is object y: noise squeezed across it gives lengthwise furrows.
             // (x, z) rather than the angle around the axis, which would have a seam.
@@ -367,14 +369,14 @@ private:
         const auto lights = fire_lights(t);
         const glm::vec3 ambient(0.004f, 0.002f, 0.002f);
         pass.draw(std::span<const MeshVertex>(ground_.vertices), std::span<const std::uint32_t>(ground_.indices),
-                  SurfaceVertexShader{vp, glm::mat4(1.0f)},
-                  SurfaceFragmentShader{lights, ambient, glm::vec3(0.010f, 0.008f, 0.007f), glm::vec3(background),
+                  FireLitVertexShader{vp, glm::mat4(1.0f)},
+                  FireLitShader{lights, ambient, glm::vec3(0.010f, 0.008f, 0.007f), glm::vec3(background),
                                         Surface::ground, 5u},
                   opaque);
         for (const Log& log : logs_)
             pass.draw(std::span<const MeshVertex>(log.mesh.vertices), std::span<const std::uint32_t>(log.mesh.indices),
-                      SurfaceVertexShader{vp, log.model},
-                      SurfaceFragmentShader{lights, ambient, log.albedo, glm::vec3(0.0f), Surface::bark, 9u}, opaque);
+                      FireLitVertexShader{vp, log.model},
+                      FireLitShader{lights, ambient, log.albedo, glm::vec3(0.0f), Surface::bark, 9u}, opaque);
     }
 
     // Each pile's particles at time t, sorted back to front for `view`.
@@ -450,12 +452,7 @@ private:
                            buffers[i]);
         pass.finish();
         f.passes.push_back({"particle layer", pass.stats()});
-        static constexpr const char* names[3] = {"opaque.R", "opaque.G", "opaque.B"};
-        for (int c = 0; c < 3; ++c) {
-            Image2D<float> channel(req.width, req.height);
-            for (std::size_t k = 0; k < opaque.texels.size(); ++k) channel.texels[k] = opaque.texels[k][c];
-            f.aovs.emplace_back(names[c], std::move(channel));
-        }
+        add_channel_aovs(f, opaque, {"opaque.R", "opaque.G", "opaque.B"});
         return f;
     }
 
@@ -544,8 +541,8 @@ Camera fireplace_camera() {
 std::vector<Particle> fireplace_particles(const FireplacePile& pile, double t) {
     std::vector<Particle> p;
     const glm::vec3 bed = pile.base + fire_bed_offset;
-    simulate_particles({ParticleKind::smoke, bed, pile.smoke_count, smoke_seed}, t, p);
-    simulate_particles({ParticleKind::fire, bed, pile.fire_count, fire_seed}, t, p);
+    simulate_particles({ParticleKind::smoke, bed, glm::vec3(0.0f, 1.0f, 0.0f), pile.smoke_count, smoke_seed}, t, p);
+    simulate_particles({ParticleKind::fire, bed, glm::vec3(0.0f, 1.0f, 0.0f), pile.fire_count, fire_seed}, t, p);
     return p;
 }
 

@@ -18,6 +18,8 @@
 // look-at camera (pipeline/camera.h).
 #pragma once
 
+#include "raster/texture.h"
+
 #include <glm/glm.hpp>
 
 #include <cstddef>
@@ -49,7 +51,7 @@ struct Material {
 
 // A decoded image, 8-bit RGBA, rows top first as stored in the file.
 struct TextureImage {
-    enum class Wrap { repeat, clamp_to_edge, mirrored_repeat };  // glTF 2.0 §3.8.4.3
+    using Wrap = rk::Wrap;  // GL's wrap modes, which glTF 2.0 §3.8.4.3 names (clamp_to_border is unused)
 
     std::string source;  // file path or a description of the embedded image, for messages
     int width = 0;

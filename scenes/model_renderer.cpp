@@ -19,15 +19,6 @@ namespace {
 using PreparedMesh = ModelRenderer::PreparedMesh;
 using PreparedTexture = ModelRenderer::PreparedTexture;
 
-Wrap to_wrap(TextureImage::Wrap w) {
-    switch (w) {
-        case TextureImage::Wrap::repeat: return Wrap::repeat;
-        case TextureImage::Wrap::clamp_to_edge: return Wrap::clamp_to_edge;
-        case TextureImage::Wrap::mirrored_repeat: return Wrap::mirrored_repeat;
-    }
-    return Wrap::repeat;
-}
-
 // The file's rows are uploaded in order, row 0 = the image's top row = t 0: glTF's texture
 // coordinates have their origin at the top left (model.h), so sampling at (s, t) = texcoord
 // shows the image the right way up without any flip — as OpenGL renders glTF. (Hence not
@@ -44,8 +35,8 @@ PreparedTexture prepare_texture(const TextureImage& image) {
         }
     t.texture.levels.push_back(std::move(level));
     generate_mipmaps(t.texture);
-    t.sampler.wrap_s = to_wrap(image.wrap_s);
-    t.sampler.wrap_t = to_wrap(image.wrap_t);
+    t.sampler.wrap_s = image.wrap_s;
+    t.sampler.wrap_t = image.wrap_t;
     t.sampler.min_filter = Filter::linear_mipmap_linear;  // trilinear
     t.sampler.mag_filter = Filter::linear;
     return t;
@@ -222,14 +213,6 @@ struct FrameDraws {
     }
 };
 
-// Splits a vec4 image into named float channels (the first three components).
-void add_channels(RenderedFrame& f, const Image2D<glm::vec4>& image, const char* const (&names)[3]) {
-    for (int c = 0; c < 3; ++c) {
-        Image2D<float> channel(image.width, image.height);
-        for (std::size_t i = 0; i < image.texels.size(); ++i) channel.texels[i] = image.texels[i][c];
-        f.aovs.emplace_back(names[c], std::move(channel));
-    }
-}
 
 }  // namespace
 
@@ -313,7 +296,7 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
         // Mostly sun, with enough ambient and headlight that the shadowed sides keep their
         // shape; together at most 1, so a white surface facing both is not clipped.
         lighting.sun.irradiance = 0.75f;
-        lighting.sun.normal_offset = shadow_texel_world_size(map, sphere_.centre);
+        lighting.sun.texel_world_size = shadow_texel_world_size(map, sphere_.centre);
         lighting.ambient = 0.15f;
         lighting.headlight = 0.1f;
     }
@@ -341,22 +324,25 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     }
 
     // ---- AOVs: the colour pass's opaque draws replayed in the same order with the same state
-    // into a fresh depth buffer, so the same fragment wins every pixel as in the colour pass.
-    // BLEND surfaces write no depth there, so they are not in the AOVs either.
-    const auto aov_pass = [&]<SurfaceOutput Out>(const char* name, const char* const (&channels)[3]) {
-        Image2D<glm::vec4> target(width, height, glm::vec4(0.0f));
+    // into a fresh depth buffer, so the same fragment wins every pixel as in the colour pass;
+    // one pass writes all three through multiple render targets (normal, position, albedo).
+    // BLEND surfaces write no depth, so they are not in the AOVs: they cannot share the colour
+    // pass, whose blended draws would replace the extra targets (blending is for target 0 only).
+    if (opt.normal_aov || opt.position_aov || opt.albedo_aov) {
+        Image2D<glm::vec4> normal(width, height, glm::vec4(0.0f)), position = normal, albedo = normal;
         Image2D<float> depth(width, height, 1.0f);
-        RenderPass pass(Framebuffer{&target, &depth}, opt.threads);
+        Framebuffer fb{&normal, &depth};
+        fb.extra_color = {&position, &albedo, nullptr};
+        RenderPass pass(fb, opt.threads);
         pass.clear(glm::vec4(0.0f), 1.0f);
-        draws.draw_opaque<Out>(pass);
-        draw_ground.operator()<Out>(pass);
+        draws.draw_opaque<SurfaceOutput::aovs>(pass);
+        draw_ground.operator()<SurfaceOutput::aovs>(pass);
         pass.finish();
-        f.passes.push_back({name, pass.stats()});
-        add_channels(f, target, channels);
-    };
-    if (opt.normal_aov) aov_pass.operator()<SurfaceOutput::normal>("aov normal", {"N.X", "N.Y", "N.Z"});
-    if (opt.position_aov) aov_pass.operator()<SurfaceOutput::position>("aov position", {"P.X", "P.Y", "P.Z"});
-    if (opt.albedo_aov) aov_pass.operator()<SurfaceOutput::albedo>("aov albedo", {"albedo.R", "albedo.G", "albedo.B"});
+        f.passes.push_back({"aovs", pass.stats()});
+        if (opt.normal_aov) add_channel_aovs(f, normal, {"N.X", "N.Y", "N.Z"});
+        if (opt.position_aov) add_channel_aovs(f, position, {"P.X", "P.Y", "P.Z"});
+        if (opt.albedo_aov) add_channel_aovs(f, albedo, {"albedo.R", "albedo.G", "albedo.B"});
+    }
 
     return f;
 }

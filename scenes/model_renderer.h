@@ -6,7 +6,8 @@
 //   [shadow map]  with --stage: the model's depth from the sun (pipeline/techniques/shadow_pass.h)
 //   colour        opaque and MASK draws (and the stage's ground), then BLEND draws back to
 //                 front with premultiplied-alpha blending and depth writes off
-//   [aov …]       one pass per requested AOV, replaying the colour pass's opaque draws
+//   [aovs]        normal, position and albedo in one pass of three render targets, replaying
+//                 the colour pass's opaque draws
 //
 // Materials follow glTF 2.0 §3.9: base = baseColorFactor × baseColorTexture (sRGB decoded,
 // trilinear from mipmaps) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below

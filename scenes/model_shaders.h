@@ -9,6 +9,7 @@
 #pragma once
 
 #include "pipeline/shader.h"
+#include "pipeline/techniques/shadow_bias.h"
 #include "pipeline/techniques/shadow_pass.h"
 #include "raster/color.h"
 #include "raster/shadow_sampler.h"
@@ -75,10 +76,20 @@ struct SunLight {
     float irradiance = 0.0f;
     ShadowSampler sampler;  // NEAREST, border 1 (outside the map = lit), LEQUAL
     int pcf = 3;            // 3×3 percentage-closer filtering: soft-edged shadows
-    // Slope-scaled bias in window depth of the map: max(k·(1 − N·L), b_min), and a normal
-    // offset of one texel so that curved surfaces do not shadow themselves (shadow_bias.h).
-    float bias_slope = 0.002f, bias_min = 0.0004f;
-    float normal_offset = 0.0f;  // world units: one shadow-map texel
+    // Slope-scaled bias in window depth of the map, max(0.002·(1 − N·L), 0.0004), and a normal
+    // offset of one texel so that curved surfaces do not shadow themselves: the rules of
+    // pipeline/techniques/shadow_bias.h, which the shadow scene's frames show one by one.
+    ShadowBias bias = stage_shadow_bias();
+    float texel_world_size = 0.0f;  // w_texel of the normal offset: one shadow-map texel, world units
+
+    static ShadowBias stage_shadow_bias() {
+        ShadowBias b;
+        b.depth = DepthBias::slope_scaled;
+        b.slope_scale = 0.002f;
+        b.slope_min = 0.0004f;
+        b.normal_offset_texels = 1.0f;
+        return b;
+    }
 };
 
 // What lights a frame: irradiance E = ambient + headlight·max(N·V, 0) (+ the sun's share), so
@@ -95,14 +106,12 @@ struct ModelLighting {
 
     glm::vec3 view_direction(const glm::vec3& p) const { return orthographic ? to_viewer : glm::normalize(eye - p); }
 
-    // The shadow test of the sun at p (normal n, N·L = n_dot_l): 1 lit .. 0 shadowed.
-    // The reference depth is clamped to 1: a receiver beyond the map's far plane has no
-    // caster behind it, and comparing D_ref > 1 with an empty texel (1) would wrongly fail.
+    // The shadow test of the sun at p (normal n, N·L = n_dot_l): 1 lit .. 0 shadowed, as the
+    // shadow scene tests it (shadow_pass.h, shadow_bias.h).
     float sun_visibility(const glm::vec3& p, const glm::vec3& n, float n_dot_l) const {
-        const glm::vec4 q = sun.world_to_shadow * glm::vec4(p + sun.normal_offset * n, 1.0f);
-        const glm::vec3 s = dehomogenize(q);
-        const float bias = std::max(sun.bias_slope * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)), sun.bias_min);
-        return shadow_pcf(sun.map->depth, sun.sampler, glm::vec3(s.x, s.y, std::min(s.z, 1.0f) - bias), sun.pcf);
+        const glm::vec3 lookup = normal_offset_position(sun.bias, p, n, sun.texel_world_size);
+        const glm::vec4 q = sun.world_to_shadow * glm::vec4(lookup, 1.0f);
+        return shadow_visibility(sun.map->depth, sun.sampler, sun.pcf, q, shadow_bias(sun.bias, n_dot_l));
     }
 
     float irradiance(const glm::vec3& p, const glm::vec3& n) const {
@@ -117,10 +126,12 @@ struct ModelLighting {
 
 // What a pass of the surface shader writes.
 enum class SurfaceOutput : std::uint8_t {
-    shaded,    // base·E; BLEND materials premultiplied (rgb·a, a), others opaque (a = 1)
-    normal,    // the shading normal N (world space, facing the viewer), for the N.X/Y/Z AOV
-    position,  // the world position, for P.X/Y/Z
-    albedo,    // base colour, for albedo.R/G/B
+    shaded,  // base·E; BLEND materials premultiplied (rgb·a, a), others opaque (a = 1)
+    albedo,  // base colour only (the MASK casters of the shadow map, which write no colour)
+    // The AOVs, one draw buffer each (multiple render targets, as glDrawBuffers):
+    //   location 0 the shading normal N (world space, facing the viewer), for N.X/Y/Z;
+    //   location 1 the world position, for P.X/Y/Z;   location 2 the base colour, for albedo.R/G/B
+    aovs,
 };
 
 // The surface's fragment shader. Masked is glTF's alphaMode MASK: fragments whose alpha is
@@ -151,16 +162,15 @@ struct SurfaceShader {
                     continue;
                 }
             }
-            if constexpr (Out == SurfaceOutput::position) {
-                o.color0 = glm::vec4(in.world, 1.0f);
-                continue;
-            } else if constexpr (Out == SurfaceOutput::albedo) {
+            if constexpr (Out == SurfaceOutput::albedo) {
                 o.color0 = glm::vec4(glm::vec3(base), 1.0f);
                 continue;
             }
             const glm::vec3 n = shading_normal(in, quad.front_facing);
-            if constexpr (Out == SurfaceOutput::normal) {
+            if constexpr (Out == SurfaceOutput::aovs) {
                 o.color0 = glm::vec4(n, 1.0f);
+                o.extra_color[0] = glm::vec4(in.world, 1.0f);
+                o.extra_color[1] = glm::vec4(glm::vec3(base), 1.0f);
             } else {
                 const glm::vec3 rgb = glm::vec3(base) * lighting->irradiance(in.world, n);
                 o.color0 = m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a)
@@ -221,19 +231,14 @@ struct GroundShader {
         for (int lane = 0; lane < 4; ++lane) {
             const glm::vec3& world = quad.in[lane].world;
             glm::vec4& o = out.lane[lane].color0;
-            if constexpr (Out == SurfaceOutput::normal) {
-                o = glm::vec4(up, 1.0f);
-                continue;
-            } else if constexpr (Out == SurfaceOutput::position) {
-                o = glm::vec4(world, 1.0f);
-                continue;
-            }
             const auto tri = [](glm::vec2 x) { return glm::abs(glm::fract(x * 0.5f) - 0.5f); };
             const glm::vec2 i = 2.0f * (tri(p[lane] - 0.5f * w) - tri(p[lane] + 0.5f * w)) / w;
             const float checker = 0.5f - 0.5f * i.x * i.y;
             const glm::vec3 base(0.44f + 0.06f * checker);
-            if constexpr (Out == SurfaceOutput::albedo) {
-                o = glm::vec4(base, 1.0f);
+            if constexpr (Out == SurfaceOutput::aovs) {
+                o = glm::vec4(up, 1.0f);
+                out.lane[lane].extra_color[0] = glm::vec4(world, 1.0f);
+                out.lane[lane].extra_color[1] = glm::vec4(base, 1.0f);
             } else {
                 const glm::vec3 lit = base * lighting->irradiance(world, up);
                 const float r = glm::length(glm::vec2(world.x - centre.x, world.z - centre.z));

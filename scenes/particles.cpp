@@ -1,5 +1,7 @@
 #include "scenes/particles.h"
 
+#include "scenes/noise.h"
+
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
@@ -8,20 +10,11 @@
 
 namespace rk {
 
-using particle_noise::fbm;
-using particle_noise::hash01;
+using noise::fbm;
+using noise::hash01;
+using noise::hash_u32;
 
 namespace {
-
-// Chris Wellons' "lowbias32" integer hash: every input bit affects every output bit.
-std::uint32_t hash_u32(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
 
 float smoothstep01(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
@@ -30,13 +23,22 @@ float smoothstep01(float e0, float e1, float x) {
 
 float fract(double x) { return static_cast<float>(x - std::floor(x)); }
 
+// A point given in the emitter's frame, in world space (see simulate_particles).
+glm::vec3 place(const ParticleEmitter& e, const glm::vec3& local) {
+    const glm::vec3& d = e.direction;
+    const glm::vec3 c = glm::cross(d, glm::vec3(0.0f, 0.0f, 1.0f));
+    const glm::vec3 a = glm::dot(c, c) > 0.0f ? glm::normalize(c) : glm::vec3(1.0f, 0.0f, 0.0f);
+    const glm::vec3 b = glm::cross(a, d);
+    return e.position + (a * local.x + d * local.y + b * local.z);
+}
+
 // The random numbers of one particle: channel k of particle `index`.
 struct ParticleDice {
     std::uint32_t seed, index;
     float operator()(std::uint32_t k) const { return hash01(seed, index, k); }
 };
 
-// Fire (sheet: "fire hot/orange near the logs"): short-lived puffs born in a disc over the logs,
+// Fire (the exercise: "fire hot/orange near the logs"): short-lived puffs born in a disc over the logs,
 // rising faster as they go (buoyancy), drawn in towards the axis (the flame narrows), shrinking,
 // fading, and cooling — heat stays exactly 1 for the first 30 % of the life, then falls to 0,
 // so in the premultiplied draw the upper part of the flame turns into smoke.
@@ -53,7 +55,7 @@ Particle fire_particle(const ParticleEmitter& e, std::uint32_t i, double t) {
     const glm::vec2 xz = spawn * (1.0f - 0.7f * s) + 1.8f * s * glm::vec2(std::cos(swirl), std::sin(swirl));
 
     Particle p;
-    p.position = e.base + glm::vec3(xz.x, y0 + rise * (0.75f * s + 0.25f * s * s), xz.y);
+    p.position = place(e, glm::vec3(xz.x, y0 + rise * (0.75f * s + 0.25f * s * s), xz.y));
     p.size = (0.6f + 0.5f * r(7)) * (1.1f - 0.5f * s);
     p.angle = glm::two_pi<float>() * r(8) + 2.0f * (r(9) - 0.5f) * s;
     p.alpha = (0.12f + 0.15f * r(10)) * smoothstep01(0.0f, 0.2f, s) * std::pow(1.0f - s, 1.5f);
@@ -77,7 +79,7 @@ Particle smoke_particle(const ParticleEmitter& e, std::uint32_t i, double t) {
     const glm::vec2 xz = spawn * (1.0f + 1.0f * s) + (drift + wind) * s;
 
     Particle p;
-    p.position = e.base + glm::vec3(xz.x, 1.0f + 1.5f * r(6) + (13.0f + 5.0f * r(7)) * s, xz.y);
+    p.position = place(e, glm::vec3(xz.x, 1.0f + 1.5f * r(6) + (13.0f + 5.0f * r(7)) * s, xz.y));
     p.size = (1.6f + 0.6f * r(8)) * (1.0f + 1.3f * s);
     p.angle = glm::two_pi<float>() * r(9) + 1.5f * (r(10) - 0.5f) * s;
     p.alpha = (0.08f + 0.07f * r(11)) * smoothstep01(0.0f, 0.2f, s) * std::pow(1.0f - s, 1.5f);
@@ -157,38 +159,4 @@ Texture2D<glm::vec4> make_puff_texture(int size, std::uint32_t seed) {
     generate_mipmaps(tex);
     return tex;
 }
-
-namespace particle_noise {
-
-float hash01(std::uint32_t seed, std::uint32_t a, std::uint32_t b) {
-    std::uint32_t h = hash_u32(seed ^ hash_u32(a + 0x632be5abu));
-    h = hash_u32(h ^ hash_u32(b + 0x85ebca6bu));
-    return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);  // 24 bits: exact in float, < 1
-}
-
-float value_noise(glm::vec2 p, std::uint32_t seed) {
-    const glm::vec2 cell = glm::floor(p);
-    const glm::vec2 f = p - cell;
-    const glm::vec2 w = f * f * (3.0f - 2.0f * f);  // smoothstep weights: C¹ across cells
-    const auto ix = static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.x));
-    const auto iy = static_cast<std::uint32_t>(static_cast<std::int32_t>(cell.y));
-    const auto lattice = [&](std::uint32_t dx, std::uint32_t dy) { return hash01(seed, ix + dx, iy + dy); };
-    const float bottom = lattice(0, 0) * (1.0f - w.x) + lattice(1, 0) * w.x;
-    const float top = lattice(0, 1) * (1.0f - w.x) + lattice(1, 1) * w.x;
-    return bottom * (1.0f - w.y) + top * w.y;
-}
-
-float fbm(glm::vec2 p, int octaves, std::uint32_t seed) {
-    float sum = 0.0f, amplitude = 0.5f, norm = 0.0f;
-    for (int o = 0; o < octaves; ++o) {
-        sum += amplitude * value_noise(p, seed + static_cast<std::uint32_t>(o) * 1013u);
-        norm += amplitude;
-        p *= 2.0f;
-        amplitude *= 0.5f;
-    }
-    return sum / norm;
-}
-
-}  // namespace particle_noise
-
 }  // namespace rk

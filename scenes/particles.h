@@ -1,5 +1,5 @@
 // Particle effects: smoke and fire as camera-facing textured quads (billboards), the geometry of
-// the "Fireplace" scene (sheet 07 task 2) and of the slides' "Blending" section.
+// the "Fireplace" scene (the course's blending exercise) and of the slides' "Blending" section.
 //
 // A particle is a closed-form function of (seed, index, time): nothing is carried from frame to
 // frame, so any frame of the animation can be rendered on its own and always gives the same
@@ -8,7 +8,7 @@
 // over all ages — a steady flame, not a burst.
 //
 // What a particle writes is chosen per draw (ParticleOutput) together with the blend state, as
-// the sheet pairs them:
+// the exercise pairs them:
 //   smoke, alpha blending  (SRC_ALPHA, ONE_MINUS_SRC_ALPHA)  output (smoke, a)
 //   fire, additive          (ONE, ONE)                        output (fire·a, a)
 //   both, premultiplied     (ONE, ONE_MINUS_SRC_ALPHA)        output mix((smoke·a, a), (fire·a, 0), heat)
@@ -44,15 +44,22 @@ struct Particle {
     std::uint32_t id = 0;      // index within its emitter
 };
 
-// A fire bed that emits `count` particles of one kind.
+// A source of `count` particles of one kind: a fire bed, a chimney, a rocket's nozzle. The
+// particles are born in a disc around `position` that is perpendicular to `direction`, and rise
+// along `direction` (world units as the fireplace's: a fire is about 20 high).
 struct ParticleEmitter {
     ParticleKind kind = ParticleKind::fire;
-    glm::vec3 base{0.0f};  // centre of the fire bed on the ground
+    glm::vec3 position{0.0f};                  // centre of the disc the particles are born in
+    glm::vec3 direction{0.0f, 1.0f, 0.0f};     // unit vector the particles rise along
     int count = 0;
     std::uint32_t seed = 1;
 };
 
-// Appends the emitter's particles at time t (seconds) to `out`, in index order.
+// Appends the emitter's particles at time t (seconds) to `out`, in index order. The motion is
+// computed in the emitter's frame (x, y, z) = (across, along `direction`, across) and placed with
+//   world = position + x·a + y·direction + z·b,   a = normalize(direction × ẑ) (x̂ if direction ∥ ẑ),
+//   b = a × direction,
+// so that for direction = +y the frame is the world's (a = x̂, b = ẑ, exactly).
 void simulate_particles(const ParticleEmitter& emitter, double t, std::vector<Particle>& out);
 
 // Sorts back to front for the camera `view`: most distant view-space depth first. The sort is
@@ -119,7 +126,7 @@ enum class ParticleOutput : std::uint8_t {
 };
 
 // The colour of burning gas by heat: dark red embers at 0 to bright orange at 1 (linear RGB,
-// matched to the sheet's figure, whose flames are orange, not white-hot).
+// matched to the exercise's figure, whose flames are orange, not white-hot).
 inline glm::vec3 fire_color(float heat) {
     const glm::vec3 ember(0.30f, 0.025f, 0.0f), flame(1.0f, 0.20f, 0.012f);
     return ember + (flame - ember) * heat;
@@ -215,20 +222,5 @@ inline Sampler puff_sampler() {
     s.mag_filter = Filter::linear;
     return s;
 }
-
-// Small procedural helpers of the particles (and the fireplace's bark), in their own namespace so
-// that they cannot collide with other scenes' noise (the landscape has its own fBm).
-namespace particle_noise {
-
-// A uniform random number in [0, 1) from (seed, a, b): an integer hash, so the particles are
-// the same on every platform and for every thread count.
-float hash01(std::uint32_t seed, std::uint32_t a, std::uint32_t b);
-
-// Value noise (smooth interpolation of hashed lattice values, in [0, 1]) and its fBm (octaves of
-// doubling frequency and halving amplitude, normalised to [0, 1]). Integer hashing, no tables.
-float value_noise(glm::vec2 p, std::uint32_t seed);
-float fbm(glm::vec2 p, int octaves, std::uint32_t seed);
-
-}  // namespace particle_noise
 
 }  // namespace rk

@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <span>
@@ -62,6 +63,18 @@ public:
     // Throws std::invalid_argument for an unknown frame or camera name.
     virtual RenderedFrame render(const FrameRequest& request) const = 0;
 };
+
+// Appends components 0, 1, … of `image` as the float AOVs names[0], names[1], … (at most four).
+inline void add_channel_aovs(RenderedFrame& frame, const Image2D<glm::vec4>& image,
+                             std::initializer_list<const char*> names) {
+    int c = 0;
+    for (const char* name : names) {
+        Image2D<float> channel(image.width, image.height);
+        for (std::size_t i = 0; i < image.texels.size(); ++i) channel.texels[i] = image.texels[i][c];
+        frame.aovs.emplace_back(name, std::move(channel));
+        ++c;
+    }
+}
 
 // The index in `items` of the one called `name`, 0 for an empty name: how every scene looks up
 // its frames and cameras. Throws std::invalid_argument naming the scene and the choices:

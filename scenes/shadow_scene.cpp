@@ -60,14 +60,16 @@ namespace {
 
 // ---- Shaders of the camera pass -----------------------------------------------------------------
 
-struct SurfaceVaryings {
+// Every object receives shadows: the camera pass draws them all with these (the model files'
+// surfaces have their own shaders, scenes/model_shaders.h).
+struct ReceiverVaryings {
     glm::vec3 world;         // world position
     glm::vec3 normal;        // world normal (interpolated, normalised in the fragment shader)
     glm::vec4 shadow_coord;  // homogeneous shadow-map coordinate T(½)S(½)·P_light·V_light·p
 };
 
-struct SurfaceVertexShader {
-    using Varyings = SurfaceVaryings;
+struct ReceiverVertexShader {
+    using Varyings = ReceiverVaryings;
     glm::mat4 view_projection;
     glm::mat4 world_to_shadow;
     void operator()(const MeshVertex& in, VertexOut<Varyings>& out) const {
@@ -86,8 +88,7 @@ enum class View : std::uint8_t {
     unshadowed,       // albedo · E: the camera view without shadows
     mask,             // the comparison's result: white lit, black shadowed
     projected_depth,  // the shadow map projected onto the scene (linearised light depth)
-    aov_light,        // (D_t, visibility, D_ref, 1) for the EXR channels
-    aov_lit,          // (albedo · E, 1)
+    aovs,             // the EXR channels, two draw buffers: (D_t, visibility, D_ref, 1) and (albedo · E, 1)
 };
 
 // A value shown as grey. Like the course's framework, visualisations are written as colours
@@ -95,7 +96,7 @@ enum class View : std::uint8_t {
 // sheet's figure to within ±2 of 255.
 inline glm::vec4 grey(float v) { return {v, v, v, 1.0f}; }
 
-struct SurfaceShader {
+struct ReceiverShader {
     const ShadowMap* map;
     glm::mat4 world_to_shadow;
     ShadowSampler sampler;
@@ -108,7 +109,7 @@ struct SurfaceShader {
     glm::vec3 sun_to_light;  // directional: −propagation direction
     float sun_irradiance;
 
-    void operator()(const SurfaceVaryings& in, const FragmentIn& frag, FragmentOut& out) const {
+    void operator()(const ReceiverVaryings& in, const FragmentIn& frag, FragmentOut& out) const {
         glm::vec3 n = glm::normalize(in.normal);
         if (!frag.front_facing) n = -n;  // seen from inside (e.g. cut by the near plane)
         float n_dot_l, irradiance;
@@ -140,12 +141,12 @@ struct SurfaceShader {
                 out.color0 = inside ? grey(linear_light_depth(map->light, stored_depth(p))) : glm::vec4(0, 0, 0, 1);
                 break;
             }
-            case View::aov_light: {
+            case View::aovs: {
                 const glm::vec3 p = dehomogenize(q);
                 out.color0 = glm::vec4(q.w > 0.0f ? stored_depth(p) : 1.0f, visibility, q.w > 0.0f ? p.z : 1.0f, 1.0f);
+                out.extra_color[0] = glm::vec4(glm::vec3(lit), 1.0f);
                 break;
             }
-            case View::aov_lit: out.color0 = glm::vec4(glm::vec3(lit), 1.0f); break;
         }
     }
 
@@ -369,23 +370,26 @@ public:
             f.passes.push_back({"shadow map", pass.stats()});
         }
 
-        // Pass 2: the camera pass, once for the colour and once per group of EXR channels.
+        // Pass 2: the camera pass, once for the colour and once for the EXR channels, which go to
+        // two render targets (attachment 0 cleared to (1, 0, 1, 0), the extra one to 0).
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));
         f.depth = Image2D<float>(req.width, req.height, 1.0f);
-        Image2D<glm::vec4> aov_light(req.width, req.height), aov_lit(req.width, req.height);
+        Image2D<glm::vec4> aov_light(req.width, req.height), aov_lit(req.width, req.height, glm::vec4(0.0f));
         Image2D<float> aov_depth(req.width, req.height);
         const struct {
             Image2D<glm::vec4>* color;
+            Image2D<glm::vec4>* extra;
             Image2D<float>* depth;
             View view;
             glm::vec4 clear;
             bool overlay;
             const char* name;
-        } targets[3] = {{&f.color, &f.depth, spec.view, glm::vec4(0, 0, 0, 1), true, "camera"},
-                        {&aov_light, &aov_depth, View::aov_light, glm::vec4(1, 0, 1, 0), false, "aov light"},
-                        {&aov_lit, &aov_depth, View::aov_lit, glm::vec4(0), false, "aov lit"}};
+        } targets[2] = {{&f.color, nullptr, &f.depth, spec.view, glm::vec4(0, 0, 0, 1), true, "camera"},
+                        {&aov_light, &aov_lit, &aov_depth, View::aovs, glm::vec4(1, 0, 1, 0), false, "aovs"}};
         for (const auto& t : targets) {
-            RenderPass pass(Framebuffer{t.color, t.depth}, req.threads);
+            Framebuffer fb{t.color, t.depth};
+            fb.extra_color[0] = t.extra;
+            RenderPass pass(fb, req.threads);
             pass.clear(t.clear, 1.0f);
             const int panels = static_cast<int>(spec.pcf_panels.size());
             const int columns = panels > 1 ? 2 : 1, rows = (panels + columns - 1) / columns;
@@ -401,17 +405,8 @@ public:
             f.passes.push_back({t.name, pass.stats()});
         }
 
-        const auto channel = [&](const Image2D<glm::vec4>& src, int c) {
-            Image2D<float> img(req.width, req.height);
-            for (std::size_t i = 0; i < img.texels.size(); ++i) img.texels[i] = src.texels[i][c];
-            return img;
-        };
-        f.aovs.emplace_back("light.depth", channel(aov_light, 0));
-        f.aovs.emplace_back("shadow.mask", channel(aov_light, 1));
-        f.aovs.emplace_back("light.ref", channel(aov_light, 2));
-        f.aovs.emplace_back("lit.R", channel(aov_lit, 0));
-        f.aovs.emplace_back("lit.G", channel(aov_lit, 1));
-        f.aovs.emplace_back("lit.B", channel(aov_lit, 2));
+        add_channel_aovs(f, aov_light, {"light.depth", "shadow.mask", "light.ref"});
+        add_channel_aovs(f, aov_lit, {"lit.R", "lit.G", "lit.B"});
         return f;
     }
 
@@ -433,8 +428,8 @@ private:
         state.raster.viewport = vp;
         state.raster.cull = CullFace::back;
         state.depth.test = true;
-        const SurfaceVertexShader vs{vp_camera, map.world_to_texture()};
-        const SurfaceShader fs{&map,     map.world_to_texture(), setup_.sampler,     spec.bias,
+        const ReceiverVertexShader vs{vp_camera, map.world_to_texture()};
+        const ReceiverShader fs{&map,     map.world_to_texture(), setup_.sampler,     spec.bias,
                                pcf,      view,                   setup_.albedo,      setup_.light,
                                spec.directional, -sun_direction(), 0.8f};
         for (const TriangleMesh& m : setup_.objects)

@@ -160,7 +160,7 @@ TEST_CASE("culling: one-sided back faces vanish, double-sided ones are lit from 
         const RenderedFrame f =
             render(model_of({quad(0, 0, 1, 1, 0, 0, true)}, {material(glm::vec4(1.0f), Material::AlphaMode::opaque, true)}), aov);
         CHECK(f.depth.at(30, 30) < 1.0f);
-        CHECK(channel(f.frame, "N.Z").at(30, 30) == doctest::Approx(1.0f));
+        CHECK(channel(f, "N.Z").at(30, 30) == doctest::Approx(1.0f));
         check_color(f.color.at(30, 30), {1, 1, 1});  // N·V = 1
     }
     SUBCASE("a mirrored instance (scale x −1) of a front-facing quad still faces the camera") {
@@ -170,7 +170,7 @@ TEST_CASE("culling: one-sided back faces vanish, double-sided ones are lit from 
         REQUIRE(m.instances[0].mirrored());
         const RenderedFrame f = render(m, aov);
         CHECK(f.depth.at(30, 30) < 1.0f);
-        CHECK(channel(f.frame, "N.Z").at(30, 30) == doctest::Approx(1.0f));  // (M⁻¹)ᵀ·n keeps it outward
+        CHECK(channel(f, "N.Z").at(30, 30) == doctest::Approx(1.0f));  // (M⁻¹)ᵀ·n keeps it outward
     }
 }
 
@@ -183,13 +183,13 @@ TEST_CASE("missing normals: flat normals of each triangle") {
     aov.position_aov = true;
     const RenderedFrame f = render(model_of({q}, {material(glm::vec4(1.0f))}), aov);
     const float s = std::sqrt(0.5f);
-    CHECK(channel(f.frame, "N.X").at(20, 40) == doctest::Approx(0.0f));
-    CHECK(channel(f.frame, "N.Y").at(20, 40) == doctest::Approx(s));
-    CHECK(channel(f.frame, "N.Z").at(20, 40) == doctest::Approx(s));
+    CHECK(channel(f, "N.X").at(20, 40) == doctest::Approx(0.0f));
+    CHECK(channel(f, "N.Y").at(20, 40) == doctest::Approx(s));
+    CHECK(channel(f, "N.Z").at(20, 40) == doctest::Approx(s));
     // The position AOV is the world point under the pixel: y = (40 + ½)/64, z = 0.5 − y.
     const float y = 40.5f / 64.0f;
-    CHECK(channel(f.frame, "P.Y").at(20, 40) == doctest::Approx(y).epsilon(1e-4));
-    CHECK(channel(f.frame, "P.Z").at(20, 40) == doctest::Approx(0.5f - y).epsilon(1e-4));
+    CHECK(channel(f, "P.Y").at(20, 40) == doctest::Approx(y).epsilon(1e-4));
+    CHECK(channel(f, "P.Z").at(20, 40) == doctest::Approx(0.5f - y).epsilon(1e-4));
     // Lambert with the headlight along +z: E = 0.15 + 0.85·cos 45°.
     check_color(f.color.at(20, 40), glm::vec3(0.15f + 0.85f * s));
 }
@@ -205,7 +205,7 @@ TEST_CASE("frames do not depend on the number of threads") {
     const RenderedFrame a = render(m, one), b = render(m, three);
     CHECK(a.color.texels == b.color.texels);
     CHECK(a.depth.texels == b.depth.texels);
-    CHECK(channel(a.frame, "albedo.R").texels == channel(b.frame, "albedo.R").texels);
+    CHECK(channel(a, "albedo.R").texels == channel(b, "albedo.R").texels);
 }
 
 TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
@@ -252,8 +252,8 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     };
     const glm::ivec2 in_shadow = pixel_of(shadow), lit = pixel_of(glm::vec3(-shadow.x, 0.0f, -shadow.z));
     // Both pixels see the ground (not the box), one in the shadow, the other in the sun.
-    CHECK(channel(f.frame, "P.Y").at(in_shadow.x, in_shadow.y) == doctest::Approx(0.0f).epsilon(1e-4));
-    CHECK(channel(f.frame, "P.Y").at(lit.x, lit.y) == doctest::Approx(0.0f).epsilon(1e-4));
+    CHECK(channel(f, "P.Y").at(in_shadow.x, in_shadow.y) == doctest::Approx(0.0f).epsilon(1e-4));
+    CHECK(channel(f, "P.Y").at(lit.x, lit.y) == doctest::Approx(0.0f).epsilon(1e-4));
     const float shadowed = f.color.at(in_shadow.x, in_shadow.y).g, sunny = f.color.at(lit.x, lit.y).g;
     INFO("shadowed ", shadowed, ", sunny ", sunny);
     CHECK(shadowed < 0.6f * sunny);

@@ -56,6 +56,7 @@ const char* wrap_name(TextureImage::Wrap w) {
         case TextureImage::Wrap::repeat: return "repeat";
         case TextureImage::Wrap::clamp_to_edge: return "clamp";
         case TextureImage::Wrap::mirrored_repeat: return "mirror";
+        case TextureImage::Wrap::clamp_to_border: return "border";
     }
     return "?";
 }

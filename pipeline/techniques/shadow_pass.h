@@ -22,6 +22,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <span>
 
 namespace rk {
@@ -73,12 +74,14 @@ float linear_light_depth(const LightMatrices& light, float window_depth);
 //   (s, t, D_ref) = q.xyz / q.w,  visibility = pcf(map, sampler, (s, t, D_ref − bias), pcf_size)
 // 1 = lit, 0 = shadowed, in between = partly (PCF). The division must come after the
 // interpolation (texture_space.h says why). A point behind a perspective light (q.w ≤ 0) is
-// outside its frustum, like a point outside the map's sides: lit.
+// outside its frustum, like a point outside the map's sides: lit. D_ref is clamped to 1 first,
+// as GL clamps it for a fixed-point depth texture (GL 4.5 §8.23.1): a receiver beyond the light's
+// far plane has no caster behind it, and D_ref > 1 against an empty texel (1) would fail.
 inline float shadow_visibility(const Image2D<float>& map, const ShadowSampler& sampler, int pcf_size,
                                const glm::vec4& q, float bias) {
     if (!(q.w > 0.0f)) return 1.0f;
     const glm::vec3 p = dehomogenize(q);
-    return shadow_pcf(map, sampler, glm::vec3(p.x, p.y, p.z - bias), pcf_size);
+    return shadow_pcf(map, sampler, glm::vec3(p.x, p.y, std::min(p.z, 1.0f) - bias), pcf_size);
 }
 
 // Pass 1: the casters' depth as the light sees it. Position-only vertex shader; the fragment

@@ -56,35 +56,28 @@ int component_count(const std::string& type) {
     return 16;  // MAT4
 }
 
+// One little-endian component, as stored (the host is little-endian: gltf_container.cpp).
+template <class T>
+T load(const std::uint8_t* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
 double raw_component(const std::uint8_t* p, int type) {
     switch (type) {
-        case component_byte: {
-            std::int8_t v;
-            std::memcpy(&v, p, 1);
-            return v;
-        }
+        case component_byte:
+            return load<std::int8_t>(p);
         case component_unsigned_byte:
             return *p;
-        case component_short: {
-            std::int16_t v;
-            std::memcpy(&v, p, 2);
-            return v;
-        }
-        case component_unsigned_short: {
-            std::uint16_t v;
-            std::memcpy(&v, p, 2);
-            return v;
-        }
-        case component_unsigned_int: {
-            std::uint32_t v;
-            std::memcpy(&v, p, 4);
-            return v;
-        }
-        default: {
-            float v;
-            std::memcpy(&v, p, 4);
-            return v;
-        }
+        case component_short:
+            return load<std::int16_t>(p);
+        case component_unsigned_short:
+            return load<std::uint16_t>(p);
+        case component_unsigned_int:
+            return load<std::uint32_t>(p);
+        default:
+            return load<float>(p);
     }
 }
 
