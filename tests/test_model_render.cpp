@@ -3,6 +3,7 @@
 // the stage's shadow — on small models built here, each with a value worked out by hand.
 #include "raster/color.h"
 #include "scenes/model_renderer.h"
+#include "scenes/model_scene.h"
 
 #include <doctest/doctest.h>
 
@@ -260,4 +261,39 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     REQUIRE(f.passes.size() == 3);
     CHECK(f.passes[0].name == "shadow map");
     CHECK(f.passes[0].stats.triangles_submitted == 14);  // the box's 12 and the marker's 2
+}
+
+TEST_CASE("a model is a Scene: the same frame as its renderer, turned by time, one report per pass") {
+    const Model m = model_of({quad(0, 0, 0.5f, 1, 0, 0), quad(0.5f, 0, 1, 1, 0, 1)},
+                             {material(glm::vec4(1, 0, 0, 1)), material(glm::vec4(0, 0, 1, 1))});
+    ModelRenderOptions options;
+    options.background = glm::vec3(0.0f);
+    options.albedo_aov = true;
+    ModelScene scene(m, options);
+    scene.set_view(front_view(), glm::vec3(0.5f, 0.5f, 0.0f));
+    FrameRequest request;
+    request.width = request.height = size;
+    const RenderedFrame direct = ModelRenderer(m).render(front_view(), size, size, options);
+    const RenderedFrame f = scene.render(request);
+    CHECK(f.color.texels == direct.color.texels);
+    CHECK(channel(f, "albedo.R").texels == channel(direct, "albedo.R").texels);
+    REQUIRE(f.passes.size() == 2);
+    CHECK(f.passes[0].name == "colour");
+    CHECK(f.passes[1].name == "aovs");
+    CHECK(f.total().fragments_shaded == f.passes[0].stats.fragments_shaded + f.passes[1].stats.fragments_shaded);
+
+    // Half a turn (6 s at 30°/s) about the pivot shows the quads from behind: culled, so only
+    // the background remains where they were.
+    request.time = 6.0;
+    const RenderedFrame turned = scene.render(request);
+    CHECK(turned.color.at(32, 32) == glm::vec4(0, 0, 0, 1));
+
+    request.time = 0.0;
+    request.frame = "other";
+    CHECK_THROWS_WITH_AS(scene.render(request), "scene 'model' has no frame 'other' (frames: model)",
+                         std::invalid_argument);
+    request.frame = "model";
+    request.camera = "top";
+    CHECK_THROWS_WITH_AS(scene.render(request), "scene 'model' has no camera 'top' (cameras: view)",
+                         std::invalid_argument);
 }
