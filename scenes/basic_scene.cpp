@@ -40,8 +40,8 @@ struct ColorFragmentShader {
     }
 };
 
-void add_quad(std::vector<ColoredVertex>& v, std::vector<std::uint32_t>& idx, glm::vec3 p0, glm::vec3 p1,
-              glm::vec3 p2, glm::vec3 p3, glm::vec3 color) {
+void add_quad(std::vector<ColoredVertex>& v, std::vector<std::uint32_t>& idx, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2,
+              glm::vec3 p3, glm::vec3 color) {
     const glm::vec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
     const auto base = static_cast<std::uint32_t>(v.size());
     for (const glm::vec3& p : {p0, p1, p2, p3}) v.push_back({p, n, color});
@@ -60,7 +60,9 @@ public:
             }
         // Unit cube standing on the ground, one colour per face, outward counter-clockwise.
         const glm::vec3 lo(-0.5f, 0.0f, -0.5f), hi(0.5f, 1.0f, 0.5f);
-        const auto P = [&](int x, int y, int z) { return glm::vec3(x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z); };
+        const auto P = [&](int x, int y, int z) {
+            return glm::vec3(x ? hi.x : lo.x, y ? hi.y : lo.y, z ? hi.z : lo.z);
+        };
         add_quad(vertices_, indices_, P(1, 0, 0), P(1, 1, 0), P(1, 1, 1), P(1, 0, 1), {0.9f, 0.2f, 0.2f});  // +x
         add_quad(vertices_, indices_, P(0, 0, 1), P(0, 1, 1), P(0, 1, 0), P(0, 0, 0), {0.2f, 0.9f, 0.9f});  // −x
         add_quad(vertices_, indices_, P(0, 1, 1), P(1, 1, 1), P(1, 1, 0), P(0, 1, 0), {0.2f, 0.9f, 0.2f});  // +y

@@ -125,10 +125,10 @@ std::vector<Log> make_pile(const FireplacePile& pile, std::uint32_t seed) {
         float length, radius;
     };
     const Spec specs[] = {
-        {{0.0f, 1.2f, -3.6f}, {1.0f, 0.0f, 0.15f}, 11.0f, 1.2f},     // back, on the ground
-        {{-0.6f, 1.9f, 0.4f}, {0.7f, 0.22f, -0.7f}, 11.0f, 1.15f},   // front-left to back-right, onto the back log
-        {{0.6f, 2.9f, 0.2f}, {0.7f, -0.3f, 0.7f}, 11.0f, 1.15f},     // back-left to front-right, crossing it
-        {{0.4f, 1.1f, 4.2f}, {0.12f, 0.0f, 1.0f}, 7.0f, 1.1f},       // in front, pointing at the viewer
+        {{0.0f, 1.2f, -3.6f}, {1.0f, 0.0f, 0.15f}, 11.0f, 1.2f},    // back, on the ground
+        {{-0.6f, 1.9f, 0.4f}, {0.7f, 0.22f, -0.7f}, 11.0f, 1.15f},  // front-left to back-right, onto the back log
+        {{0.6f, 2.9f, 0.2f}, {0.7f, -0.3f, 0.7f}, 11.0f, 1.15f},    // back-left to front-right, crossing it
+        {{0.4f, 1.1f, 4.2f}, {0.12f, 0.0f, 1.0f}, 7.0f, 1.1f},      // in front, pointing at the viewer
     };
     const glm::mat4 to_world = glm::translate(glm::mat4(1.0f), pile.base) *
                                glm::rotate(glm::mat4(1.0f), glm::radians(pile.yaw_degrees), glm::vec3(0, 1, 0));
@@ -184,11 +184,16 @@ constexpr PanelFrame panel_frames[] = {
 
 BlendState panel_blend(PanelMode mode) {
     switch (mode) {
-        case PanelMode::alpha: return blend_alpha();
-        case PanelMode::additive: return blend_additive();
-        case PanelMode::weighted_additive: return blend_weighted_additive();
-        case PanelMode::premultiplied_additive: return blend_premultiplied_additive();
-        case PanelMode::premultiplied_alpha: return blend_premultiplied_alpha();
+        case PanelMode::alpha:
+            return blend_alpha();
+        case PanelMode::additive:
+            return blend_additive();
+        case PanelMode::weighted_additive:
+            return blend_weighted_additive();
+        case PanelMode::premultiplied_additive:
+            return blend_premultiplied_additive();
+        case PanelMode::premultiplied_alpha:
+            return blend_premultiplied_alpha();
     }
     return {};
 }
@@ -199,7 +204,7 @@ struct PanelVertex {
     glm::vec2 uv;
 };
 constexpr PanelVertex panel_quad[] = {{{-1, -1}, {0, 0}}, {{1, -1}, {1, 0}}, {{1, 1}, {1, 1}},
-                                      {{-1, -1}, {0, 0}}, {{1, 1}, {1, 1}}, {{-1, 1}, {0, 1}}};
+                                      {{-1, -1}, {0, 0}}, {{1, 1}, {1, 1}},  {{-1, 1}, {0, 1}}};
 
 struct PanelVaryings {
     glm::vec2 uv;
@@ -278,11 +283,15 @@ struct SpriteShader {
             glm::vec4 src;
             switch (mode) {
                 case PanelMode::alpha:
-                case PanelMode::weighted_additive: src = glm::vec4(c, a); break;
+                case PanelMode::weighted_additive:
+                    src = glm::vec4(c, a);
+                    break;
                 case PanelMode::additive:
                     src = glm::vec4(glm::vec3(texture_at_lambda(*glow, sampler, uv[lane], lambda)), 1.0f);
                     break;
-                case PanelMode::premultiplied_additive: src = glm::vec4(c * a, a); break;
+                case PanelMode::premultiplied_additive:
+                    src = glm::vec4(c * a, a);
+                    break;
                 case PanelMode::premultiplied_alpha: {
                     const float heat = sprite_heat(uv[lane]);
                     src = glm::vec4(sprite_smoke * a, a) * (1.0f - heat) + glm::vec4(c * a, 0.0f) * heat;
@@ -330,7 +339,8 @@ public:
 
     std::string name() const override { return "fireplace"; }
     std::string description() const override {
-        return "the exercise's second task: smoke (alpha), fire (additive), smoke+fire (premultiplied) over three log piles; "
+        return "the exercise's second task: smoke (alpha), fire (additive), smoke+fire (premultiplied) over three log "
+               "piles; "
                "the blend-mode panels of the slides";
     }
     std::vector<NamedItem> frames() const override {
@@ -371,7 +381,7 @@ private:
         pass.draw(std::span<const MeshVertex>(ground_.vertices), std::span<const std::uint32_t>(ground_.indices),
                   FireLitVertexShader{vp, glm::mat4(1.0f)},
                   FireLitShader{lights, ambient, glm::vec3(0.010f, 0.008f, 0.007f), glm::vec3(background),
-                                        Surface::ground, 5u},
+                                Surface::ground, 5u},
                   opaque);
         for (const Log& log : logs_)
             pass.draw(std::span<const MeshVertex>(log.mesh.vertices), std::span<const std::uint32_t>(log.mesh.indices),
@@ -424,9 +434,8 @@ private:
     // hold the frame without particles, and Porter–Duff "over" gives back the default frame:
     //   default ≈ layer.rgb + (1 − layer.a) · opaque        (up to float rounding)
     RenderedFrame render_particle_layer(const FrameRequest& req) const {
-        static constexpr ParticleOutput premultiplied[3] = {ParticleOutput::premultiplied_smoke,
-                                                            ParticleOutput::premultiplied_fire,
-                                                            ParticleOutput::premultiplied_mix};
+        static constexpr ParticleOutput premultiplied[3] = {
+            ParticleOutput::premultiplied_smoke, ParticleOutput::premultiplied_fire, ParticleOutput::premultiplied_mix};
         const Camera cam = request_camera(req);
         const glm::mat4 view = cam.view();
         const glm::mat4 vp = cam.projection(static_cast<float>(req.width) / static_cast<float>(req.height)) * view;
@@ -477,7 +486,8 @@ private:
         const std::span<const std::uint32_t> no_indices;
 
         RenderedFrame f;
-        const auto render_panel = [&](const char* name, bool destination, bool source, const RenderState& sprite_state) {
+        const auto render_panel = [&](const char* name, bool destination, bool source,
+                                      const RenderState& sprite_state) {
             Image2D<glm::vec4> image(side, side, glm::vec4(0.0f));
             RenderPass pass(Framebuffer{&image, nullptr}, req.threads);
             pass.clear_color(glm::vec4(0.0f));
@@ -500,7 +510,7 @@ private:
         blit(f.color, src, x0 + 2 * step, y0, [](const glm::vec4& c) { return glm::vec4(c.a, c.a, c.a, 1.0f); });
         blit(f.color, final_color, x0 + 3 * step, y0, opaque_rgb);
 
-        static constexpr const char* names[7] = {"source.R", "source.G", "source.B", "source.A",
+        static constexpr const char* names[7] = {"source.R",      "source.G",      "source.B",     "source.A",
                                                  "destination.R", "destination.G", "destination.B"};
         for (int c = 0; c < 7; ++c) {
             Image2D<float> channel(req.width, req.height, 0.0f);
@@ -523,7 +533,12 @@ std::array<FireplacePile, 3> fireplace_piles() {
     return {{
         {"smoke", {-15.0f, 0.0f, 0.0f}, 35.0f, 256, 0, ParticleOutput::smoke_straight, blend_alpha()},
         {"fire", {0.0f, 0.0f, 0.0f}, -8.0f, 0, 1024, ParticleOutput::fire_additive, blend_additive()},
-        {"smoke+fire", {15.0f, 0.0f, 0.0f}, 62.0f, 256, 1024, ParticleOutput::premultiplied_mix,
+        {"smoke+fire",
+         {15.0f, 0.0f, 0.0f},
+         62.0f,
+         256,
+         1024,
+         ParticleOutput::premultiplied_mix,
          blend_premultiplied_alpha()},
     }};
 }

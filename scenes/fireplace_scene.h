@@ -28,10 +28,10 @@ std::unique_ptr<Scene> make_fireplace_scene();
 // ---- The pieces of the default frame, for tests and for reuse ------------------------------------
 
 struct FireplacePile {
-    const char* name;       // "smoke", "fire", "smoke+fire"
-    glm::vec3 base;         // centre of the fire bed
-    float yaw_degrees;      // rotation of the log pile about +y
-    int smoke_count;        // particles of each kind (the exercise's sliders: 256 smoke, 1024 fire)
+    const char* name;   // "smoke", "fire", "smoke+fire"
+    glm::vec3 base;     // centre of the fire bed
+    float yaw_degrees;  // rotation of the log pile about +y
+    int smoke_count;    // particles of each kind (the exercise's sliders: 256 smoke, 1024 fire)
     int fire_count;
     ParticleOutput output;  // what the fragment shader writes …
     BlendState blend;       // … and how the blend unit combines it

@@ -13,9 +13,7 @@ glm::vec3 ModelView::forward() const {
     return glm::normalize(glm::vec3(glm::inverse(view) * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
 }
 
-ModelView look_at_view(const Camera& camera, float aspect) {
-    return {camera.view(), camera.projection(aspect), false};
-}
+ModelView look_at_view(const Camera& camera, float aspect) { return {camera.view(), camera.projection(aspect), false}; }
 
 ModelView gltf_camera_view(const ModelCamera& camera, float aspect) {
     ModelView v;

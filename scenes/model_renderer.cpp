@@ -147,8 +147,8 @@ struct FrameDraws {
     }
 
     template <SurfaceOutput Out>
-    void draw(RenderPass& pass, const MeshInstance& inst, std::span<const std::uint32_t> indices,
-              const glm::mat4& vp, bool depth_only_target = false) const {
+    void draw(RenderPass& pass, const MeshInstance& inst, std::span<const std::uint32_t> indices, const glm::mat4& vp,
+              bool depth_only_target = false) const {
         const PreparedMesh& mesh = meshes[static_cast<std::size_t>(inst.mesh)];
         const int m = material_of(inst);
         const Material& material = materials[static_cast<std::size_t>(m)];
@@ -198,9 +198,10 @@ struct FrameDraws {
             const glm::mat4 model_view = view * inst.world;
             tris.clear();
             for (std::uint32_t t = 0; t * 3 + 2 < mesh.indices.size(); ++t) {
-                const glm::vec3 centroid = (mesh.vertices[mesh.indices[3 * t]].position +
-                                            mesh.vertices[mesh.indices[3 * t + 1]].position +
-                                            mesh.vertices[mesh.indices[3 * t + 2]].position) / 3.0f;
+                const glm::vec3 centroid =
+                    (mesh.vertices[mesh.indices[3 * t]].position + mesh.vertices[mesh.indices[3 * t + 1]].position +
+                     mesh.vertices[mesh.indices[3 * t + 2]].position) /
+                    3.0f;
                 tris.emplace_back((model_view * glm::vec4(centroid, 1.0f)).z, t);
             }
             std::stable_sort(tris.begin(), tris.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -213,12 +214,14 @@ struct FrameDraws {
     }
 };
 
-
 }  // namespace
 
 ModelRenderer::ModelRenderer(const Model& model)
-    : instances_(model.instances), materials_(model.materials), bounds_min_(model.bounds_min),
-      bounds_max_(model.bounds_max), sphere_(bounding_sphere(model)) {
+    : instances_(model.instances),
+      materials_(model.materials),
+      bounds_min_(model.bounds_min),
+      bounds_max_(model.bounds_max),
+      sphere_(bounding_sphere(model)) {
     meshes_.reserve(model.meshes.size());
     for (const Mesh& mesh : model.meshes) meshes_.push_back(prepare_mesh(mesh));
     textures_.reserve(model.textures.size());
@@ -228,7 +231,8 @@ ModelRenderer::ModelRenderer(const Model& model)
     fallback.name = "(default)";
     materials_.push_back(fallback);
     // Instances of meshes the loader did not produce cannot be drawn; it never makes them.
-    std::erase_if(instances_, [&](const MeshInstance& i) { return i.mesh < 0 || std::size_t(i.mesh) >= meshes_.size(); });
+    std::erase_if(instances_,
+                  [&](const MeshInstance& i) { return i.mesh < 0 || std::size_t(i.mesh) >= meshes_.size(); });
 }
 
 RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height, const ModelRenderOptions& opt) const {
@@ -263,8 +267,9 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     const Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
     ShadowMap map;
     if (opt.stage) {
-        map = make_shadow_map(shadow_map_size,
-                              directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage)));
+        map = make_shadow_map(
+            shadow_map_size,
+            directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage)));
         PassStats stats;
         {
             ShadowPass pass(map, {}, CullFace::none, opt.threads);
@@ -307,8 +312,8 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
         s.depth.test = true;
         s.raster.cull = CullFace::back;
         pass.draw(std::span<const GroundVertex>(stage.ground), std::span<const std::uint32_t>(stage.indices),
-                  GroundVertexShader{vp}, GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, opt.background},
-                  s);
+                  GroundVertexShader{vp},
+                  GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, opt.background}, s);
     };
 
     // ---- Colour ----

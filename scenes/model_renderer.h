@@ -40,10 +40,10 @@ inline const glm::vec3 stage_sun_direction = glm::normalize(glm::vec3(0.5f, -1.0
 struct ModelRenderOptions {
     bool stage = false;  // ground plane, sun and shadows
     // Extra AOV passes. The depth AOV needs none: it is the colour pass's depth buffer.
-    bool normal_aov = false;    // channels N.X, N.Y, N.Z
-    bool position_aov = false;  // P.X, P.Y, P.Z
-    bool albedo_aov = false;    // albedo.R, albedo.G, albedo.B
-    int threads = 0;            // 0 = one per hardware thread
+    bool normal_aov = false;                    // channels N.X, N.Y, N.Z
+    bool position_aov = false;                  // P.X, P.Y, P.Z
+    bool albedo_aov = false;                    // albedo.R, albedo.G, albedo.B
+    int threads = 0;                            // 0 = one per hardware thread
     glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear; the frame's clear colour (alpha 1)
 };
 
@@ -64,8 +64,8 @@ public:
     struct PreparedMesh {
         std::vector<ModelVertex> vertices;
         std::vector<std::uint32_t> indices;
-        int material = -1;        // index into materials_, -1 = default (white, opaque)
-        glm::vec3 centre{0.0f};   // of the object-space bounds, for sorting BLEND draws
+        int material = -1;       // index into materials_, -1 = default (white, opaque)
+        glm::vec3 centre{0.0f};  // of the object-space bounds, for sorting BLEND draws
     };
     struct PreparedTexture {
         Texture2D<glm::vec4> texture;

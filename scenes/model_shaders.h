@@ -34,10 +34,10 @@ struct ModelVertex {
 };
 
 struct SurfaceVaryings {
-    glm::vec3 world;      // world-space position
-    glm::vec3 normal;     // world-space normal, normalised per fragment
-    glm::vec2 texcoord;   // TEXCOORD_0
-    glm::vec4 color;      // COLOR_0
+    glm::vec3 world;     // world-space position
+    glm::vec3 normal;    // world-space normal, normalised per fragment
+    glm::vec2 texcoord;  // TEXCOORD_0
+    glm::vec4 color;     // COLOR_0
 };
 
 // World position p = M·x, clip position = VP·p, normal = normalize((M⁻¹)ᵀ·n): the inverse
@@ -147,7 +147,8 @@ struct SurfaceShader {
         const SurfaceMaterial& m = *material;
         glm::vec2 dst_dx{0.0f}, dst_dy{0.0f};
         if (m.texture) {
-            const glm::vec2 st[4] = {quad.in[0].texcoord, quad.in[1].texcoord, quad.in[2].texcoord, quad.in[3].texcoord};
+            const glm::vec2 st[4] = {quad.in[0].texcoord, quad.in[1].texcoord, quad.in[2].texcoord,
+                                     quad.in[3].texcoord};
             dst_dx = dFdx(st);
             dst_dy = dFdy(st);
         }
@@ -173,8 +174,8 @@ struct SurfaceShader {
                 o.extra_color[1] = glm::vec4(glm::vec3(base), 1.0f);
             } else {
                 const glm::vec3 rgb = glm::vec3(base) * lighting->irradiance(in.world, n);
-                o.color0 = m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a)
-                                                                      : glm::vec4(rgb, 1.0f);
+                o.color0 =
+                    m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a) : glm::vec4(rgb, 1.0f);
             }
         }
     }

@@ -44,13 +44,13 @@ struct ParticleDice {
 // so in the premultiplied draw the upper part of the flame turns into smoke.
 Particle fire_particle(const ParticleEmitter& e, std::uint32_t i, double t) {
     const ParticleDice r{e.seed, i};
-    const float life = 1.0f + 0.8f * r(0);                       // seconds
-    const float s = fract(t / life + r(1));                      // normalised age
+    const float life = 1.0f + 0.8f * r(0);   // seconds
+    const float s = fract(t / life + r(1));  // normalised age
     // Born in an ellipse over the logs, wider than deep: mostly behind the front logs.
     const float radius = std::sqrt(r(2)), phi = glm::two_pi<float>() * r(3);
     const glm::vec2 spawn(5.0f * radius * std::cos(phi), 3.0f * radius * std::sin(phi));
     const float y0 = 2.5f + 1.5f * r(4);
-    const float rise = 9.5f + 5.5f * r(5);                      // height gained over the life
+    const float rise = 9.5f + 5.5f * r(5);  // height gained over the life
     const float swirl = glm::two_pi<float>() * (1.3f * s + r(6));
     const glm::vec2 xz = spawn * (1.0f - 0.7f * s) + 1.8f * s * glm::vec2(std::cos(swirl), std::sin(swirl));
 

@@ -49,8 +49,8 @@ struct Particle {
 // along `direction` (world units as the fireplace's: a fire is about 20 high).
 struct ParticleEmitter {
     ParticleKind kind = ParticleKind::fire;
-    glm::vec3 position{0.0f};                  // centre of the disc the particles are born in
-    glm::vec3 direction{0.0f, 1.0f, 0.0f};     // unit vector the particles rise along
+    glm::vec3 position{0.0f};               // centre of the disc the particles are born in
+    glm::vec3 direction{0.0f, 1.0f, 0.0f};  // unit vector the particles rise along
     int count = 0;
     std::uint32_t seed = 1;
 };
@@ -84,7 +84,7 @@ void build_billboards(std::span<const Particle> particles, std::vector<ParticleV
                       std::vector<std::uint32_t>& indices);
 
 struct ParticleVaryings {
-    glm::vec2 uv;  // texture coordinates of the sprite, (0, 0) .. (1, 1)
+    glm::vec2 uv;                       // texture coordinates of the sprite, (0, 0) .. (1, 1)
     float alpha, heat, shade, variant;  // constant per particle
     static constexpr std::array<Interpolation, 6> interpolation = {Interpolation::smooth, Interpolation::smooth,
                                                                    Interpolation::flat,   Interpolation::flat,
@@ -118,11 +118,11 @@ struct BillboardVertexShader {
 // ---- What a particle writes ------------------------------------------------------------------
 
 enum class ParticleOutput : std::uint8_t {
-    smoke_straight,      // (smoke, a)                               with blend_alpha()
-    fire_additive,       // (fire·a, a)                              with blend_additive()
-    premultiplied_mix,   // mix((smoke·a, a), (fire·a, 0), heat)     with blend_premultiplied_alpha()
-    premultiplied_smoke, // (smoke·a, a)  — the same image as smoke_straight + blend_alpha()
-    premultiplied_fire,  // (fire·a, 0)   — the same image as fire_additive + blend_additive()
+    smoke_straight,       // (smoke, a)                               with blend_alpha()
+    fire_additive,        // (fire·a, a)                              with blend_additive()
+    premultiplied_mix,    // mix((smoke·a, a), (fire·a, 0), heat)     with blend_premultiplied_alpha()
+    premultiplied_smoke,  // (smoke·a, a)  — the same image as smoke_straight + blend_alpha()
+    premultiplied_fire,   // (fire·a, 0)   — the same image as fire_additive + blend_additive()
 };
 
 // The colour of burning gas by heat: dark red embers at 0 to bright orange at 1 (linear RGB,
@@ -138,10 +138,14 @@ inline glm::vec3 fire_color(float heat) {
 inline glm::vec4 particle_color(ParticleOutput output, float a, float heat, const glm::vec3& smoke) {
     const glm::vec3 fire = fire_color(heat);
     switch (output) {
-        case ParticleOutput::smoke_straight: return {smoke, a};
-        case ParticleOutput::fire_additive: return {fire * a, a};
-        case ParticleOutput::premultiplied_smoke: return {smoke * a, a};
-        case ParticleOutput::premultiplied_fire: return {fire * a, 0.0f};
+        case ParticleOutput::smoke_straight:
+            return {smoke, a};
+        case ParticleOutput::fire_additive:
+            return {fire * a, a};
+        case ParticleOutput::premultiplied_smoke:
+            return {smoke * a, a};
+        case ParticleOutput::premultiplied_fire:
+            return {fire * a, 0.0f};
         case ParticleOutput::premultiplied_mix: {
             const glm::vec4 as_alpha(smoke * a, a), as_additive(fire * a, 0.0f);
             return as_alpha * (1.0f - heat) + as_additive * heat;
@@ -155,8 +159,8 @@ inline glm::vec4 particle_color(ParticleOutput output, float a, float heat, cons
 // (few pixels) reads a coarse mip level instead of aliasing. One λ per quad, as llvmpipe does.
 struct ParticleFragmentShader {
     const Texture2D<glm::vec4>* puff = nullptr;  // four density variants in R, G, B, A
-    Sampler sampler;                              // trilinear, clamp to edge (see puff_sampler)
-    glm::vec3 smoke{0.1f};                        // smoke colour (linear), × the particle's shade
+    Sampler sampler;                             // trilinear, clamp to edge (see puff_sampler)
+    glm::vec3 smoke{0.1f};                       // smoke colour (linear), × the particle's shade
     ParticleOutput output = ParticleOutput::smoke_straight;
 
     void operator()(const FragmentQuad<ParticleVaryings>& q, FragmentQuadOut& out) const {
@@ -198,8 +202,7 @@ struct ParticleBuffers {
 // it) with the fragment shader `fs` (a ParticleFragmentShader, or one wrapping it).
 template <class FS>
 void draw_particles(RenderPass& pass, std::span<const Particle> particles, const glm::mat4& view,
-                    const glm::mat4& view_projection, const FS& fs, const BlendState& blend,
-                    ParticleBuffers& buffers) {
+                    const glm::mat4& view_projection, const FS& fs, const BlendState& blend, ParticleBuffers& buffers) {
     build_billboards(particles, buffers.vertices, buffers.indices);
     const BillboardVertexShader vs{view_projection, camera_right(view), camera_up(view)};
     pass.draw(std::span<const ParticleVertex>(buffers.vertices), std::span<const std::uint32_t>(buffers.indices), vs,

@@ -20,12 +20,12 @@
 namespace rk {
 
 struct FrameRequest {
-    std::string frame;             // one of Scene::frames(); empty = the first
-    std::string camera;            // one of Scene::cameras(); empty = the first
+    std::string frame;                    // one of Scene::frames(); empty = the first
+    std::string camera;                   // one of Scene::cameras(); empty = the first
     std::optional<Camera> custom_camera;  // overrides `camera` when set
     int width = 512, height = 512;
-    double time = 0.0;             // seconds, for animated scenes
-    int threads = 0;               // 0 = all hardware threads
+    double time = 0.0;  // seconds, for animated scenes
+    int threads = 0;    // 0 = all hardware threads
 };
 
 // One pass's counters, for --stats.
@@ -35,8 +35,8 @@ struct PassReport {
 };
 
 struct RenderedFrame {
-    Image2D<glm::vec4> color;  // linear, premultiplied
-    Image2D<float> depth;      // the raw depth buffer (window z, cleared to 1)
+    Image2D<glm::vec4> color;                                  // linear, premultiplied
+    Image2D<float> depth;                                      // the raw depth buffer (window z, cleared to 1)
     std::vector<std::pair<std::string, Image2D<float>>> aovs;  // extra named channels
     std::vector<PassReport> passes;                            // in the order they ran
 

@@ -44,7 +44,8 @@ ShadowSceneSetup shadow_scene_setup() {
         // Rotate +y (make_torus's axis) onto `axis`.
         const glm::vec3 y(0.0f, 1.0f, 0.0f);
         const float angle = std::acos(glm::dot(y, axis));
-        const glm::mat4 m = glm::rotate(glm::translate(glm::mat4(1.0f), centre), angle, glm::normalize(glm::cross(y, axis)));
+        const glm::mat4 m =
+            glm::rotate(glm::translate(glm::mat4(1.0f), centre), angle, glm::normalize(glm::cross(y, axis)));
         s.objects.push_back(transformed(make_torus(2.0f, 0.5f, 96, 32), m));
     }
     // The cylinder, r = 1, h = 6, standing on the slab.
@@ -131,9 +132,15 @@ struct ReceiverShader {
         const float visibility = shadow_visibility(map->depth, sampler, pcf, q, b);
         const float lit = albedo * irradiance;
         switch (view) {
-            case View::shaded: out.color0 = glm::vec4(glm::vec3(lit * visibility), 1.0f); break;
-            case View::unshadowed: out.color0 = glm::vec4(glm::vec3(lit), 1.0f); break;
-            case View::mask: out.color0 = grey(visibility); break;
+            case View::shaded:
+                out.color0 = glm::vec4(glm::vec3(lit * visibility), 1.0f);
+                break;
+            case View::unshadowed:
+                out.color0 = glm::vec4(glm::vec3(lit), 1.0f);
+                break;
+            case View::mask:
+                out.color0 = grey(visibility);
+                break;
             case View::projected_depth: {
                 // Projective texturing: the shadow map as a slide projector would throw it.
                 const glm::vec3 p = dehomogenize(q);
@@ -152,8 +159,8 @@ struct ReceiverShader {
 
     // D_t: the shadow map's texel at (s, t) as NEAREST reads it (the border beyond the edges).
     float stored_depth(const glm::vec3& p) const {
-        const glm::ivec2 ij = nearest_texel({map->depth.width, map->depth.height}, sampler.wrap_s, sampler.wrap_t,
-                                            glm::vec2(p.x, p.y));
+        const glm::ivec2 ij =
+            nearest_texel({map->depth.width, map->depth.height}, sampler.wrap_s, sampler.wrap_t, glm::vec2(p.x, p.y));
         return fetch_texel(map->depth, ij, sampler.border_depth);
     }
 };
@@ -191,8 +198,8 @@ struct FaceVertexShader {
 struct FaceShader {
     const ShadowMap* map;
     void operator()(const FaceVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        const glm::ivec2 ij = nearest_texel({map->depth.width, map->depth.height}, Wrap::clamp_to_edge,
-                                            Wrap::clamp_to_edge, in.st);
+        const glm::ivec2 ij =
+            nearest_texel({map->depth.width, map->depth.height}, Wrap::clamp_to_edge, Wrap::clamp_to_edge, in.st);
         out.color0 = grey(linear_light_depth(map->light, map->depth.at(ij.x, ij.y)));
     }
 };
@@ -203,7 +210,8 @@ std::array<glm::vec3, 8> frustum_corners(const ShadowMap& map) {
     const glm::mat4 inv = glm::inverse(map.view_projection());
     std::array<glm::vec3, 8> c;
     for (int i = 0; i < 8; ++i) {
-        const glm::vec4 p = inv * glm::vec4((i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f, 1.0f);
+        const glm::vec4 p =
+            inv * glm::vec4((i & 1) ? 1.0f : -1.0f, (i & 2) ? 1.0f : -1.0f, (i & 4) ? 1.0f : -1.0f, 1.0f);
         c[static_cast<std::size_t>(i)] = dehomogenize(p);
     }
     return c;
@@ -223,7 +231,7 @@ void add_line(std::vector<WireVertex>& out, const glm::mat4& view_projection, co
     const glm::vec2 window_delta = (nb - na) * glm::vec2(0.5f * vp.width, 0.5f * vp.height);
     // ½ pixel in NDC along the minor axis: 2 · ½ / size.
     const glm::vec2 half = std::abs(window_delta.x) >= std::abs(window_delta.y) ? glm::vec2(0.0f, 1.0f / vp.height)
-                                                                                  : glm::vec2(1.0f / vp.width, 0.0f);
+                                                                                : glm::vec2(1.0f / vp.width, 0.0f);
     const auto offset = [&](const glm::vec4& c, float sign) {
         return WireVertex{c + glm::vec4(sign * half * c.w, 0.0f, 0.0f)};
     };
@@ -240,7 +248,7 @@ struct FrameSpec {
     ShadowBias bias;
     std::vector<int> pcf_panels;  // one panel per PCF size (2×2 grid for four)
     bool directional;
-    const char* camera;           // the frame's default camera
+    const char* camera;  // the frame's default camera
 };
 
 ShadowBias no_bias() {
@@ -275,30 +283,90 @@ ShadowBias normal_offset_bias() {
 std::vector<FrameSpec> frame_specs(const ShadowSceneSetup& setup) {
     const ShadowBias course = setup.bias;  // constant 0.003
     return {
-        {"shadows", "the sheet's figure 1a: camera view with shadows and shading (bias 0.003)", View::shaded, course,
-         {1}, false, "sheet"},
-        {"no-shadows", "camera view without shadows (slide 'Kameraansicht ohne Schatten')", View::unshadowed, course,
-         {1}, false, "sheet"},
-        {"light-depth", "the light's depth buffer projected onto the scene (slide 'Tiefenpuffer projiziert auf Szene')",
-         View::projected_depth, course, {1}, false, "sheet"},
-        {"shadow-mask", "result of the depth comparison, white lit / black shadowed (slide 'Shadow Mask')", View::mask,
-         course, {1}, false, "sheet"},
-        {"acne", "shadows without bias: shadow acne (slide 'ohne Shadow Bias')", View::shaded, no_bias(), {1}, false,
+        {"shadows",
+         "the sheet's figure 1a: camera view with shadows and shading (bias 0.003)",
+         View::shaded,
+         course,
+         {1},
+         false,
+         "sheet"},
+        {"no-shadows",
+         "camera view without shadows (slide 'Kameraansicht ohne Schatten')",
+         View::unshadowed,
+         course,
+         {1},
+         false,
+         "sheet"},
+        {"light-depth",
+         "the light's depth buffer projected onto the scene (slide 'Tiefenpuffer projiziert auf Szene')",
+         View::projected_depth,
+         course,
+         {1},
+         false,
+         "sheet"},
+        {"shadow-mask",
+         "result of the depth comparison, white lit / black shadowed (slide 'Shadow Mask')",
+         View::mask,
+         course,
+         {1},
+         false,
+         "sheet"},
+        {"acne",
+         "shadows without bias: shadow acne (slide 'ohne Shadow Bias')",
+         View::shaded,
+         no_bias(),
+         {1},
+         false,
          "closeup"},
-        {"bias", "shadows with the course's constant bias 0.003 (slide 'mit Shadow Bias')", View::shaded, course, {1},
-         false, "closeup"},
-        {"peter-panning", "too much bias (0.03): shadows detach from their casters", View::shaded, constant_bias(0.03f),
-         {1}, false, "closeup"},
-        {"pcf", "PCF side by side: 1x1 | 2x2 bilinear (top), 3x3 | 5x5 (bottom)", View::shaded, course, {1, 2, 3, 5},
-         false, "pcf"},
-        {"slope-scaled", "slope-scaled bias max(0.01(1 - N.L), 0.0005) instead of the constant", View::shaded,
-         slope_scaled_bias(), {1}, false, "closeup"},
-        {"polygon-offset", "polygon offset (factor 2, units 64) in the light pass instead of a bias", View::shaded,
-         polygon_offset_bias(), {1}, false, "closeup"},
-        {"normal-offset", "normal offset (1.5 texels along N) instead of a depth bias", View::shaded,
-         normal_offset_bias(), {1}, false, "closeup"},
-        {"directional", "a directional light (orthographic shadow map fitted to the scene's bounds)", View::shaded,
-         course, {1}, true, "sheet"},
+        {"bias",
+         "shadows with the course's constant bias 0.003 (slide 'mit Shadow Bias')",
+         View::shaded,
+         course,
+         {1},
+         false,
+         "closeup"},
+        {"peter-panning",
+         "too much bias (0.03): shadows detach from their casters",
+         View::shaded,
+         constant_bias(0.03f),
+         {1},
+         false,
+         "closeup"},
+        {"pcf",
+         "PCF side by side: 1x1 | 2x2 bilinear (top), 3x3 | 5x5 (bottom)",
+         View::shaded,
+         course,
+         {1, 2, 3, 5},
+         false,
+         "pcf"},
+        {"slope-scaled",
+         "slope-scaled bias max(0.01(1 - N.L), 0.0005) instead of the constant",
+         View::shaded,
+         slope_scaled_bias(),
+         {1},
+         false,
+         "closeup"},
+        {"polygon-offset",
+         "polygon offset (factor 2, units 64) in the light pass instead of a bias",
+         View::shaded,
+         polygon_offset_bias(),
+         {1},
+         false,
+         "closeup"},
+        {"normal-offset",
+         "normal offset (1.5 texels along N) instead of a depth bias",
+         View::shaded,
+         normal_offset_bias(),
+         {1},
+         false,
+         "closeup"},
+        {"directional",
+         "a directional light (orthographic shadow map fitted to the scene's bounds)",
+         View::shaded,
+         course,
+         {1},
+         true,
+         "sheet"},
     };
 }
 
@@ -355,11 +423,12 @@ public:
 
     RenderedFrame render(const FrameRequest& req) const override {
         const FrameSpec& spec = find_frame(req.frame);
-        const Camera camera = req.custom_camera ? *req.custom_camera : find_camera(req.camera.empty() ? spec.camera : req.camera);
+        const Camera camera =
+            req.custom_camera ? *req.custom_camera : find_camera(req.camera.empty() ? spec.camera : req.camera);
 
         // Pass 1: the shadow map.
-        const LightMatrices light = spec.directional ? directional_light_matrices(sun_direction(), bounds_)
-                                                     : spot_light_matrices(setup_.light);
+        const LightMatrices light =
+            spec.directional ? directional_light_matrices(sun_direction(), bounds_) : spot_light_matrices(setup_.light);
         ShadowMap map = make_shadow_map(setup_.shadow_map_size, light);
         RenderedFrame f;
         {
@@ -429,11 +498,11 @@ private:
         state.raster.cull = CullFace::back;
         state.depth.test = true;
         const ReceiverVertexShader vs{vp_camera, map.world_to_texture()};
-        const ReceiverShader fs{&map,     map.world_to_texture(), setup_.sampler,     spec.bias,
-                               pcf,      view,                   setup_.albedo,      setup_.light,
-                               spec.directional, -sun_direction(), 0.8f};
+        const ReceiverShader fs{&map,          map.world_to_texture(), setup_.sampler,   spec.bias,        pcf, view,
+                                setup_.albedo, setup_.light,           spec.directional, -sun_direction(), 0.8f};
         for (const TriangleMesh& m : setup_.objects)
-            pass.draw(std::span<const MeshVertex>(m.vertices), std::span<const std::uint32_t>(m.indices), vs, fs, state);
+            pass.draw(std::span<const MeshVertex>(m.vertices), std::span<const std::uint32_t>(m.indices), vs, fs,
+                      state);
         if (!overlay) return;
 
         // The light frustum as a wire box; for the spot light its near face shows the shadow map.
@@ -444,13 +513,15 @@ private:
         if (!spec.directional) {
             const FaceVertex face[4] = {{c[0], {0, 0}}, {c[1], {1, 0}}, {c[3], {1, 1}}, {c[2], {0, 1}}};
             const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
-            pass.draw(std::span<const FaceVertex>(face), std::span<const std::uint32_t>(idx), FaceVertexShader{vp_camera},
-                      FaceShader{&map}, overlay_state);
+            pass.draw(std::span<const FaceVertex>(face), std::span<const std::uint32_t>(idx),
+                      FaceVertexShader{vp_camera}, FaceShader{&map}, overlay_state);
         }
         std::vector<WireVertex> lines;
         for (int i = 0; i < 8; ++i)
             for (int bit : {1, 2, 4})
-                if (!(i & bit)) add_line(lines, vp_camera, vp, c[static_cast<std::size_t>(i)], c[static_cast<std::size_t>(i | bit)]);
+                if (!(i & bit))
+                    add_line(lines, vp_camera, vp, c[static_cast<std::size_t>(i)],
+                             c[static_cast<std::size_t>(i | bit)]);
         // Pulled towards the camera so that the edges win over the near face they bound.
         RenderState line_state = overlay_state;
         line_state.raster.polygon_offset = PolygonOffset{true, 0.0f, -64.0f, 0.0f};

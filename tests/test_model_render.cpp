@@ -158,8 +158,9 @@ TEST_CASE("culling: one-sided back faces vanish, double-sided ones are lit from 
         CHECK(f.depth.at(30, 30) == 1.0f);
     }
     SUBCASE("double-sided: drawn, its normal turned towards the viewer") {
-        const RenderedFrame f =
-            render(model_of({quad(0, 0, 1, 1, 0, 0, true)}, {material(glm::vec4(1.0f), Material::AlphaMode::opaque, true)}), aov);
+        const RenderedFrame f = render(
+            model_of({quad(0, 0, 1, 1, 0, 0, true)}, {material(glm::vec4(1.0f), Material::AlphaMode::opaque, true)}),
+            aov);
         CHECK(f.depth.at(30, 30) < 1.0f);
         CHECK(channel(f, "N.Z").at(30, 30) == doctest::Approx(1.0f));
         check_color(f.color.at(30, 30), {1, 1, 1});  // N·V = 1
@@ -197,7 +198,8 @@ TEST_CASE("missing normals: flat normals of each triangle") {
 
 TEST_CASE("frames do not depend on the number of threads") {
     Model m = model_of({quad(0, 0, 1, 1, 0, 0), quad(0.2f, 0.1f, 0.7f, 0.9f, 0.3f, 1)},
-                       {material(glm::vec4(0.3f, 0.6f, 0.9f, 1.0f)), material(glm::vec4(1, 0.5f, 0, 0.5f), Material::AlphaMode::blend)});
+                       {material(glm::vec4(0.3f, 0.6f, 0.9f, 1.0f)),
+                        material(glm::vec4(1, 0.5f, 0, 0.5f), Material::AlphaMode::blend)});
     ModelRenderOptions one, three;
     one.threads = 1;
     three.threads = 3;

@@ -30,9 +30,7 @@ std::string vec(const glm::vec4& v) {
 std::string degrees(float radians) { return num(std::round(glm::degrees(radians) * 10.0f) / 10.0f) + "°"; }
 
 // "1 triangle", "2 triangles".
-std::string count(std::size_t n, const char* noun) {
-    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
+std::string count(std::size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 std::string vertex_count(std::size_t n) { return std::to_string(n) + (n == 1 ? " vertex" : " vertices"); }
 
@@ -44,28 +42,38 @@ void more(std::size_t count) {
 
 const char* mode_name(Material::AlphaMode m) {
     switch (m) {
-        case Material::AlphaMode::opaque: return "OPAQUE";
-        case Material::AlphaMode::mask: return "MASK";
-        case Material::AlphaMode::blend: return "BLEND";
+        case Material::AlphaMode::opaque:
+            return "OPAQUE";
+        case Material::AlphaMode::mask:
+            return "MASK";
+        case Material::AlphaMode::blend:
+            return "BLEND";
     }
     return "?";
 }
 
 const char* wrap_name(TextureImage::Wrap w) {
     switch (w) {
-        case TextureImage::Wrap::repeat: return "repeat";
-        case TextureImage::Wrap::clamp_to_edge: return "clamp";
-        case TextureImage::Wrap::mirrored_repeat: return "mirror";
-        case TextureImage::Wrap::clamp_to_border: return "border";
+        case TextureImage::Wrap::repeat:
+            return "repeat";
+        case TextureImage::Wrap::clamp_to_edge:
+            return "clamp";
+        case TextureImage::Wrap::mirrored_repeat:
+            return "mirror";
+        case TextureImage::Wrap::clamp_to_border:
+            return "border";
     }
     return "?";
 }
 
 const char* light_type(ModelLight::Type t) {
     switch (t) {
-        case ModelLight::Type::directional: return "directional";
-        case ModelLight::Type::point: return "point";
-        case ModelLight::Type::spot: return "spot";
+        case ModelLight::Type::directional:
+            return "directional";
+        case ModelLight::Type::point:
+            return "point";
+        case ModelLight::Type::spot:
+            return "spot";
     }
     return "?";
 }
@@ -100,7 +108,8 @@ void print_materials(const Model& m) {
     line("  materials  " + std::to_string(m.materials.size()));
     for (std::size_t i = 0; i < m.materials.size() && i < max_listed; ++i) {
         const Material& mat = m.materials[i];
-        std::string text = "    " + std::to_string(i) + " '" + mat.name + "': base colour " + vec(mat.base_color_factor);
+        std::string text =
+            "    " + std::to_string(i) + " '" + mat.name + "': base colour " + vec(mat.base_color_factor);
         if (mat.base_color_texture >= 0) text += " x texture " + std::to_string(mat.base_color_texture);
         text += std::string(", ") + mode_name(mat.alpha_mode);
         if (mat.alpha_mode == Material::AlphaMode::mask) text += " cutoff " + num(mat.alpha_cutoff);
@@ -112,14 +121,16 @@ void print_materials(const Model& m) {
     line("  textures   " + std::to_string(m.textures.size()));
     for (std::size_t i = 0; i < m.textures.size() && i < max_listed; ++i) {
         const TextureImage& t = m.textures[i];
-        line("    " + std::to_string(i) + " " + t.source + ": " + std::to_string(t.width) + "x" + std::to_string(t.height) +
-             (t.srgb ? ", sRGB" : ", linear") + ", wrap " + wrap_name(t.wrap_s) + "/" + wrap_name(t.wrap_t));
+        line("    " + std::to_string(i) + " " + t.source + ": " + std::to_string(t.width) + "x" +
+             std::to_string(t.height) + (t.srgb ? ", sRGB" : ", linear") + ", wrap " + wrap_name(t.wrap_s) + "/" +
+             wrap_name(t.wrap_t));
     }
     more(m.textures.size());
 }
 
 void print_cameras_and_lights(const Model& m) {
-    line("  cameras    " + std::to_string(m.cameras.size()) + (m.cameras.empty() ? "" : " (use: render --camera NAME|INDEX)"));
+    line("  cameras    " + std::to_string(m.cameras.size()) +
+         (m.cameras.empty() ? "" : " (use: render --camera NAME|INDEX)"));
     for (std::size_t i = 0; i < m.cameras.size() && i < max_listed; ++i) {
         const ModelCamera& c = m.cameras[i];
         std::string text = "    " + std::to_string(i) + " '" + c.name + "': ";
@@ -166,11 +177,12 @@ void run_info(const InfoArgs& a) {
          vec(0.5f * (m.bounds_min + m.bounds_max)));
     line("  warnings   " + std::to_string(m.warnings.size()));
     for (const std::string& w : m.warnings) line("    " + w);
-    line("  rasterkit renders: every triangle of the scene's meshes with POSITION, NORMAL (flat normals when "
-         "missing), TEXCOORD_0 and COLOR_0; base colour factor x texture x COLOR_0; OPAQUE, MASK and BLEND; "
-         "double-sided; texture wrap modes; the cameras. Not used: lights and KHR_materials_volume (checked and "
-         "listed above); metallic-roughness, normal/occlusion/emissive maps, texture filters, skins, animations, "
-         "morph targets and accessor min/max (not read, so not checked).");
+    line(
+        "  rasterkit renders: every triangle of the scene's meshes with POSITION, NORMAL (flat normals when "
+        "missing), TEXCOORD_0 and COLOR_0; base colour factor x texture x COLOR_0; OPAQUE, MASK and BLEND; "
+        "double-sided; texture wrap modes; the cameras. Not used: lights and KHR_materials_volume (checked and "
+        "listed above); metallic-roughness, normal/occlusion/emissive maps, texture filters, skins, animations, "
+        "morph targets and accessor min/max (not read, so not checked).");
 }
 
 }  // namespace rk::cli

@@ -58,12 +58,14 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         throw UsageError("--frame " + a.frame + ": named frames belong to built-in scenes; a model has none");
     if (!is_model && a.stage) throw UsageError("--stage applies to --model (a built-in scene has its own set)");
     if (!a.camera.camera.empty() && a.camera.any_look_at())
-        throw UsageError("--camera " + a.camera.camera + " cannot be combined with --eye/--target/--up/--fov/--near/--far");
+        throw UsageError("--camera " + a.camera.camera +
+                         " cannot be combined with --eye/--target/--up/--fov/--near/--far");
     if (!a.frames.empty() && a.time_option && a.time_option->count())
         throw UsageError("--time and --frames exclude each other (a sequence's time is frame / fps)");
     if (!(a.fps > 0.0) || !std::isfinite(a.fps)) throw UsageError("--fps must be a positive number");
     if (!std::isfinite(a.time)) throw UsageError("--time must be a finite number of seconds");
-    const bool any_exr = std::any_of(a.outputs.begin(), a.outputs.end(), [](const std::string& p) { return has_extension(p, ".exr"); });
+    const bool any_exr =
+        std::any_of(a.outputs.begin(), a.outputs.end(), [](const std::string& p) { return has_extension(p, ".exr"); });
     if (a.half && !any_exr) throw UsageError("--half applies to .exr output only (PNG is always 8-bit)");
     for (const std::string& out : a.outputs) {
         // Only the extension here (a usage error); the folders are checked once the flags are
@@ -72,7 +74,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         if (!a.frames.empty() && !has_frame_pattern(out))
             throw UsageError("--out " + out + ": a sequence needs '#' for the frame number, e.g. frames/f_####.png");
         if (a.frames.empty() && has_frame_pattern(out))
-            throw UsageError("--out " + out + ": '#' is a frame-number pattern; give --frames A-B to render a sequence");
+            throw UsageError("--out " + out +
+                             ": '#' is a frame-number pattern; give --frames A-B to render a sequence");
     }
 }
 
@@ -80,8 +83,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
 // view, orbiting with time.
 FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height) {
     for (const std::string& name : aovs)
-        if (name != "all" && std::find(standard_aov_names().begin(), standard_aov_names().end(), name) ==
-                                 standard_aov_names().end())
+        if (name != "all" &&
+            std::find(standard_aov_names().begin(), standard_aov_names().end(), name) == standard_aov_names().end())
             throw UsageError("--aov " + name + ": a model has no such AOV (it has: " + aov_list_text() + ")");
     const auto start = std::chrono::steady_clock::now();
     const Model model = load_model(a.model);
@@ -94,7 +97,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
                               : default_height;
     }
     const auto has = [&](const char* n) {
-        return std::find(aovs.begin(), aovs.end(), n) != aovs.end() || std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
+        return std::find(aovs.begin(), aovs.end(), n) != aovs.end() ||
+               std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
     };
     ModelRenderOptions options;
     options.stage = a.stage;
@@ -160,8 +164,12 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     a.scene_option = cmd->add_option("--scene", a.scene, "built-in scene (default basic; see `rasterkit scenes`)")
                          ->type_name("NAME")
                          ->group("Input");
-    cmd->add_option("--frame", a.frame, "named frame of the scene (default: its first)")->type_name("NAME")->group("Input");
-    CLI::Option* model = cmd->add_option("--model", a.model, "model file to render: .gltf, .glb or .obj")->type_name("FILE")->group("Input");
+    cmd->add_option("--frame", a.frame, "named frame of the scene (default: its first)")
+        ->type_name("NAME")
+        ->group("Input");
+    CLI::Option* model = cmd->add_option("--model", a.model, "model file to render: .gltf, .glb or .obj")
+                             ->type_name("FILE")
+                             ->group("Input");
     model->excludes(a.scene_option);
     cmd->add_flag("--stage", a.stage, "models: add a ground plane, a sun and its shadows")->group("Input");
     a.camera.add_to(*cmd);
@@ -182,7 +190,9 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     cmd->add_option("--fps", a.fps, "frames per second of a sequence: frame n is at time n / fps (default 24)")
         ->type_name("FPS")
         ->group("Sequence");
-    a.time_option = cmd->add_option("--time", a.time, "time in seconds of a single frame (default 0)")->type_name("SECONDS")->group("Sequence");
+    a.time_option = cmd->add_option("--time", a.time, "time in seconds of a single frame (default 0)")
+                        ->type_name("SECONDS")
+                        ->group("Sequence");
     cmd->add_flag("--stats", a.stats, "print each pass's triangle and fragment counts and times to stderr")
         ->group("Other");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core); output is the same for any")
@@ -201,7 +211,8 @@ void run_render(const RenderArgs& a) {
     const FrameRange range = a.frames.empty() ? FrameRange{} : parse_frame_range(a.frames);
     const auto paths_of = [&](int frame) {
         std::vector<std::string> paths;
-        for (const std::string& out : a.outputs) paths.push_back(a.frames.empty() ? out : expand_frame_pattern(out, frame));
+        for (const std::string& out : a.outputs)
+            paths.push_back(a.frames.empty() ? out : expand_frame_pattern(out, frame));
         return paths;
     };
     // A missing output folder is found before the model is even loaded.

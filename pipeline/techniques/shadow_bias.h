@@ -33,11 +33,11 @@ enum class DepthBias : std::uint8_t { none, constant, slope_scaled };
 
 struct ShadowBias {
     DepthBias depth = DepthBias::constant;
-    float constant = 0.003f;             // b (window depth), the course's shadow_bias
-    float slope_scale = 0.0f;            // k of max(k·(1 − N·L), b_min) (window depth)
-    float slope_min = 0.0f;              // b_min
-    PolygonOffset polygon_offset;        // for the light pass (pipeline/techniques/shadow_pass.h)
-    float normal_offset_texels = 0.0f;   // k of p + k·w_texel·N; 0 = off
+    float constant = 0.003f;            // b (window depth), the course's shadow_bias
+    float slope_scale = 0.0f;           // k of max(k·(1 − N·L), b_min) (window depth)
+    float slope_min = 0.0f;             // b_min
+    PolygonOffset polygon_offset;       // for the light pass (pipeline/techniques/shadow_pass.h)
+    float normal_offset_texels = 0.0f;  // k of p + k·w_texel·N; 0 = off
 };
 
 // The depth bias subtracted from the receiver's reference depth D_ref before the comparison
@@ -46,8 +46,10 @@ struct ShadowBias {
 // n_dot_l is clamped to [0, 1] (a surface facing away is unlit anyway).
 inline float shadow_bias(const ShadowBias& b, float n_dot_l) {
     switch (b.depth) {
-        case DepthBias::none: return 0.0f;
-        case DepthBias::constant: return b.constant;
+        case DepthBias::none:
+            return 0.0f;
+        case DepthBias::constant:
+            return b.constant;
         case DepthBias::slope_scaled:
             return std::max(b.slope_scale * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)), b.slope_min);
     }
