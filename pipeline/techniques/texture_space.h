@@ -21,18 +21,16 @@
 // everywhere, so there the division is a no-op and may be skipped.
 #pragma once
 
+#include "pipeline/techniques/clip_space.h"
+
 #include <glm/glm.hpp>
 
 namespace rk {
 
 // The slide's matrix: x, y from clip space to homogeneous texture space; z and w unchanged.
 inline glm::mat4 homogeneous_texture_space() {
-    glm::mat4 m(1.0f);  // glm is column-major: m[column][row]
-    m[0][0] = 0.5f;
-    m[1][1] = 0.5f;
-    m[3][0] = 0.5f;  // x' = 0.5·x + 0.5·w
-    m[3][1] = 0.5f;  // y' = 0.5·y + 0.5·w
-    return m;
+    // = clip_space_translation(½, ½)·clip_space_scale(½, ½); the products are exact.
+    return clip_space_translation(glm::vec2(0.5f)) * clip_space_scale(glm::vec2(0.5f));
 }
 
 // The shadow-mapping variant: z is mapped too, z' = 0.5·z + 0.5·w, so that after the division
@@ -48,5 +46,31 @@ inline glm::mat4 shadow_texture_space() {
 
 // The perspective division p.xyz / p.w (GLSL textureProj does it inside the lookup).
 inline glm::vec3 dehomogenize(const glm::vec4& p) { return glm::vec3(p) / p.w; }
+
+// The planar reflection's lookup matrix (the course's RVP_to_tex):
+//     RVP_to_tex = T(½)·S(½)·P·V = homogeneous_texture_space()·P·V
+// with V the mirrored view V_reflected = V_camera·R (planar_reflection.h) and P the projection the
+// reflection map was rendered with (usually P_oblique, oblique_projection.h — it differs from the
+// camera's only in the third row, which the texture lookup does not use). A world point x is
+// looked up at (RVP_to_tex·(x, 1)).xy / w.
+//
+// Point or direction? The water shader can project the water point P itself, RVP_to_tex·(P, 1),
+// or the reflection direction r = reflect(d, n) as a point at infinity, RVP_to_tex·(r, 0) (the
+// course's water shader does the latter, so that a wave normal n bends the lookup). For flat water
+// the two are the same point of the map: R·(r, 0) = (H·H·d, 0) = (d, 0) (H the Householder part,
+// H·H = I), so the direction variant projects the view direction d from the camera's eye E, while
+// the point variant projects P = E + t·d. A perspective P has no constant term in x, y and w
+// (its fourth column is (0, 0, p_z, 0)) and V·(E, 1) = (0, 0, 0, 1), hence
+//     clip(P) = t·clip(d, 0) + (0, 0, p_z, 0)
+// and x/w, y/w agree exactly, at every distance. In float they differ by rounding only, and that
+// rounding is not the same: V·(P, 1) subtracts the large camera translation from P, which near the
+// camera (t small) cancels to a small difference, so the point variant's texture coordinate has a
+// relative error ≈ ε·|E|/t there (ε = 2⁻²⁴), while the direction variant has no cancellation and is
+// accurate at every distance. Far from the camera both are accurate to a few ε. With waves (n not
+// the plane's normal) only the direction variant sees the normal; it treats the reflected scene as
+// infinitely far away, so the bend is the same angle whatever the distance of what is reflected.
+inline glm::mat4 reflection_texture_matrix(const glm::mat4& projection, const glm::mat4& view) {
+    return homogeneous_texture_space() * projection * view;
+}
 
 }  // namespace rk
