@@ -172,3 +172,170 @@ TEST_CASE("oblique near plane: the original near plane gives back the projection
         CHECK(c.z < -c.w);
     }
 }
+
+// ---- Rendering with the oblique matrix ----------------------------------------------------------
+
+namespace {
+
+struct Scene {
+    Setup s;
+    std::vector<glm::vec3> world;  // three per triangle
+};
+
+// Triangles straddling the plane inside the view frustum, between 2·near and half the far
+// distance, each about a tenth of the image across.
+Scene random_scene(std::mt19937& rng, int triangles) {
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    Scene sc;
+    for (;;) {
+        sc.s = random_setup(rng);
+        sc.s.far_plane = std::min(sc.s.far_plane, 60.0f * sc.s.near_plane);
+        sc.s.projection = glm::perspective(glm::radians(55.0f), 1.0f, sc.s.near_plane, sc.s.far_plane);
+        sc.s.oblique = oblique_near_plane(sc.s.projection, sc.s.view_plane);
+        const glm::mat4 inv_p = glm::inverse(sc.s.projection), inv_v = glm::inverse(sc.s.view);
+        sc.world.clear();
+        for (int tries = 0; tries < 20 * triangles && int(sc.world.size()) < 3 * triangles; ++tries) {
+            const glm::vec4 f = inv_p * glm::vec4(0.8f * u(rng), 0.8f * u(rng), 1.0f, 1.0f);
+            const glm::vec3 ray = glm::vec3(f) / f.w;
+            const float hit = -sc.s.view_plane.w / glm::dot(glm::vec3(sc.s.view_plane), ray);
+            const float t = hit * (1.0f + 0.1f * u(rng));
+            const float dist = t * sc.s.far_plane;
+            if (!(dist > 2.0f * sc.s.near_plane && dist < 0.5f * sc.s.far_plane)) continue;
+            const glm::vec3 centre = ray * t;
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 off(u(rng), u(rng), u(rng));
+                sc.world.push_back(glm::vec3(inv_v * glm::vec4(centre + off * (0.2f * dist), 1.0f)));
+            }
+        }
+        if (int(sc.world.size()) == 3 * triangles) return sc;
+    }
+}
+
+glm::vec4 tag(int triangle) { return {float(triangle + 1) / 256.0f, 0.5f, float(triangle % 7) / 8.0f, 1.0f}; }
+
+// The scene through `matrix` (world → clip); with clip_plane, gl_ClipDistance[0] = dot(plane, x).
+GlDraw scene_draw(const Scene& sc, const glm::mat4& matrix, bool clip_plane) {
+    GlDraw d;
+    d.depth_test = true;
+    d.interpolation = oracle::Interpolation::flat;
+    d.clip_distances = clip_plane ? 1 : 0;
+    for (std::size_t i = 0; i < sc.world.size(); ++i) {
+        GlVertex v = vertex(matrix * glm::vec4(sc.world[i], 1.0f), tag(int(i / 3)));
+        if (clip_plane) v.clip_distance[0] = glm::dot(sc.s.world_plane, glm::vec4(sc.world[i], 1.0f));
+        d.vertices.push_back(v);
+    }
+    return d;
+}
+
+// The distance in pixels from the centre of pixel (x, y) to the plane's image: the nearest of the
+// segments along which the plane cuts a triangle, projected to window coordinates. Differences
+// caused by where the cut is made must lie within one pixel of it.
+double distance_to_plane_image(const Scene& sc, int x, int y, int w, int h) {
+    const glm::dmat4 vp = glm::dmat4(sc.s.projection) * glm::dmat4(sc.s.view);
+    const glm::dvec2 centre(x + 0.5, y + 0.5);
+    double best = 1e300;
+    for (std::size_t t = 0; t + 2 < sc.world.size(); t += 3) {
+        glm::dvec2 ends[2];
+        int found = 0;
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 a(sc.world[t + k]), b(sc.world[t + (k + 1) % 3]);
+            const double sa = glm::dot(glm::dvec4(sc.s.world_plane), glm::dvec4(a, 1.0));
+            const double sb = glm::dot(glm::dvec4(sc.s.world_plane), glm::dvec4(b, 1.0));
+            if ((sa < 0.0) == (sb < 0.0) || found == 2) continue;
+            const glm::dvec4 c = vp * glm::dvec4(a + (b - a) * (sa / (sa - sb)), 1.0);
+            ends[found++] = glm::dvec2((c.x / c.w + 1.0) * 0.5 * w, (c.y / c.w + 1.0) * 0.5 * h);
+        }
+        if (found < 2) continue;
+        const glm::dvec2 d = ends[1] - ends[0];
+        const double s = std::clamp(glm::dot(centre - ends[0], d) / std::max(glm::dot(d, d), 1e-300), 0.0, 1.0);
+        best = std::min(best, glm::length(centre - (ends[0] + s * d)));
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST_CASE("oblique projection versus the standard one with gl_ClipDistance at the same plane") {
+    std::mt19937 rng(93);
+    const int w = 128, h = 128;
+    int total_diff = 0, total_covered = 0, along_cut = 0;
+    double worst_distance = 0.0;
+    for (int c = 0; c < 8; ++c) {
+        const Scene sc = random_scene(rng, 150);
+        const glm::mat4 vp = sc.s.projection * sc.s.view, vo = sc.s.oblique * sc.s.view;
+        const GlFrame a = render_rk({w, h}, {scene_draw(sc, vp, true)});
+        const GlFrame b = render_rk({w, h}, {scene_draw(sc, vo, false)});
+        int diff = 0, covered = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const bool cov = a.color_at(x, y).a != 0.0f;
+                covered += cov;
+                const double dist = distance_to_plane_image(sc, x, y, w, h);
+                along_cut += cov && dist <= 1.0;
+                if (a.color_at(x, y) == b.color_at(x, y)) continue;
+                ++diff;
+                worst_distance = std::max(worst_distance, dist);
+            }
+        CAPTURE(c);
+        CHECK(covered > w * h / 10);
+        total_diff += diff;
+        total_covered += covered;
+    }
+    MESSAGE("8 cameras: " << total_covered << " covered pixels, " << along_cut << " of them within 1 px of a cut, "
+                          << total_diff << " differ, at most " << worst_distance << " px from the plane's image");
+    CHECK(along_cut > 2000);  // the plane does cut what is visible
+    CHECK(worst_distance <= 1.0);
+}
+
+TEST_CASE("oblique projection: rasterkit against OpenGL with the same matrix") {
+    std::mt19937 rng(94);
+    const int w = 128, h = 128;
+    const double tol = std::ldexp(1.0, -20);
+    int colour_diff = 0, depth_off = 0, gl_off = 0, covered = 0;
+    double worst_depth = 0.0, worst_distance = 0.0;
+    for (int c = 0; c < 8; ++c) {
+        const Scene sc = random_scene(rng, 150);
+        const GlDraw d = scene_draw(sc, sc.s.oblique * sc.s.view, false);
+        const GlFrame g = gl().render({w, h}, {d});
+        const GlFrame r = render_rk({w, h}, {d});
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const glm::vec4 rc = r.color_at(x, y);
+                covered += rc.a != 0.0f;
+                if (rc != g.color_at(x, y)) {
+                    ++colour_diff;
+                    worst_distance = std::max(worst_distance, distance_to_plane_image(sc, x, y, w, h));
+                    continue;
+                }
+                if (rc.a == 0.0f) continue;
+                const double dz = std::abs(double(r.depth_at(x, y)) - double(g.depth_at(x, y)));
+                if (dz > tol) {
+                    // As in test_depth.cpp: accepted only if rasterkit is the closer to the exact depth.
+                    const int t = static_cast<int>(std::lround(rc.r * 256.0f)) - 1;
+                    const GlVertex* v = &d.vertices[static_cast<std::size_t>(3 * t)];
+                    const glm::dvec2 n = ndc_of_pixel(x, y, w, h);
+                    const auto l = clip_barycentrics(v[0].position, v[1].position, v[2].position, n.x, n.y);
+                    REQUIRE(l.has_value());
+                    double zc = 0.0, wc = 0.0;
+                    for (int k = 0; k < 3; ++k) {
+                        zc += (*l)[k] * v[k].position.z;
+                        wc += (*l)[k] * v[k].position.w;
+                    }
+                    const double exact = 0.5 * zc / wc + 0.5;
+                    if (std::abs(exact - r.depth_at(x, y)) <= std::abs(exact - g.depth_at(x, y))) {
+                        ++gl_off;
+                        continue;
+                    }
+                    ++depth_off;
+                }
+                worst_depth = std::max(worst_depth, dz);
+            }
+    }
+    MESSAGE("8 cameras, " << covered << " covered pixels: " << colour_diff << " differ in colour (at most "
+                          << worst_distance << " px from the plane's image), worst depth difference "
+                          << worst_depth << ", " << gl_off << " pixels where llvmpipe is the farther from the exact depth");
+    CHECK(covered > 8 * w * h / 10);
+    CHECK(colour_diff == 0);
+    CHECK(depth_off == 0);
+    CHECK(worst_depth <= tol);
+}
