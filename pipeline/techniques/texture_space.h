@@ -64,9 +64,12 @@ inline glm::vec3 dehomogenize(const glm::vec4& p) { return glm::vec3(p) / p.w; }
 //     clip(P) = t·clip(d, 0) + (0, 0, p_z, 0)
 // and x/w, y/w agree exactly, at every distance. In float they differ by rounding only, and that
 // rounding is not the same: V·(P, 1) subtracts the large camera translation from P, which near the
-// camera (t small) cancels to a small difference, so the point variant's texture coordinate has a
-// relative error ≈ ε·|E|/t there (ε = 2⁻²⁴), while the direction variant has no cancellation and is
-// accurate at every distance. Far from the camera both are accurate to a few ε. With waves (n not
+// camera (t small) cancels to a small difference, so the point variant's texture coordinate is off
+// by up to ≈ 5·ε·|E|/t there (ε = 2⁻²⁴; the factor measured in tests/test_planar_reflection.cpp),
+// while the direction variant, whose P − E is exact in float for P near E, stays within a few ε at
+// every distance. From the course's camera (|E| ≈ 1060) the water is at least 120 units away and
+// the two differ by < 10⁻⁶; from a camera 0.8 units above the water the point variant is off by
+// 1.2·10⁻⁴ at 1.5 units (0.06 texel of a 512² map). Far from the camera both are accurate. With waves (n not
 // the plane's normal) only the direction variant sees the normal; it treats the reflected scene as
 // infinitely far away, so the bend is the same angle whatever the distance of what is reflected.
 inline glm::mat4 reflection_texture_matrix(const glm::mat4& projection, const glm::mat4& view) {
