@@ -24,7 +24,8 @@ TEST_CASE("transmittance: T(s) = e^(−σ_t·s), five units of water give (0.6, 
     CHECK(std::abs(t5.g - 0.8f) < 2.4e-7f);
     CHECK(transmittance(sigma, 0.0f) == glm::vec3(1.0f));  // e^0 = 1 exactly
     for (float s : {0.5f, 3.0f, 40.0f, 300.0f})
-        for (int i = 0; i < 3; ++i) CHECK(transmittance(sigma, s)[i] == doctest::Approx(std::exp(-double(sigma[i]) * s)).epsilon(1e-6));
+        for (int i = 0; i < 3; ++i)
+            CHECK(transmittance(sigma, s)[i] == doctest::Approx(std::exp(-double(sigma[i]) * s)).epsilon(1e-6));
     const float inf = std::numeric_limits<float>::infinity();
     CHECK(transmittance(sigma, inf) == glm::vec3(0.0f));
     CHECK(transmittance(glm::vec3(0.0f, 0.1f, 0.0f), inf) == glm::vec3(1.0f, 0.0f, 1.0f));
@@ -32,9 +33,8 @@ TEST_CASE("transmittance: T(s) = e^(−σ_t·s), five units of water give (0.6, 
 
 TEST_CASE("under-water lengths against hand-derived geometry") {
     const float h = 30.0f;
-    // Camera 9 units above the water at (0, 39, 12), point 3 units under it at (0, 27, 0): the
-    // segment has length √(12² + 12²)·... : Δ = (0, 12, 12), L = 12√2; the part below y = 30 is
-    // the fraction 3/12 of it: 3√2.
+    // Camera 9 units above the water at (0, 39, 12), point 3 units under it at (0, 27, 0):
+    // Δ = (0, 12, 12), L = 12√2, and the part below y = 30 is the fraction 3/12 of it: 3√2.
     CHECK(underwater_length_to_eye({0, 27, 0}, {0, 39, 12}, h) == doctest::Approx(3.0 * std::sqrt(2.0)).epsilon(1e-6));
     // A 3-4-5 triangle: point 4 deep, eye 4 above, 6 apart horizontally: L = 10, half below.
     CHECK(underwater_length_to_eye({0, 26, 0}, {6, 34, 0}, h) == doctest::Approx(5.0).epsilon(1e-6));
@@ -53,7 +53,8 @@ TEST_CASE("under-water lengths against hand-derived geometry") {
     // The course's sun, propagating along normalize(−0.5, −0.8, 0.9): toward it is the opposite,
     // elevation asin(0.8/√1.7); 10 units deep → 10·√1.7/0.8.
     const glm::vec3 toward_sun = -glm::normalize(glm::vec3(-0.5f, -0.8f, 0.9f));
-    CHECK(underwater_length_to_sun({0, 20, 0}, toward_sun, h) == doctest::Approx(10.0 * std::sqrt(1.7) / 0.8).epsilon(1e-6));
+    CHECK(underwater_length_to_sun({0, 20, 0}, toward_sun, h) ==
+          doctest::Approx(10.0 * std::sqrt(1.7) / 0.8).epsilon(1e-6));
 }
 
 // ---- The terrain shader's absorption, rendered by the pipeline ---------------------------------
@@ -90,11 +91,20 @@ struct AbsorptionFS {
         const float d_sun = underwater_length_to_sun(in.world, toward_sun, water_height);
         float s = 0.0f;
         switch (paths) {
-            case Paths::both: s = d_eye + d_sun; break;
-            case Paths::eye_only: s = d_eye; break;
-            case Paths::sun_only: s = d_sun; break;
-            case Paths::none: break;
-            case Paths::lengths: out.color0 = glm::vec4(d_eye, d_sun, 0.0f, 1.0f); return;
+            case Paths::both:
+                s = d_eye + d_sun;
+                break;
+            case Paths::eye_only:
+                s = d_eye;
+                break;
+            case Paths::sun_only:
+                s = d_sun;
+                break;
+            case Paths::none:
+                break;
+            case Paths::lengths:
+                out.color0 = glm::vec4(d_eye, d_sun, 0.0f, 1.0f);
+                return;
         }
         glm::vec3 color = albedo;
         if (paths != Paths::none) color *= transmittance(sigma_t, s);
@@ -110,7 +120,8 @@ const glm::vec3 toward_sun = -glm::normalize(glm::vec3(-0.5f, -0.8f, 0.9f));
 // A slope from 12 under the water to 4 above it, or a flat bottom `depth` under the water.
 RenderTarget render_terrain(Paths paths, bool flat_bottom, float depth = 6.0f) {
     std::vector<WorldVertex> v;
-    const float y_near = flat_bottom ? water - depth : water + 4.0f, y_far = flat_bottom ? water - depth : water - 12.0f;
+    const float y_near = flat_bottom ? water - depth : water + 4.0f,
+                y_far = flat_bottom ? water - depth : water - 12.0f;
     const glm::vec3 q[4] = {{-60, y_near, 10}, {60, y_near, 10}, {60, y_far, -80}, {-60, y_far, -80}};
     for (int i : {0, 1, 2, 0, 2, 3}) v.push_back({q[i]});
     const glm::mat4 vp = glm::perspective(glm::radians(60.0f), 1.0f, 0.5f, 300.0f) *

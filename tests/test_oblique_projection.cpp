@@ -71,7 +71,7 @@ TEST_CASE("oblique near plane: the plane maps to z_ndc = −1, behind it is clip
         for (int k = 0; k < 200; ++k) {
             // A view ray through a random point of the image and where it meets the plane.
             const glm::vec4 far_point = inv_p * glm::vec4(u(rng), u(rng), 1.0f, 1.0f);
-            const glm::vec3 ray = glm::vec3(far_point) / far_point.w;  // view space, on the far plane
+            const glm::vec3 ray = glm::vec3(far_point) / far_point.w;                    // view space, on the far plane
             const float hit = -s.view_plane.w / glm::dot(glm::vec3(s.view_plane), ray);  // fraction of ray
             // x, y and w are the standard projection's, bit for bit (their rows are untouched).
             const glm::vec4 p(ray * (0.01f + 0.99f * pos(rng)), 1.0f);
@@ -332,8 +332,8 @@ TEST_CASE("oblique projection: rasterkit against OpenGL with the same matrix") {
             }
     }
     MESSAGE("8 cameras, " << covered << " covered pixels: " << colour_diff << " differ in colour (at most "
-                          << worst_distance << " px from the plane's image), worst depth difference "
-                          << worst_depth << ", " << gl_off << " pixels where llvmpipe is the farther from the exact depth");
+                          << worst_distance << " px from the plane's image), worst depth difference " << worst_depth
+                          << ", " << gl_off << " pixels where llvmpipe is the farther from the exact depth");
     CHECK(covered > 8 * w * h / 10);
     CHECK(colour_diff == 0);
     CHECK(depth_off == 0);

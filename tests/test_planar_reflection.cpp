@@ -81,11 +81,12 @@ TEST_CASE("the reflection matrix mirrors points, is an involution and has determ
         const glm::mat4 rr = r * r;
         for (int c = 0; c < 4; ++c)
             for (int k = 0; k < 4; ++k)
-                worst_inv = std::max(worst_inv, std::abs(double(rr[c][k]) - (c == k ? 1.0 : 0.0)) / (c == 3 ? size : 1.0));
+                worst_inv =
+                    std::max(worst_inv, std::abs(double(rr[c][k]) - (c == k ? 1.0 : 0.0)) / (c == 3 ? size : 1.0));
         worst_det = std::max(worst_det, std::abs(double(glm::determinant(r)) + 1.0));
     }
-    MESSAGE("mirror: midpoint off the plane " << worst_mid << ", x' − x off the normal " << worst_par
-                                              << ", R·R − I " << worst_inv << ", |det + 1| " << worst_det
+    MESSAGE("mirror: midpoint off the plane " << worst_mid << ", x' − x off the normal " << worst_par << ", R·R − I "
+                                              << worst_inv << ", |det + 1| " << worst_det
                                               << " (relative to the scene size)");
     // Observed 1.9e-7, 2.6e-7, 5.4e-7 and 3.6e-7; margin ×3 or more each.
     CHECK(worst_mid < 6e-7);
@@ -95,7 +96,8 @@ TEST_CASE("the reflection matrix mirrors points, is an involution and has determ
     // The horizontal case is the general one with n = (0, 1, 0), w = −h, and the slide's
     // translate(0, 2h, 0)·scale(1, −1, 1) — bit for bit.
     for (float h : {0.0f, 30.0f, -7.25f, 1234.5f}) {
-        const glm::mat4 slide = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0, 2 * h, 0)), glm::vec3(1, -1, 1));
+        const glm::mat4 slide =
+            glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0, 2 * h, 0)), glm::vec3(1, -1, 1));
         CHECK(reflection_about_height(h) == reflection_matrix(glm::vec4(0, 1, 0, -h)));
         CHECK(reflection_about_height(h) == slide);
         const glm::vec4 m = reflection_about_height(h) * glm::vec4(3, h + 5, -2, 1);
@@ -156,9 +158,10 @@ TEST_CASE("the mirrored pass keeps front faces front with the clockwise front fa
     std::vector<glm::vec3> pos;
     std::vector<glm::vec4> col;
     for (int i = 0; i < 6; ++i) {
-        const glm::mat4 model = glm::scale(glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(8 * u(rng), 36 + 3 * u(rng), -20 + 6 * u(rng))),
-                                                       3.0f * u(rng), glm::vec3(u(rng), u(rng), 1.0f)),
-                                           glm::vec3(2.0f));
+        const glm::mat4 model = glm::scale(
+            glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(8 * u(rng), 36 + 3 * u(rng), -20 + 6 * u(rng))),
+                        3.0f * u(rng), glm::vec3(u(rng), u(rng), 1.0f)),
+            glm::vec3(2.0f));
         add_cube(pos, col, model, i);
     }
     const glm::vec3 eye(0, 45, 10);
@@ -167,7 +170,7 @@ TEST_CASE("the mirrored pass keeps front faces front with the clockwise front fa
     const GlFrameSpec spec{96, 96};
     const GlDraw all = mirrored_draw(pos, col, clip);
     GlDraw cw = all;
-    cw.cull = true;  // GL_BACK
+    cw.cull = true;          // GL_BACK
     cw.front_face = 0x0900;  // GL_CW
     GlDraw ccw = cw;
     ccw.front_face = 0x0901;  // GL_CCW: wrong for the mirrored pass
@@ -220,9 +223,8 @@ TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity 
         const glm::vec4 view_plane = transform_plane(v_reflected, plane_facing(water, cam.eye));
         const glm::mat4 p_oblique = oblique_near_plane(proj, view_plane);
         const glm::mat4 rvp = reflection_texture_matrix(p_oblique, v_reflected);
-        const glm::dmat4 vp_exact =
-            glm::perspective(glm::radians(60.0), 1.0, 1.0, 2500.0) *
-            glm::lookAt(glm::dvec3(cam.eye), glm::dvec3(target), glm::dvec3(0, 1, 0));
+        const glm::dmat4 vp_exact = glm::perspective(glm::radians(60.0), 1.0, 1.0, 2500.0) *
+                                    glm::lookAt(glm::dvec3(cam.eye), glm::dvec3(target), glm::dvec3(0, 1, 0));
         const glm::dmat4 inv_vp = glm::inverse(vp_exact);
         const int size = 512;
         double worst_point_far = 0.0, worst_dir = 0.0, worst_point_scaled = 0.0, worst_point_near = 0.0;
@@ -245,7 +247,8 @@ TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity 
                 const glm::vec3 td = dehomogenize(rvp * glm::vec4(r, 0.0f));
                 const glm::dvec4 c = vp_exact * glm::dvec4(glm::dvec3(p), 1.0);  // P as stored in float
                 const glm::dvec2 expect = 0.5 * glm::dvec2(c.x, c.y) / c.w + 0.5;
-                worst_pixel = std::max(worst_pixel, glm::length(expect - glm::dvec2((x + 0.5) / size, (y + 0.5) / size)));
+                worst_pixel =
+                    std::max(worst_pixel, glm::length(expect - glm::dvec2((x + 0.5) / size, (y + 0.5) / size)));
                 const double ep = glm::length(glm::dvec2(tp.x, tp.y) - expect);
                 const double ed = glm::length(glm::dvec2(td.x, td.y) - expect);
                 worst_dir = std::max(worst_dir, ed);
@@ -257,8 +260,9 @@ TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity 
                 ++samples;
             }
         MESSAGE(cam.name << ": " << samples << " water pixels from " << nearest << " units on; worst texture-coordinate"
-                         << " error: direction " << worst_dir << ", point " << worst_point_near << " (nearer than 500) / "
-                         << worst_point_far << " (farther); point error / (ε·|E|/distance) ≤ " << worst_point_scaled
+                         << " error: direction " << worst_dir << ", point " << worst_point_near
+                         << " (nearer than 500) / " << worst_point_far
+                         << " (farther); point error / (ε·|E|/distance) ≤ " << worst_point_scaled
                          << "; P (float) off its pixel centre by " << worst_pixel);
         CAPTURE(cam.name);
         CHECK(samples > 5000);

@@ -18,9 +18,7 @@ namespace rk {
 
 // σ_t chosen so that 5 units of water transmit (0.6, 0.8, 0.8): e^(−5σ) = c ⇔ σ = −ln(c)/5
 // = −0.2·ln(c). Red is absorbed most, so deep water turns blue-green.
-inline glm::vec3 water_extinction() {
-    return -0.2f * glm::vec3(std::log(0.6f), std::log(0.8f), std::log(0.8f));
-}
+inline glm::vec3 water_extinction() { return -0.2f * glm::vec3(std::log(0.6f), std::log(0.8f), std::log(0.8f)); }
 
 // T(s) = e^(−σ_t·s) per channel. s = +∞ (a path that never leaves the water) gives 0, except for a
 // channel with σ_t = 0, which transmits fully whatever the length.
