@@ -339,3 +339,194 @@ TEST_CASE("oblique projection: rasterkit against OpenGL with the same matrix") {
     CHECK(depth_off == 0);
     CHECK(worst_depth <= tol);
 }
+
+// ---- Fragment-shader discard versus the oblique near plane (slide "Clipping im Fragment Shader?") ----
+
+namespace {
+
+struct TaggedVertex {
+    glm::vec3 world;
+    glm::vec4 color;
+};
+
+struct WorldColorV {
+    glm::vec3 world;
+    glm::vec4 color;
+    static constexpr std::array<Interpolation, 7> interpolation = {
+        Interpolation::smooth, Interpolation::smooth, Interpolation::smooth, Interpolation::flat,
+        Interpolation::flat,   Interpolation::flat,   Interpolation::flat};
+};
+
+struct ClipVS {
+    using Varyings = WorldColorV;
+    glm::mat4 view_projection;
+    void operator()(const TaggedVertex& v, VertexOut<WorldColorV>& out) const {
+        out.position = view_projection * glm::vec4(v.world, 1.0f);
+        out.varyings.world = v.world;
+        out.varyings.color = v.color;
+    }
+};
+
+// The slide's shader: discard when dot(vec4(world_position, 1), water_plane) < 0.
+struct DiscardFS {
+    static constexpr bool may_discard = true;
+    glm::vec4 plane;
+    void operator()(const WorldColorV& in, const FragmentIn&, FragmentOut& out) const {
+        if (glm::dot(glm::vec4(in.world, 1.0f), plane) < 0.0f) {
+            out.discard();
+            return;
+        }
+        out.color0 = in.color;
+    }
+};
+
+struct PlainFS {
+    void operator()(const WorldColorV& in, const FragmentIn&, FragmentOut& out) const { out.color0 = in.color; }
+};
+
+std::size_t triangle_of(const glm::vec4& tag_color) { return std::size_t(std::lround(tag_color.r * 256.0f) - 1); }
+
+// The distance in pixels from the centre of pixel (x, y) to the outline of what the plane leaves of
+// the triangles it cuts: the cut itself and the remaining pieces of their edges. Clipping makes new
+// vertices on those edges, rounded, so coverage right next to them may change; an uncut triangle
+// keeps its vertices and its edges bit for bit.
+double distance_to_cut_outline(const Scene& sc, int x, int y, int w, int h) {
+    const glm::dmat4 vp = glm::dmat4(sc.s.projection) * glm::dmat4(sc.s.view);
+    const glm::dvec2 centre(x + 0.5, y + 0.5);
+    double best = 1e300;
+    for (std::size_t t = 0; t + 2 < sc.world.size(); t += 3) {
+        double side[3];
+        for (int k = 0; k < 3; ++k)
+            side[k] = glm::dot(glm::dvec4(sc.s.world_plane), glm::dvec4(glm::dvec3(sc.world[t + k]), 1.0));
+        if ((side[0] < 0.0) == (side[1] < 0.0) && (side[1] < 0.0) == (side[2] < 0.0)) continue;  // not cut
+        std::vector<glm::dvec2> poly;  // the kept polygon (Sutherland–Hodgman against the plane), in pixels
+        const auto window = [&](const glm::dvec3& p) {
+            const glm::dvec4 c = vp * glm::dvec4(p, 1.0);
+            return glm::dvec2((c.x / c.w + 1.0) * 0.5 * w, (c.y / c.w + 1.0) * 0.5 * h);
+        };
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 a(sc.world[t + k]), b(sc.world[t + (k + 1) % 3]);
+            const double sa = side[k], sb = side[(k + 1) % 3];
+            if (sa >= 0.0) poly.push_back(window(a));
+            if ((sa < 0.0) != (sb < 0.0)) poly.push_back(window(a + (b - a) * (sa / (sa - sb))));
+        }
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const glm::dvec2 e0 = poly[i], d = poly[(i + 1) % poly.size()] - e0;
+            const double s = std::clamp(glm::dot(centre - e0, d) / std::max(glm::dot(d, d), 1e-300), 0.0, 1.0);
+            best = std::min(best, glm::length(centre - (e0 + s * d)));
+        }
+    }
+    return best;
+}
+
+template <class FS>
+RenderTarget render_scene(const Scene& sc, const glm::mat4& vp, const FS& fs, PassStats& stats, int w, int h) {
+    std::vector<TaggedVertex> v;
+    for (std::size_t i = 0; i < sc.world.size(); ++i) v.push_back({sc.world[i], tag(int(i / 3))});
+    RenderTarget rt(w, h);
+    RenderPass pass(rt.fb());
+    pass.clear(glm::vec4(0.0f), 1.0f);
+    RenderState s;
+    s.depth.test = true;
+    pass.draw(std::span<const TaggedVertex>(v), {}, ClipVS{vp}, fs, s);
+    pass.finish();
+    stats = pass.stats();
+    return rt;
+}
+
+}  // namespace
+
+TEST_CASE("discard in the fragment shader versus the oblique near plane: same image, fewer fragments") {
+    std::mt19937 rng(95);
+    const int w = 128, h = 128;
+    std::uint64_t shaded_discard = 0, shaded_oblique = 0;
+    int diff = 0, behind_visible = 0, at_cut = 0, at_edge = 0;
+    double worst_distance = 0.0, worst_behind = 0.0;
+    for (int c = 0; c < 8; ++c) {
+        const Scene sc = random_scene(rng, 150);
+        PassStats sd, so;
+        const RenderTarget a = render_scene(sc, sc.s.projection * sc.s.view, DiscardFS{sc.s.world_plane}, sd, w, h);
+        const RenderTarget b = render_scene(sc, sc.s.oblique * sc.s.view, PlainFS{}, so, w, h);
+        CAPTURE(c);
+        CHECK(so.fragments_shaded < sd.fragments_shaded);
+        shaded_discard += sd.fragments_shaded;
+        shaded_oblique += so.fragments_shaded;
+        const glm::dmat4 vp = glm::dmat4(sc.s.projection) * glm::dmat4(sc.s.view);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const glm::vec4 cb = b.color.at(x, y);
+                const glm::vec4 ca = a.color.at(x, y);
+                if (ca != cb) {
+                    // Where the two images differ, the plane must cut there: at the cut, or along an
+                    // edge of a cut triangle that the clipper rebuilt from a new, rounded vertex.
+                    ++diff;
+                    const double cut = distance_to_plane_image(sc, x, y, w, h);
+                    const double outline = distance_to_cut_outline(sc, x, y, w, h);
+                    (cut <= 1.0 ? at_cut : at_edge)++;
+                    worst_distance = std::max(worst_distance, std::min(cut, outline));
+                }
+                if (cb.a == 0.0f) continue;
+                // The surface the oblique map shows here: on the kept side, or within a pixel of the cut.
+                const std::size_t t = 3 * triangle_of(cb);
+                glm::dvec4 cc[3];
+                for (int k = 0; k < 3; ++k) cc[k] = vp * glm::dvec4(glm::dvec3(sc.world[t + k]), 1.0);
+                const glm::dvec2 n = ndc_of_pixel(x, y, w, h);
+                const auto l = clip_barycentrics(cc[0], cc[1], cc[2], n.x, n.y);
+                REQUIRE(l.has_value());
+                glm::dvec3 p(0.0);
+                for (int k = 0; k < 3; ++k) p += (*l)[k] * glm::dvec3(sc.world[t + k]);
+                if (glm::dot(glm::dvec4(sc.s.world_plane), glm::dvec4(p, 1.0)) < 0.0) {
+                    ++behind_visible;
+                    worst_behind = std::max(worst_behind, distance_to_plane_image(sc, x, y, w, h));
+                }
+            }
+    }
+    MESSAGE("8 cameras: fragments shaded with discard "
+            << shaded_discard << ", with the oblique near plane " << shaded_oblique << "; " << diff << " px differ ("
+            << at_cut << " within a pixel of the plane's image, " << at_edge
+            << " next to a cut triangle's edge; at most " << worst_distance << " px from that outline); "
+            << behind_visible << " px show a point behind the plane, at most " << worst_behind << " px from its image");
+    CHECK(worst_distance <= 1.0);
+    CHECK(worst_behind <= 1.0);
+}
+
+TEST_CASE("oblique near plane: depth resolution as the header derives it") {
+    // Along a view ray z_ndc = A + B/t (t the distance): the standard projection has
+    // |B| = 2/(k·(1/n − 1/f)), the oblique one |B| = 2·D·f/(k·D_Q), with D the eye's distance from
+    // the plane and D_Q the farthest far-rectangle corner's (k = −u_z of the unit ray u). B is
+    // measured from the matrices (in double) at two distances and compared with both formulas.
+    std::mt19937 rng(96);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    double worst_std = 0.0, worst_obl = 0.0, best_gain = 1e300, worst_gain = 0.0;
+    for (int c = 0; c < 100; ++c) {
+        const Setup s = random_setup(rng);
+        const glm::dmat4 p(s.projection), o(s.oblique), inv_p = glm::inverse(glm::dmat4(s.projection));
+        const glm::dvec4 cv = glm::dvec4(s.view_plane) / glm::length(glm::dvec3(s.view_plane));
+        double d_q = -1e300;
+        for (double sx : {-1.0, 1.0})
+            for (double sy : {-1.0, 1.0}) {
+                const glm::dvec4 corner = inv_p * glm::dvec4(sx, sy, 1.0, 1.0);
+                d_q = std::max(d_q, glm::dot(cv, corner / corner.w));
+            }
+        const double d = -cv.w, n = s.near_plane, f = s.far_plane;
+        const glm::dvec4 fp = inv_p * glm::dvec4(u(rng), u(rng), 1.0, 1.0);
+        const glm::dvec3 ray = glm::normalize(glm::dvec3(fp) / fp.w);
+        const double k = -ray.z;
+        const auto measured_b = [&](const glm::dmat4& m) {
+            const double t1 = 2.0 * n, t2 = 0.5 * f;
+            const glm::dvec4 a = m * glm::dvec4(ray * t1, 1.0), b = m * glm::dvec4(ray * t2, 1.0);
+            return (a.z / a.w - b.z / b.w) / (1.0 / t1 - 1.0 / t2);
+        };
+        const double b_std = std::abs(measured_b(p)), b_obl = std::abs(measured_b(o));
+        worst_std = std::max(worst_std, std::abs(b_std / (2.0 / (k * (1.0 / n - 1.0 / f))) - 1.0));
+        worst_obl = std::max(worst_obl, std::abs(b_obl / (2.0 * d * f / (k * d_q)) - 1.0));
+        best_gain = std::min(best_gain, b_obl / b_std);
+        worst_gain = std::max(worst_gain, b_obl / b_std);
+    }
+    MESSAGE("measured B against the formulas: standard within " << worst_std << ", oblique within " << worst_obl
+                                                                << "; |B_oblique|/|B_standard| from " << best_gain
+                                                                << " to " << worst_gain);
+    // Observed 1.2e-7 and 1.4e-5 (the float matrices; the oblique row is a difference); margin ×4.
+    CHECK(worst_std < 5e-7);
+    CHECK(worst_obl < 6e-5);
+}
