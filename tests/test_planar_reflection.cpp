@@ -2,6 +2,7 @@
 // transform, the reflection matrices, the mirrored pass's facing (rendered with culling, against
 // OpenGL) and the reflection map's lookup by point and by direction.
 #include "mirror_draw.h"
+#include "pipeline/techniques/clip_space.h"
 #include "pipeline/techniques/oblique_projection.h"
 #include "pipeline/techniques/planar_reflection.h"
 #include "pipeline/techniques/texture_space.h"
@@ -198,6 +199,30 @@ TEST_CASE("the mirrored pass keeps front faces front with the clockwise front fa
 }
 
 // ---- The reflection map's lookup: the reflected point or the reflected direction ---------------
+
+TEST_CASE("clip-space translation and scaling act in NDC whatever w; the texture-space matrix is both") {
+    // Slide "Transformationen im Clip Space": with dyadic t, s and clip coordinates the division
+    // is exact, so the NDC results must equal a + t and s·a bit for bit.
+    const glm::vec2 t(0.25f, -0.75f), s(0.5f, 2.0f);
+    for (float w : {0.5f, 1.0f, 4.0f, 64.0f})
+        for (const glm::vec2 a : {glm::vec2(0.5f, -0.25f), glm::vec2(-1.0f, 0.75f)}) {
+            const glm::vec4 p(a * w, 0.125f * w, w);
+            const glm::vec4 pt = clip_space_translation(t) * p, ps = clip_space_scale(s) * p;
+            CHECK(glm::vec2(pt) / pt.w == a + t);
+            CHECK(glm::vec2(ps) / ps.w == s * a);
+            CHECK(pt.z == p.z);
+            CHECK(pt.w == p.w);
+            CHECK(ps.z == p.z);
+            CHECK(ps.w == p.w);
+        }
+    // Slide "Homogener Texturraum": the matrix with 0.5 on the diagonal and 0.5 in the last column.
+    glm::mat4 slide(1.0f);
+    slide[0][0] = slide[1][1] = slide[3][0] = slide[3][1] = 0.5f;
+    CHECK(homogeneous_texture_space() == slide);
+    CHECK(homogeneous_texture_space() == clip_space_translation(glm::vec2(0.5f)) * clip_space_scale(glm::vec2(0.5f)));
+    const glm::mat4 p = glm::perspective(glm::radians(60.0f), 1.5f, 1.0f, 2500.0f), v = glm::mat4(1.0f);
+    CHECK(reflection_texture_matrix(p, v) == slide * p);
+}
 
 TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity give the same texel") {
     // The course's camera and one grazing the water; flat water at h = 30. For the water point P
