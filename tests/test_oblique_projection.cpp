@@ -253,38 +253,87 @@ double distance_to_plane_image(const Scene& sc, int x, int y, int w, int h) {
     return best;
 }
 
+// The distance in pixels from the centre of pixel (x, y) to the outline of what the plane leaves of
+// the triangles it cuts: the cut itself and the remaining pieces of their edges. Clipping makes new
+// vertices on those edges, rounded, so coverage right next to them may change; an uncut triangle
+// keeps its vertices and its edges bit for bit.
+double distance_to_cut_outline(const Scene& sc, int x, int y, int w, int h) {
+    const glm::dmat4 vp = glm::dmat4(sc.s.projection) * glm::dmat4(sc.s.view);
+    const glm::dvec2 centre(x + 0.5, y + 0.5);
+    double best = 1e300;
+    for (std::size_t t = 0; t + 2 < sc.world.size(); t += 3) {
+        double side[3];
+        for (int k = 0; k < 3; ++k)
+            side[k] = glm::dot(glm::dvec4(sc.s.world_plane), glm::dvec4(glm::dvec3(sc.world[t + k]), 1.0));
+        if ((side[0] < 0.0) == (side[1] < 0.0) && (side[1] < 0.0) == (side[2] < 0.0)) continue;  // not cut
+        std::vector<glm::dvec2> poly;  // the kept polygon (Sutherland–Hodgman against the plane), in pixels
+        const auto window = [&](const glm::dvec3& p) {
+            const glm::dvec4 c = vp * glm::dvec4(p, 1.0);
+            return glm::dvec2((c.x / c.w + 1.0) * 0.5 * w, (c.y / c.w + 1.0) * 0.5 * h);
+        };
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 a(sc.world[t + k]), b(sc.world[t + (k + 1) % 3]);
+            const double sa = side[k], sb = side[(k + 1) % 3];
+            if (sa >= 0.0) poly.push_back(window(a));
+            if ((sa < 0.0) != (sb < 0.0)) poly.push_back(window(a + (b - a) * (sa / (sa - sb))));
+        }
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const glm::dvec2 e0 = poly[i], d = poly[(i + 1) % poly.size()] - e0;
+            const double s = std::clamp(glm::dot(centre - e0, d) / std::max(glm::dot(d, d), 1e-300), 0.0, 1.0);
+            best = std::min(best, glm::length(centre - (e0 + s * d)));
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 TEST_CASE("oblique projection versus the standard one with gl_ClipDistance at the same plane") {
+    // The same pixels must survive, in rasterkit and in GL: differences only where the plane cuts —
+    // at the cut itself or along an edge of a cut triangle, which both clippers rebuild from new,
+    // rounded vertices (distance_to_cut_outline).
     std::mt19937 rng(93);
     const int w = 128, h = 128;
-    int total_diff = 0, total_covered = 0, along_cut = 0;
-    double worst_distance = 0.0;
+    int total_covered = 0, along_cut = 0, diff_rk = 0, diff_gl = 0;
+    double worst_rk = 0.0, worst_gl = 0.0;
+    const auto off_cut = [&](const Scene& sc, int x, int y) {
+        return std::min(distance_to_plane_image(sc, x, y, w, h), distance_to_cut_outline(sc, x, y, w, h));
+    };
     for (int c = 0; c < 8; ++c) {
         const Scene sc = random_scene(rng, 150);
         const glm::mat4 vp = sc.s.projection * sc.s.view, vo = sc.s.oblique * sc.s.view;
-        const GlFrame a = render_rk({w, h}, {scene_draw(sc, vp, true)});
-        const GlFrame b = render_rk({w, h}, {scene_draw(sc, vo, false)});
-        int diff = 0, covered = 0;
+        const GlDraw standard = scene_draw(sc, vp, true), oblique = scene_draw(sc, vo, false);
+        const GlFrame a = render_rk({w, h}, {standard}), b = render_rk({w, h}, {oblique});
+        const GlFrame ga = gl().render({w, h}, {standard}), gb = gl().render({w, h}, {oblique});
+        int covered = 0;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const bool cov = a.color_at(x, y).a != 0.0f;
                 covered += cov;
-                const double dist = distance_to_plane_image(sc, x, y, w, h);
-                along_cut += cov && dist <= 1.0;
-                if (a.color_at(x, y) == b.color_at(x, y)) continue;
-                ++diff;
-                worst_distance = std::max(worst_distance, dist);
+                along_cut += cov && distance_to_plane_image(sc, x, y, w, h) <= 1.0;
+                if (a.color_at(x, y) != b.color_at(x, y)) {
+                    ++diff_rk;
+                    worst_rk = std::max(worst_rk, off_cut(sc, x, y));
+                }
+                if (ga.color_at(x, y) != gb.color_at(x, y)) {
+                    ++diff_gl;
+                    worst_gl = std::max(worst_gl, off_cut(sc, x, y));
+                }
             }
         CAPTURE(c);
         CHECK(covered > w * h / 10);
-        total_diff += diff;
         total_covered += covered;
     }
-    MESSAGE("8 cameras: " << total_covered << " covered pixels, " << along_cut << " of them within 1 px of a cut, "
-                          << total_diff << " differ, at most " << worst_distance << " px from the plane's image");
+    MESSAGE("8 cameras: " << total_covered << " covered pixels, " << along_cut << " of them within 1 px of a cut; "
+                          << "oblique versus clip distance differ at " << diff_rk << " px in rasterkit (at most "
+                          << worst_rk << " px from the cut's outline), at " << diff_gl << " px in GL (at most "
+                          << worst_gl << " px)");
     CHECK(along_cut > 2000);  // the plane does cut what is visible
-    CHECK(worst_distance <= 1.0);
+    // "Within one pixel of the plane's image" holds with room to spare: observed 6e-4 px. The new
+    // vertices are snapped to 1/256 px (3.9e-3), so a flip can only happen that close to the ideal
+    // outline; bound 1/64 px (4 snapping steps).
+    CHECK(worst_rk <= 1.0 / 64.0);
+    CHECK(worst_gl <= 1.0 / 64.0);
 }
 
 TEST_CASE("oblique projection: rasterkit against OpenGL with the same matrix") {
@@ -386,39 +435,6 @@ struct PlainFS {
 
 std::size_t triangle_of(const glm::vec4& tag_color) { return std::size_t(std::lround(tag_color.r * 256.0f) - 1); }
 
-// The distance in pixels from the centre of pixel (x, y) to the outline of what the plane leaves of
-// the triangles it cuts: the cut itself and the remaining pieces of their edges. Clipping makes new
-// vertices on those edges, rounded, so coverage right next to them may change; an uncut triangle
-// keeps its vertices and its edges bit for bit.
-double distance_to_cut_outline(const Scene& sc, int x, int y, int w, int h) {
-    const glm::dmat4 vp = glm::dmat4(sc.s.projection) * glm::dmat4(sc.s.view);
-    const glm::dvec2 centre(x + 0.5, y + 0.5);
-    double best = 1e300;
-    for (std::size_t t = 0; t + 2 < sc.world.size(); t += 3) {
-        double side[3];
-        for (int k = 0; k < 3; ++k)
-            side[k] = glm::dot(glm::dvec4(sc.s.world_plane), glm::dvec4(glm::dvec3(sc.world[t + k]), 1.0));
-        if ((side[0] < 0.0) == (side[1] < 0.0) && (side[1] < 0.0) == (side[2] < 0.0)) continue;  // not cut
-        std::vector<glm::dvec2> poly;  // the kept polygon (Sutherland–Hodgman against the plane), in pixels
-        const auto window = [&](const glm::dvec3& p) {
-            const glm::dvec4 c = vp * glm::dvec4(p, 1.0);
-            return glm::dvec2((c.x / c.w + 1.0) * 0.5 * w, (c.y / c.w + 1.0) * 0.5 * h);
-        };
-        for (int k = 0; k < 3; ++k) {
-            const glm::dvec3 a(sc.world[t + k]), b(sc.world[t + (k + 1) % 3]);
-            const double sa = side[k], sb = side[(k + 1) % 3];
-            if (sa >= 0.0) poly.push_back(window(a));
-            if ((sa < 0.0) != (sb < 0.0)) poly.push_back(window(a + (b - a) * (sa / (sa - sb))));
-        }
-        for (std::size_t i = 0; i < poly.size(); ++i) {
-            const glm::dvec2 e0 = poly[i], d = poly[(i + 1) % poly.size()] - e0;
-            const double s = std::clamp(glm::dot(centre - e0, d) / std::max(glm::dot(d, d), 1e-300), 0.0, 1.0);
-            best = std::min(best, glm::length(centre - (e0 + s * d)));
-        }
-    }
-    return best;
-}
-
 template <class FS>
 RenderTarget render_scene(const Scene& sc, const glm::mat4& vp, const FS& fs, PassStats& stats, int w, int h) {
     std::vector<TaggedVertex> v;
@@ -486,8 +502,9 @@ TEST_CASE("discard in the fragment shader versus the oblique near plane: same im
             << at_cut << " within a pixel of the plane's image, " << at_edge
             << " next to a cut triangle's edge; at most " << worst_distance << " px from that outline); "
             << behind_visible << " px show a point behind the plane, at most " << worst_behind << " px from its image");
-    CHECK(worst_distance <= 1.0);
-    CHECK(worst_behind <= 1.0);
+    // Observed 9.3e-4 px and 4.6e-5 px; bound 1/64 px as above (4 steps of the 1/256 px snapping).
+    CHECK(worst_distance <= 1.0 / 64.0);
+    CHECK(worst_behind <= 1.0 / 64.0);
 }
 
 TEST_CASE("oblique near plane: depth resolution as the header derives it") {
