@@ -20,8 +20,8 @@
 //                Q = M⁻¹·(sgn C.x, sgn C.y, 1, 1) (clip w of Q is 1), which gives a·dot(C, Q) = 2:
 //                    a = 2 / dot(C, Q).
 //                The far rectangle's points have dot(C, ·) ≤ dot(C, Q), so the whole original
-//                frustum on C's + side stays inside; the volume between the old and the new far
-//                plane is kept as well (the new one lies farther away for every other ray).
+//                frustum on C's + side stays inside; the new far plane touches the old far
+//                rectangle at Q and lies beyond it elsewhere, so more than before is kept.
 //   depth order: along a view ray v(t) = (t·u, 1), w = t·k with k = −u_z > 0, so
 //                z'/w = a·(n·u)/k − 1 + a·C.w/(k·t); since a·C.w < 0 this grows strictly with t —
 //                the order along each ray is preserved, which the depth test needs. (With the eye
@@ -34,7 +34,12 @@
 // and D_Q = f·dot(C, Q) the far corner's. So it resolves depth like a standard projection with
 // 1/n − 1/f replaced by D_Q/(D·f): far better than the standard one when the plane is far from the
 // eye (D ≫ n, the near plane moved out), and worse without bound as the eye approaches the plane
-// (D → 0, a camera grazing the water), where the effective near distance D goes to 0. Besides, the
+// (D → 0, a camera grazing the water), where the effective near distance D goes to 0. The ratio is
+// |B_oblique|/|B_standard| = D·f·(1/n − 1/f)/D_Q ≈ D/(n·sin φ), φ the far corner's elevation over
+// the plane. Numbers (the 60°, n = 1, f = 2500 camera of the landscape, water at 30, on the view
+// axis): 108 for the course's camera 62.9 above the water, 1.3 at 0.8 above it, 0.33 at 0.2 above —
+// only that close does the reflection map's depth get coarser than the camera's. (For random planes
+// 5 % to 60 % of the way to the far plane tests/test_oblique_projection.cpp sees 1.1 to 210.) Besides, the
 // depth values are those of the skewed frustum, not the camera's: they order the reflection pass's
 // own fragments correctly but cannot be compared with a depth buffer of the standard projection.
 #pragma once
