@@ -34,12 +34,20 @@ glm::vec3 random_unit(std::mt19937& rng) {
 
 // A random camera (field of view, aspect, near, far, position, direction) and a random world plane
 // that passes through the view frustum with the eye on its negative side.
-Setup random_setup(std::mt19937& rng) {
+// With off_centre, an asymmetric glm::frustum whose window is shifted by up to half its size.
+Setup random_setup(std::mt19937& rng, bool off_centre = false) {
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     Setup s;
     s.near_plane = 0.1f + u(rng);
     s.far_plane = s.near_plane * (20.0f + 200.0f * u(rng));
-    s.projection = glm::perspective(glm::radians(30.0f + 60.0f * u(rng)), 0.6f + u(rng), s.near_plane, s.far_plane);
+    const float fov = glm::radians(30.0f + 60.0f * u(rng)), aspect = 0.6f + u(rng);
+    s.projection = glm::perspective(fov, aspect, s.near_plane, s.far_plane);
+    if (off_centre) {
+        const float ht = s.near_plane * std::tan(0.5f * fov), hw = ht * aspect;
+        const float ox = u(rng) - 0.5f, oy = u(rng) - 0.5f;
+        s.projection =
+            glm::frustum(-hw + ox * hw, hw + ox * hw, -ht + oy * ht, ht + oy * ht, s.near_plane, s.far_plane);
+    }
     s.eye = (glm::vec3(u(rng), u(rng), u(rng)) - 0.5f) * 200.0f;
     const glm::vec3 dir = random_unit(rng);
     s.view = glm::lookAt(s.eye, s.eye + dir, std::abs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
@@ -60,53 +68,58 @@ Setup random_setup(std::mt19937& rng) {
 }  // namespace
 
 TEST_CASE("oblique near plane: the plane maps to z_ndc = −1, behind it is clipped, x, y, w unchanged") {
-    std::mt19937 rng(91);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f), pos(0.0f, 1.0f);
-    double worst_on_plane = 0.0;
-    int on_plane = 0, behind = 0, kept = 0;
-    for (int c = 0; c < 200; ++c) {
-        const Setup s = random_setup(rng);
-        REQUIRE(s.view_plane.w < 0.0f);
-        const glm::mat4 inv_p = glm::inverse(s.projection);
-        for (int k = 0; k < 200; ++k) {
-            // A view ray through a random point of the image and where it meets the plane.
-            const glm::vec4 far_point = inv_p * glm::vec4(u(rng), u(rng), 1.0f, 1.0f);
-            const glm::vec3 ray = glm::vec3(far_point) / far_point.w;                    // view space, on the far plane
-            const float hit = -s.view_plane.w / glm::dot(glm::vec3(s.view_plane), ray);  // fraction of ray
-            // x, y and w are the standard projection's, bit for bit (their rows are untouched).
-            const glm::vec4 p(ray * (0.01f + 0.99f * pos(rng)), 1.0f);
-            const glm::vec4 a = s.projection * p, b = s.oblique * p;
-            CHECK(a.x == b.x);
-            CHECK(a.y == b.y);
-            CHECK(a.w == b.w);
-            // The kept side: dot(C, p) ≥ 0 ⇔ z ≥ −w (the new near plane); the other side is clipped.
-            const float side = glm::dot(s.view_plane, p);
-            if (std::abs(side) > 1e-3f * std::abs(s.view_plane.w)) {
-                if (side < 0.0f) {
-                    ++behind;
-                    CHECK(b.z < -b.w);
-                } else {
-                    ++kept;
-                    CHECK(b.z >= -b.w);
-                    CHECK(b.z <= b.w);  // nothing of the original frustum is lost at the far plane
+    for (const bool off_centre : {false, true}) {
+        CAPTURE(off_centre);
+        std::mt19937 rng(off_centre ? 97 : 91);
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f), pos(0.0f, 1.0f);
+        double worst_on_plane = 0.0;
+        int on_plane = 0, behind = 0, kept = 0;
+        for (int c = 0; c < 200; ++c) {
+            const Setup s = random_setup(rng, off_centre);
+            REQUIRE(s.view_plane.w < 0.0f);
+            const glm::mat4 inv_p = glm::inverse(s.projection);
+            for (int k = 0; k < 200; ++k) {
+                // A view ray through a random point of the image and where it meets the plane.
+                const glm::vec4 far_point = inv_p * glm::vec4(u(rng), u(rng), 1.0f, 1.0f);
+                const glm::vec3 ray = glm::vec3(far_point) / far_point.w;  // view space, on the far plane
+                const float hit = -s.view_plane.w / glm::dot(glm::vec3(s.view_plane), ray);  // fraction of ray
+                // x, y and w are the standard projection's, bit for bit (their rows are untouched).
+                const glm::vec4 p(ray * (0.01f + 0.99f * pos(rng)), 1.0f);
+                const glm::vec4 a = s.projection * p, b = s.oblique * p;
+                CHECK(a.x == b.x);
+                CHECK(a.y == b.y);
+                CHECK(a.w == b.w);
+                // The kept side: dot(C, p) ≥ 0 ⇔ z ≥ −w (the new near plane); the other side is clipped.
+                const float side = glm::dot(s.view_plane, p);
+                if (std::abs(side) > 1e-3f * std::abs(s.view_plane.w)) {
+                    if (side < 0.0f) {
+                        ++behind;
+                        CHECK(b.z < -b.w);
+                    } else {
+                        ++kept;
+                        CHECK(b.z >= -b.w);
+                        CHECK(b.z <= b.w);  // nothing of the original frustum is lost at the far plane
+                    }
+                }
+                // Points on the plane: z_ndc = −1 (in double, to see the matrix's error, not the point's).
+                if (hit > 0.0f && hit < 1.0f) {
+                    const glm::dvec4 q(glm::dvec3(ray) * double(hit), 1.0);
+                    const glm::dvec4 cq = glm::dmat4(s.oblique) * q;
+                    worst_on_plane = std::max(worst_on_plane, std::abs(cq.z / cq.w + 1.0));
+                    ++on_plane;
                 }
             }
-            // Points on the plane: z_ndc = −1 (in double, to see the matrix's error, not the point's).
-            if (hit > 0.0f && hit < 1.0f) {
-                const glm::dvec4 q(glm::dvec3(ray) * double(hit), 1.0);
-                const glm::dvec4 cq = glm::dmat4(s.oblique) * q;
-                worst_on_plane = std::max(worst_on_plane, std::abs(cq.z / cq.w + 1.0));
-                ++on_plane;
-            }
         }
+        MESSAGE(std::string(off_centre ? "off-centre frusta" : "symmetric frusta")
+                << ": points on the plane: " << on_plane << ", worst |z_ndc + 1| = " << worst_on_plane << "; " << behind
+                << " behind (clipped), " << kept << " kept");
+        CHECK(on_plane > 10000);
+        CHECK(behind > 5000);
+        CHECK(kept > 5000);
+        // Observed 5.6e-7 (symmetric) and 5.5e-7 (off-centre) over 200 cameras each (a float matrix,
+        // far/near up to 220); margin ×5.
+        CHECK(worst_on_plane < 3e-6);
     }
-    MESSAGE("points on the plane: " << on_plane << ", worst |z_ndc + 1| = " << worst_on_plane << "; " << behind
-                                    << " behind (clipped), " << kept << " kept");
-    CHECK(on_plane > 10000);
-    CHECK(behind > 5000);
-    CHECK(kept > 5000);
-    // Observed 7.1e-7 over 200 cameras (a float matrix, far/near up to 220); margin ×4.
-    CHECK(worst_on_plane < 3e-6);
 }
 
 TEST_CASE("oblique near plane: depth order along every view ray is preserved") {

@@ -39,7 +39,7 @@
 // the plane. Numbers (the 60°, n = 1, f = 2500 camera of the landscape, water at 30, on the view
 // axis): 108 for the course's camera 62.9 above the water, 1.3 at 0.8 above it, 0.33 at 0.2 above —
 // only that close does the reflection map's depth get coarser than the camera's. (For random planes
-// 5 % to 60 % of the way to the far plane tests/test_oblique_projection.cpp sees 1.1 to 210.) Besides, the
+// 5 % to 60 % of the way to the far plane tests/test_oblique_projection.cpp sees 1.2 to 215.) Besides, the
 // depth values are those of the skewed frustum, not the camera's: they order the reflection pass's
 // own fragments correctly but cannot be compared with a depth buffer of the standard projection.
 #pragma once
