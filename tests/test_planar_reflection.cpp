@@ -224,7 +224,7 @@ TEST_CASE("clip-space translation and scaling act in NDC whatever w; the texture
     CHECK(reflection_texture_matrix(p, v) == slide * p);
 }
 
-TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity give the same texel") {
+TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity give the same texture coordinate") {
     // The course's camera and one grazing the water; flat water at h = 30. For the water point P
     // seen through the centre of pixel (x, y), both lookups must land where the camera itself sees P
     // (V_reflected = V·R fixes P, which is on the plane; texture_space.h derives it): near that
@@ -279,8 +279,8 @@ TEST_CASE("RVP_to_tex: the water point and the reflection direction at infinity 
                 worst_dir = std::max(worst_dir, ed);
                 // The point variant's rounding: V·(P, 1) cancels |E| down to dist, so ≈ ε·|E|/dist.
                 worst_point_scaled = std::max(worst_point_scaled, ep / (eps * glm::length(cam.eye) / dist));
-                (dist > 500.0 ? worst_point_far : worst_point_near) =
-                    std::max(dist > 500.0 ? worst_point_far : worst_point_near, ep);
+                double& worst_point = dist > 500.0 ? worst_point_far : worst_point_near;
+                worst_point = std::max(worst_point, ep);
                 nearest = std::min(nearest, dist);
                 ++samples;
             }
