@@ -1,0 +1,131 @@
+// The glTF 2.0 metallic-roughness BRDF (glTF 2.0 specification, Appendix B "BRDF Implementation").
+//
+// How the model renderer would use these (pipeline/techniques/pbr/):
+//   per fragment, with n the shading normal, v the unit direction to the eye and the material's
+//   MetallicRoughness (base colour × texture, metallic and roughness × the B and G channels):
+//     colour  = Σ_lights gltf_brdf(m, n, v, l_i) · E_i · max(n·l_i, 0)     (punctual_light.h gives l_i, E_i)
+//             + ibl_radiance(...)                                           (environment.h: irradiance,
+//                                                                            prefiltered mips, split-sum table)
+//             + emissive · emissive_strength
+//     pixel   = tone_map(colour · exposure_scale(EV))                        (tone_mapping.h; PNG only — an EXR
+//                                                                            output keeps the linear colour)
+//   All functions are straight-line float code on glm vectors: no allocation, no virtual calls.
+//
+// The maths (Appendix B.3, α = roughness², because perceptual roughness squared is what the
+// microfacet distribution takes):
+//   Trowbridge-Reitz / GGX distribution of microfacet normals h:
+//       D(h) = α² χ⁺(n·h) / (π ((n·h)² (α² − 1) + 1)²)
+//     normalised so that ∫ D(h) (n·h) dω_h = 1 over the hemisphere (the projected microfacet area is
+//     the macro-surface's area).
+//   Smith's height-correlated masking-shadowing G folded with the 1/(4 |n·l| |n·v|) of the
+//   microfacet BRDF into the visibility term V = G / (4 |n·l| |n·v|):
+//       G = 1/(1 + Λ(v) + Λ(l)),  Λ(ω) = (√(1 + α² tan²θ_ω) − 1)/2,  and |n·ω| √(1 + α² tan²θ_ω) =
+//       √(α² + (1 − α²)(n·ω)²), hence
+//       V = ½ χ⁺(h·l) χ⁺(h·v) / (|n·l| √(α² + (1 − α²)(n·v)²) + |n·v| √(α² + (1 − α²)(n·l)²))
+//     (l = v = n gives G = 1, V = ¼).
+//   so that the specular microfacet BRDF is D·V.
+//   Schlick's Fresnel, with the weight s = (1 − |v·h|)⁵:  F(f0) = f0 + (1 − f0) s.
+// The material is a mix of two BRDFs (Appendix B.3.5/B.3.6):
+//   dielectric = fresnel_mix(ior = 1.5, base = c/π, layer = D·V)
+//              = (1 − Fd) c/π + Fd D V,   Fd = 0.04 + 0.96 s   (0.04 = ((1 − 1.5)/(1 + 1.5))²)
+//   metal      = conductor_fresnel(f0 = c, D·V) = (c + (1 − c) s) D V
+//   f          = mix(dielectric, metal, metallic)
+// Expanding, the specular part is F·D·V with F0 = mix(0.04, c, metallic) exactly, and the diffuse
+// part is (1 − metallic)(1 − Fd) c/π. Appendix B.3.6 also gives the common shorthand
+//   f ≈ (1 − F) c_diff/π + F D V,   c_diff = mix(c, 0, metallic),
+// which replaces (1 − Fd) by (1 − F); the two are equal at metallic 0 and 1 (gltf_brdf_shorthand).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rk::pbr {
+
+inline constexpr float pi = 3.14159265358979323846f;
+inline constexpr float dielectric_f0 = 0.04f;  // ((1 − ior)/(1 + ior))² for ior = 1.5
+
+struct MetallicRoughness {
+    glm::vec3 base_color{1.0f};
+    float metallic = 1.0f;   // glTF defaults: metallicFactor = roughnessFactor = 1
+    float roughness = 1.0f;
+};
+
+// α = roughness²; the roughness is clamped to [0, 1] as the material factors are.
+inline float ggx_alpha(float roughness) {
+    const float r = std::clamp(roughness, 0.0f, 1.0f);
+    return r * r;
+}
+
+inline float ggx_distribution(float n_dot_h, float alpha) {
+    if (n_dot_h <= 0.0f) return 0.0f;
+    const float a2 = alpha * alpha;
+    const float d = n_dot_h * n_dot_h * (a2 - 1.0f) + 1.0f;
+    return a2 / (pi * d * d);
+}
+
+// V = G/(4|n·l||n·v|) for the height-correlated Smith G of GGX; the χ⁺(h·l), χ⁺(h·v) factors are
+// the caller's (gltf_brdf tests them once).
+inline float smith_visibility(float n_dot_l, float n_dot_v, float alpha) {
+    const float a2 = alpha * alpha;
+    const float gv = n_dot_l * std::sqrt(a2 + (1.0f - a2) * n_dot_v * n_dot_v);
+    const float gl = n_dot_v * std::sqrt(a2 + (1.0f - a2) * n_dot_l * n_dot_l);
+    const float sum = gv + gl;
+    return sum > 0.0f ? 0.5f / sum : 0.0f;
+}
+
+// Schlick's weight (1 − |v·h|)⁵.
+inline float schlick_weight(float v_dot_h) {
+    const float c = 1.0f - std::min(std::abs(v_dot_h), 1.0f);
+    const float c2 = c * c;
+    return c2 * c2 * c;
+}
+
+inline glm::vec3 schlick_f(glm::vec3 f0, float weight) { return f0 + (1.0f - f0) * weight; }
+
+// The local geometry of one light/view pair. Returns false where the BRDF is zero: light or eye
+// below the surface (n·l ≤ 0, n·v ≤ 0: a rasterizer shades only the front side) or a half vector
+// facing away from l or v.
+struct BrdfGeometry {
+    float n_dot_l, n_dot_v, n_dot_h, v_dot_h;
+};
+
+inline bool brdf_geometry(glm::vec3 n, glm::vec3 v, glm::vec3 l, BrdfGeometry& g) {
+    g.n_dot_l = glm::dot(n, l);
+    g.n_dot_v = glm::dot(n, v);
+    if (g.n_dot_l <= 0.0f || g.n_dot_v <= 0.0f) return false;
+    const glm::vec3 h = glm::normalize(l + v);
+    g.n_dot_h = glm::dot(n, h);
+    g.v_dot_h = glm::dot(v, h);  // = l·h for the half vector
+    return g.v_dot_h > 0.0f;
+}
+
+// f(l, v) as Appendix B.3.6 combines it: mix(dielectric, metal, metallic). Unit vectors in.
+inline glm::vec3 gltf_brdf(const MetallicRoughness& m, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
+    BrdfGeometry g;
+    if (!brdf_geometry(n, v, l, g)) return glm::vec3(0.0f);
+    const float alpha = ggx_alpha(m.roughness);
+    const float specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
+    const float s = schlick_weight(g.v_dot_h);
+    const float fd = dielectric_f0 + (1.0f - dielectric_f0) * s;  // fresnel_mix's weight for ior 1.5
+    const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+    const glm::vec3 dielectric = (1.0f - fd) * m.base_color * (1.0f / pi) + glm::vec3(fd * specular);
+    const glm::vec3 metal = schlick_f(m.base_color, s) * specular;  // conductor_fresnel
+    return glm::mix(dielectric, metal, metallic);
+}
+
+// The shorthand of Appendix B.3.6: (1 − F) c_diff/π + F D V with F0 = mix(0.04, c, metallic).
+inline glm::vec3 gltf_brdf_shorthand(const MetallicRoughness& m, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
+    BrdfGeometry g;
+    if (!brdf_geometry(n, v, l, g)) return glm::vec3(0.0f);
+    const float alpha = ggx_alpha(m.roughness);
+    const float specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
+    const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+    const glm::vec3 f0 = glm::mix(glm::vec3(dielectric_f0), m.base_color, metallic);
+    const glm::vec3 c_diff = glm::mix(m.base_color, glm::vec3(0.0f), metallic);
+    const glm::vec3 f = schlick_f(f0, schlick_weight(g.v_dot_h));
+    return (1.0f - f) * c_diff * (1.0f / pi) + f * specular;
+}
+
+}  // namespace rk::pbr
