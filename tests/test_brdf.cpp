@@ -122,8 +122,7 @@ TEST_CASE("white furnace: ∫ f(l, v)(n·l) dω_l ≤ 1 for conductors; the spec
         for (double cos_v : {1.0, 0.7, 0.3, 0.1}) {
             const double metal = albedo({glm::vec3(1.0f), 1.0f, roughness}, cos_v, 256);
             const double dielectric = albedo({glm::vec3(1.0f), 0.0f, roughness}, cos_v, 256);
-            INFO("roughness " << roughness << " cos_v " << cos_v << " metal " << metal << " dielectric "
-                              << dielectric);
+            INFO("roughness " << roughness << " cos_v " << cos_v << " metal " << metal << " dielectric " << dielectric);
             // Quadrature error observed ≤ 5.1e-4 (1.00051 at roughness 0.1, normal view); margin ×2.
             CHECK(metal <= 1.0 + 1e-3);
             CHECK(metal > 0.3);  // single scattering loses energy (0.307 at roughness 1), never most of it

@@ -40,8 +40,7 @@ TEST_CASE("equirectangular mapping: −Z at the centre, +Y at the top, round tri
 }
 
 TEST_CASE("a constant environment L gives irradiance π·L, so white Lambert reflects L") {
-    const Image2D<glm::vec4> env =
-        environment_from(64, 32, [](glm::vec3) { return glm::vec3(0.5f, 1.0f, 2.0f); });
+    const Image2D<glm::vec4> env = environment_from(64, 32, [](glm::vec3) { return glm::vec3(0.5f, 1.0f, 2.0f); });
     const auto sh = project_sh(env);
     for (glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::normalize(glm::vec3(1, 2, -3))}) {
         const glm::vec3 e = sh_irradiance(sh, n);
@@ -56,7 +55,8 @@ TEST_CASE("a constant environment L gives irradiance π·L, so white Lambert ref
 TEST_CASE("a linear environment L = 1 + l_y: E(n) = π + (2π/3) n_y, exact in order-2 harmonics") {
     const Image2D<glm::vec4> env = environment_from(128, 64, [](glm::vec3 d) { return glm::vec3(1.0f + d.y); });
     const auto sh = project_sh(env);
-    for (glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::vec3(1, 0, 0), glm::normalize(glm::vec3(1, 2, -3))}) {
+    for (glm::vec3 n :
+         {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::vec3(1, 0, 0), glm::normalize(glm::vec3(1, 2, -3))}) {
         const double expected = dpi + 2.0 * dpi / 3.0 * n.y;
         CAPTURE(n.y);
         // The texel-centre directions sample l_y per row; observed relative error ≤ 4e-5 at 128×64; margin ×5.
@@ -109,7 +109,8 @@ TEST_CASE("prefiltering: level 0 is the environment, a constant stays constant, 
     CHECK(a.specular.levels[4].width == 4);
     const PrefilteredEnvironment b = prefilter_environment(studio, 5, 64);
     for (int i = 0; i < 5; ++i)
-        CHECK(std::memcmp(a.specular.levels[std::size_t(i)].texels.data(), b.specular.levels[std::size_t(i)].texels.data(),
+        CHECK(std::memcmp(a.specular.levels[std::size_t(i)].texels.data(),
+                          b.specular.levels[std::size_t(i)].texels.data(),
                           a.specular.levels[std::size_t(i)].texels.size() * sizeof(glm::vec4)) == 0);
     // Rougher levels are blurrier: the key light's peak is below the environment's.
     float peaks[5] = {};

@@ -48,7 +48,7 @@ inline constexpr float dielectric_f0 = 0.04f;  // ((1 − ior)/(1 + ior))² for 
 
 struct MetallicRoughness {
     glm::vec3 base_color{1.0f};
-    float metallic = 1.0f;   // glTF defaults: metallicFactor = roughnessFactor = 1
+    float metallic = 1.0f;  // glTF defaults: metallicFactor = roughnessFactor = 1
     float roughness = 1.0f;
 };
 

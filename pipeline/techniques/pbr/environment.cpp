@@ -44,8 +44,7 @@ glm::vec3 bilinear_env(const Image2D<glm::vec4>& img, glm::vec3 d) {
     return glm::vec3(sample_bilinear(img, s, equirect_st(d)));
 }
 
-Image2D<glm::vec4> prefilter_level(const Image2D<glm::vec4>& env, int width, int height, float roughness,
-                                   int samples) {
+Image2D<glm::vec4> prefilter_level(const Image2D<glm::vec4>& env, int width, int height, float roughness, int samples) {
     Image2D<glm::vec4> out(width, height);
     const float alpha = ggx_alpha(roughness);
     for (int y = 0; y < height; ++y)

@@ -66,7 +66,9 @@ glm::vec2 brdf_lut_lookup(const Image2D<glm::vec2>& lut, float n_dot_v, float ro
 // Throws std::invalid_argument for an empty environment or levels < 1.
 PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int levels = 6, int samples = 128);
 
-// A neutral studio: sky-to-ground gradient with a soft key light up front-left and a weaker fill.
+// A neutral studio: sky-to-ground gradient (0.25 ground, 0.6 horizon, 0.9 zenith), a soft key light
+// (peak 12) up and to the left behind the default camera, so it lights a model's front, and a fill
+// (peak 2) low on the right.
 Image2D<glm::vec4> studio_environment(int width = 256, int height = 128);
 
 // Split-sum shading: c_diff E(n)/π·(1 − (0.04 A + B))·(1 − metallic)

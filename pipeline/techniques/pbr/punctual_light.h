@@ -36,12 +36,12 @@ enum class PunctualType : std::uint8_t { directional, point, spot };
 struct PunctualLight {
     PunctualType type = PunctualType::directional;
     glm::vec3 color{1.0f};
-    float intensity = 1.0f;                 // lux (directional) or candela (point, spot)
-    float range = 0.0f;                     // 0: unlimited (the extension's "undefined")
-    glm::vec3 position{0.0f};               // world space; unused for directional
-    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // unit direction of travel (node's −Z)
-    float inner_cone_angle = 0.0f;          // radians, 0 ≤ inner < outer ≤ π/2
-    float outer_cone_angle = 0.7853981634f; // π/4
+    float intensity = 1.0f;                  // lux (directional) or candela (point, spot)
+    float range = 0.0f;                      // 0: unlimited (the extension's "undefined")
+    glm::vec3 position{0.0f};                // world space; unused for directional
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit direction of travel (node's −Z)
+    float inner_cone_angle = 0.0f;           // radians, 0 ≤ inner < outer ≤ π/2
+    float outer_cone_angle = 0.7853981634f;  // π/4
 };
 
 // The extension's recommended range window times the inverse square.

@@ -79,8 +79,7 @@ inline glm::vec3 tone_map_agx(glm::vec3 c) {
     // cross terms let its still-rising neighbours pull it down: a saturated colour's luminance can
     // fall by ~1e-4 near white.
     const glm::mat3 inset(0.842479062253094f, 0.0423282422610123f, 0.0423756549057051f, 0.0784335999999992f,
-                          0.878468636469772f, 0.0784336f, 0.0792237451477643f, 0.0791661274605434f,
-                          0.879142973793104f);
+                          0.878468636469772f, 0.0784336f, 0.0792237451477643f, 0.0791661274605434f, 0.879142973793104f);
     const glm::mat3 outset(1.19687900512017f, -0.0528968517574562f, -0.0529716355144438f, -0.0980208811401368f,
                            1.15190312990417f, -0.0980434501171241f, -0.0990297440797205f, -0.0989611768448433f,
                            1.15107367264116f);
@@ -97,10 +96,14 @@ inline glm::vec3 tone_map_agx(glm::vec3 c) {
 inline glm::vec3 tone_map(ToneMap op, glm::vec3 linear, float exposure_ev) {
     const glm::vec3 c = glm::max(linear * exposure_scale(exposure_ev), glm::vec3(0.0f));
     switch (op) {
-        case ToneMap::khronos_neutral: return tone_map_khronos_neutral(c);
-        case ToneMap::aces: return tone_map_aces_hill(c);
-        case ToneMap::agx: return tone_map_agx(c);
-        case ToneMap::none: break;
+        case ToneMap::khronos_neutral:
+            return tone_map_khronos_neutral(c);
+        case ToneMap::aces:
+            return tone_map_aces_hill(c);
+        case ToneMap::agx:
+            return tone_map_agx(c);
+        case ToneMap::none:
+            break;
     }
     return c;
 }
