@@ -1,6 +1,4 @@
 # pipeline/: draw calls, shaders, binning, passes and matrices on top of raster/.
 file(GLOB_RECURSE PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rasterkit_pipeline STATIC ${PIPELINE_SOURCES})
-target_link_libraries(rasterkit_pipeline PUBLIC rasterkit_raster Threads::Threads
-                      PRIVATE OpenImageIO::OpenImageIO)
-target_include_directories(rasterkit_pipeline PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(rasterkit_pipeline PUBLIC rasterkit_raster Threads::Threads)

@@ -1,7 +1,8 @@
 # scenes/: built-in scenes and the model loaders.
 file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(rasterkit_scenes STATIC ${SCENES_SOURCES})
-target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm)
+add_subdirectory(image_files)
+target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm PRIVATE rasterkit_image_files)
 
 # Model loaders. tinygltf is used header-only: scenes/tinygltf_impl.cpp compiles its
 # implementation once with the switches below (the TinyGLTF package's prebuilt shared library
@@ -14,4 +15,4 @@ target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DI
 target_compile_definitions(rasterkit_scenes PRIVATE
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE TINYGLTF_NO_FS)
 target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json
-                      tinyobjloader::tinyobjloader OpenImageIO::OpenImageIO)
+                      tinyobjloader::tinyobjloader)

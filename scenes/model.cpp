@@ -1,9 +1,8 @@
 // load_model: the file checks every format shares, dispatch on the extension, and the
-// finishing steps (bounds, the no-triangles check). Image decoding through OpenImageIO.
+// finishing steps (bounds, the no-triangles check). Images are decoded by scenes/image_files.
 #include "scenes/model.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include "scenes/image_files/texture_decoding.h"
 
 #include <algorithm>
 #include <cctype>
@@ -44,68 +43,6 @@ std::vector<std::uint8_t> read_model_file(const std::string& path) {
   if (in.bad()) throw ModelError(path, "read error");
   if (bytes.empty()) throw ModelError(path, "the file is empty (0 bytes)");
   return bytes;
-}
-
-// The alpha channel of an image with `channels` channels, or -1.
-int alpha_channel_of(const OIIO::ImageSpec& spec) {
-  if (spec.alpha_channel >= 0) return spec.alpha_channel;
-  if (spec.nchannels == 2 || spec.nchannels == 4) return spec.nchannels - 1;
-  return -1;
-}
-
-bool decode_opened(OIIO::ImageInput& in, TextureImage& out, std::string& error) {
-  const OIIO::ImageSpec& spec = in.spec();
-  // 16384² RGBA8 is already 1 GiB; anything bigger is a corrupt header, not a texture.
-  constexpr int max_side = 16384;
-  if (spec.width <= 0 || spec.height <= 0 || spec.width > max_side || spec.height > max_side ||
-      spec.nchannels <= 0) {
-    error = "unsupported image size " + std::to_string(spec.width) + "x" +
-            std::to_string(spec.height) + " with " + std::to_string(spec.nchannels) + " channels";
-    return false;
-  }
-  const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-  const int channels = spec.nchannels;
-  std::vector<std::uint8_t> raw(pixels * std::size_t(channels));
-  // OIIO converts any stored depth (16-bit PNG, ...) to 8 bits; the values stay sRGB-encoded.
-  if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data())) {
-    error = without_newlines(in.geterror());
-    return false;
-  }
-  const int alpha = alpha_channel_of(spec);
-  const bool gray = channels <= 2;
-  out.width = spec.width;
-  out.height = spec.height;
-  out.rgba8.resize(pixels * 4);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    const std::uint8_t* src = &raw[i * std::size_t(channels)];
-    std::uint8_t* dst = &out.rgba8[i * 4];
-    for (int c = 0; c < 3; ++c) dst[c] = gray ? src[0] : src[std::min(c, channels - 1)];
-    dst[3] = alpha >= 0 ? src[alpha] : 255;
-  }
-  return true;
-}
-
-// glTF textures hold straight alpha (glTF 2.0 §3.9.4 composes with "over" after sampling), and
-// OpenImageIO premultiplies PNG colour by alpha unless asked not to.
-OIIO::ImageSpec image_read_config() {
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  return config;
-}
-
-// OpenImageIO chooses its reader by file name; name the memory buffer after its magic bytes
-// (the patterns of glTF 2.0 §3.8.3, plus a few formats OpenImageIO also reads).
-std::string name_for_magic(std::span<const std::uint8_t> b) {
-  auto starts = [&](std::initializer_list<std::uint8_t> magic) {
-    return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
-  };
-  if (starts({0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A})) return "memory.png";
-  if (starts({0xFF, 0xD8, 0xFF})) return "memory.jpg";
-  if (starts({'B', 'M'})) return "memory.bmp";
-  if (starts({'G', 'I', 'F', '8'})) return "memory.gif";
-  if (starts({'R', 'I', 'F', 'F'}) && b.size() >= 12 && std::memcmp(&b[8], "WEBP", 4) == 0)
-    return "memory.webp";
-  return "";
 }
 
 }  // namespace
@@ -190,43 +127,28 @@ void finish_model(Model& model) {
   model.update_bounds();
 }
 
+namespace {
+
+void take_pixels(DecodedImage& decoded, TextureImage& out) {
+  out.width = decoded.width;
+  out.height = decoded.height;
+  out.rgba8 = std::move(decoded.rgba8);
+}
+
+}  // namespace
+
 bool decode_image(std::span<const std::uint8_t> encoded, TextureImage& out, std::string& error) {
-  const std::string name = name_for_magic(encoded);
-  if (name.empty()) {
-    error = "not a PNG, JPEG, BMP, GIF or WebP image";
-    return false;
-  }
-  OIIO::Filesystem::IOMemReader reader(encoded.data(), encoded.size());
-  // OpenImageIO 2.4 ignores open()'s ioproxy argument when a config is passed too; the
-  // "oiio:ioproxy" config attribute is honoured in both cases.
-  OIIO::ImageSpec config = image_read_config();
-  OIIO::Filesystem::IOProxy* proxy = &reader;
-  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  auto in = OIIO::ImageInput::open(name, &config);
-  if (!in) {
-    error = without_newlines(OIIO::geterror());
-    return false;
-  }
-  const bool ok = decode_opened(*in, out, error);
-  in->close();
-  return ok;
+  DecodedImage decoded;
+  if (!decode_image_rgba8(encoded, decoded, error)) return false;
+  take_pixels(decoded, out);
+  return true;
 }
 
 bool read_image_file(const std::string& path, TextureImage& out, std::string& error) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    error = "file not found";
-    return false;
-  }
-  const OIIO::ImageSpec config = image_read_config();
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    error = without_newlines(OIIO::geterror());
-    return false;
-  }
-  const bool ok = decode_opened(*in, out, error);
-  in->close();
-  return ok;
+  DecodedImage decoded;
+  if (!read_image_file_rgba8(path, decoded, error)) return false;
+  take_pixels(decoded, out);
+  return true;
 }
 
 std::string one_line(std::string_view text, std::size_t max_length) {

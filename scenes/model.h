@@ -155,7 +155,7 @@ namespace detail {
 Model load_gltf(const std::string& path, std::vector<std::uint8_t> bytes, bool binary);
 Model load_obj(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
-// Decodes an encoded image (PNG, JPEG, ... whatever OpenImageIO reads) into out.width,
+// Decodes an encoded image (PNG, JPEG, ...; scenes/image_files/texture_decoding.h) into out.width,
 // out.height and out.rgba8. Returns false with a one-line reason on failure.
 bool decode_image(std::span<const std::uint8_t> encoded, TextureImage& out, std::string& error);
 bool read_image_file(const std::string& path, TextureImage& out, std::string& error);

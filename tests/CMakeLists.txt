@@ -16,8 +16,11 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:rasterkit_doctest_main>)
-  target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_oracle doctest::doctest
+  # OpenImageIO directly: the tests read back the EXRs the module writes.
+  target_link_libraries(${name} PRIVATE rasterkit_cli rasterkit_oracle doctest::doctest
                         OpenImageIO::OpenImageIO)
+  target_include_directories(${name} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+  add_dependencies(${name} rasterkit_oiio)
   target_compile_definitions(${name} PRIVATE
     RASTERKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RASTERKIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
@@ -36,9 +39,4 @@ endforeach()
 if(TARGET test_cli_depth_oracle)
   target_compile_definitions(test_cli_depth_oracle PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
   add_dependencies(test_cli_depth_oracle rasterkit)
-endif()
-# The CLI's output rules are tested on the tools' own sources.
-if(TARGET test_cli_output)
-  target_sources(test_cli_output PRIVATE ${PROJECT_SOURCE_DIR}/tools/frame_output.cpp
-                 ${PROJECT_SOURCE_DIR}/tools/cli_options.cpp)
 endif()

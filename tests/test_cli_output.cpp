@@ -114,3 +114,31 @@ TEST_CASE("flag values") {
     for (const char* bad : {"5-2", "-1-3", "a-b", "1-", "", "1--2"}) CHECK_THROWS_AS(parse_frame_range(bad), UsageError);
     CHECK(split_list("depth, normal,,depth ,albedo") == std::vector<std::string>{"depth", "normal", "albedo"});
 }
+
+TEST_CASE("two outputs naming one file are refused before anything is written") {
+    const fs::path dir = fresh_dir("clash");
+    const std::string png = (dir / "y.png").string(), depth_png = (dir / "y.depth.png").string();
+    // The example of the bug: --out d/y.png --aov depth --out d/y.depth.png.
+    CHECK(planned_files({png, depth_png}, {"depth"}) ==
+          std::vector<std::string>{png, depth_png, depth_png, (dir / "y.depth.depth.png").string()});
+    CHECK_THROWS_WITH_AS(check_distinct_files(planned_files({png, depth_png}, {"depth"})),
+                         doctest::Contains("y.depth.png: two outputs would write the same file"), UsageError);
+    CHECK_THROWS_AS(write_frame(small_frame(), {png, depth_png}, {"depth"}, false), UsageError);
+    CHECK(listing(dir).empty());
+    // "all" is expanded at write time, and still refused before writing.
+    CHECK_THROWS_AS(write_frame(small_frame(), {png, (dir / "y.normal.png").string()}, {"all"}, false), UsageError);
+    CHECK(listing(dir).empty());
+    // Spelled differently, one file: "./" parts and a symbolic link to it.
+    CHECK_THROWS_AS(check_distinct_files({png, (dir / "." / "y.png").string()}), UsageError);
+    fs::create_symlink("y.png", dir / "link.png");
+    CHECK_THROWS_WITH_AS(check_distinct_files({png, (dir / "link.png").string()}), doctest::Contains("also written as"),
+                         UsageError);
+    CHECK_NOTHROW(check_distinct_files({png, (dir / "y.exr").string()}));
+}
+
+TEST_CASE("a PNG frame's files are renamed once, with no temporary left") {
+    const fs::path dir = fresh_dir("once");
+    const auto written = write_frame(small_frame(), {(dir / "f.png").string()}, {"depth"}, false);
+    CHECK(written.size() == 2);
+    CHECK(listing(dir) == std::vector<std::string>{"f.depth.png", "f.png"});
+}

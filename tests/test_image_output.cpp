@@ -1,23 +1,33 @@
-// Image output: PNG is sRGB 8-bit with the top row first; EXR is linear float with the raw
-// depth buffer as channel Z; failed writes leave nothing behind; sizes are bounded.
-#include "pipeline/image_output.h"
-#include "raster/color.h"
+// Image files: PNG is sRGB 8-bit with the top row first; EXR is linear float with the raw depth
+// buffer as channel Z; a write is whole or absent (checked writes, a full disk, symbolic links,
+// read-only files); texture decoding; sizes are bounded.
 #include "raster/framebuffer.h"
+#include "scenes/image_files/image_output.h"
+#include "scenes/image_files/png_codec.h"
+#include "scenes/image_files/texture_decoding.h"
+#include "scenes/image_files/whole_files.h"
 
 #include <doctest/doctest.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sys/mount.h>
+#include <sys/stat.h>
 
 using namespace rk;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(RASTERKIT_BINARY_DIR) / "test_image_output";
+fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = fs::path(RASTERKIT_BINARY_DIR) / "test_image_output" / name;
+    fs::remove_all(dir);
     fs::create_directories(dir);
-    return dir / name;
+    return dir;
 }
 
 std::vector<float> read_image(const fs::path& p, OIIO::ImageSpec& spec) {
@@ -29,13 +39,39 @@ std::vector<float> read_image(const fs::path& p, OIIO::ImageSpec& spec) {
     return px;
 }
 
+std::vector<std::string> listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The sRGB encoding written independently of raster/color.h, in double (IEC 61966-2-1):
+// 12.92·L below 0.0031308, else 1.055·L^(1/2.4) − 0.055; then to 8 bits, to nearest.
+int srgb8_reference(double linear) {
+    const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+    return static_cast<int>(std::lround(std::clamp(s, 0.0, 1.0) * 255.0));
+}
+
+Image2D<glm::vec4> gradient(int w, int h) {
+    Image2D<glm::vec4> img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) img.at(x, y) = glm::vec4(float(x) / w, float(y) / h, 0.5f, 1.0f);
+    return img;
+}
+
 }  // namespace
 
-TEST_CASE("PNG: sRGB-encoded, top row first") {
+TEST_CASE("PNG: sRGB-encoded (checked against the formula in double), top row first") {
     Image2D<glm::vec4> img(3, 2, glm::vec4(0));
-    img.at(0, 0) = glm::vec4(1, 0, 0, 1);        // bottom-left in GL order
-    img.at(2, 1) = glm::vec4(0.5f, 0.5f, 0.5f, 1);  // top-right
-    const fs::path p = scratch("order.png");
+    img.at(0, 0) = glm::vec4(1, 0, 0, 1);                 // bottom-left in GL order
+    img.at(2, 1) = glm::vec4(0.5f, 0.002f, 0.2f, 1);      // top-right; 0.002 is on the linear segment
+    const fs::path p = fresh_dir("order") / "order.png";
     write_png(p.string(), img);
     OIIO::ImageSpec spec;
     const auto px = read_image(p, spec);
@@ -43,17 +79,60 @@ TEST_CASE("PNG: sRGB-encoded, top row first") {
     CHECK(spec.height == 2);
     CHECK(spec.nchannels == 3);
     // File row 0 is the top row: pixel (2, 0) of the file is GL's (2, 1).
-    const auto at = [&](int x, int y, int c) { return px[static_cast<std::size_t>((y * 3 + x) * 3 + c)]; };
-    CHECK(at(2, 0, 0) * 255.0f == doctest::Approx(float(linear_to_srgb8(0.5f))));  // 188
-    CHECK(at(0, 1, 0) == 1.0f);
-    CHECK(at(0, 0, 0) == 0.0f);
+    const auto at = [&](int x, int y, int c) { return int(std::lround(px[std::size_t((y * 3 + x) * 3 + c)] * 255.0f)); };
+    CHECK(at(2, 0, 0) == srgb8_reference(0.5));  // 188
+    CHECK(at(2, 0, 1) == srgb8_reference(0.002));  // 7
+    CHECK(at(2, 0, 2) == srgb8_reference(0.2));  // 124
+    CHECK(at(0, 1, 0) == 255);
+    CHECK(at(0, 0, 0) == 0);
+}
+
+TEST_CASE("PNG round trip through the texture decoder; 16-bit and grey PNGs") {
+    const Image2D<glm::vec4> img = gradient(17, 5);
+    const std::vector<std::uint8_t> png = encode_png(img);
+    DecodedImage d;
+    std::string error;
+    REQUIRE(decode_image_rgba8(png, d, error));
+    CHECK(d.width == 17);
+    CHECK(d.height == 5);
+    // Row 0 of the decoded image is the file's top row = GL row 4.
+    CHECK(int(d.rgba8[(0 * 17 + 3) * 4 + 0]) == srgb8_reference(double(3.0f / 17)));
+    CHECK(int(d.rgba8[(0 * 17 + 3) * 4 + 1]) == srgb8_reference(double(4.0f / 5)));
+    CHECK(int(d.rgba8[3]) == 255);
+
+    // A 16-bit grey PNG written by OpenImageIO: 0x8080 → 128, 65535 → 255 (v·255/65535 rounded).
+    const fs::path p = fresh_dir("sixteen") / "g16.png";
+    {
+        auto out = OIIO::ImageOutput::create(p.string());
+        REQUIRE(out);
+        const std::uint16_t values[2] = {0x8080, 0xFFFF};
+        REQUIRE(out->open(p.string(), OIIO::ImageSpec(2, 1, 1, OIIO::TypeDesc::UINT16)));
+        REQUIRE(out->write_image(OIIO::TypeDesc::UINT16, values));
+        REQUIRE(out->close());
+    }
+    REQUIRE(read_image_file_rgba8(p.string(), d, error));
+    CHECK(d.width == 2);
+    CHECK(std::vector<int>(d.rgba8.begin(), d.rgba8.end()) == std::vector<int>{128, 128, 128, 255, 255, 255, 255, 255});
+}
+
+TEST_CASE("a truncated or foreign image is refused with one line, nothing printed") {
+    std::vector<std::uint8_t> png = encode_png(gradient(8, 8));
+    png.resize(40);  // inside IHDR's chunk
+    DecodedImage d;
+    std::string error;
+    CHECK_FALSE(decode_image_rgba8(png, d, error));
+    CHECK(error.find('\n') == std::string::npos);
+    CHECK(error.find("cannot decode") != std::string::npos);
+    const std::vector<std::uint8_t> text{'h', 'e', 'l', 'l', 'o'};
+    CHECK_FALSE(decode_image_rgba8(text, d, error));
+    CHECK(error == "not a PNG, JPEG, BMP, GIF or WebP image");
 }
 
 TEST_CASE("EXR: linear float RGBA and the raw depth as Z") {
     Image2D<glm::vec4> color(4, 4, glm::vec4(0.25f, 0.5f, 2.0f, 1.0f));  // > 1 survives: linear float
     Image2D<float> depth(4, 4, 1.0f);
     depth.at(1, 3) = 0.123456789f;
-    const fs::path p = scratch("frame.exr");
+    const fs::path p = fresh_dir("exr") / "frame.exr";
     const ExrChannel z{"Z", &depth};
     write_exr(p.string(), &color, std::span<const ExrChannel>(&z, 1));
     OIIO::ImageSpec spec;
@@ -64,12 +143,13 @@ TEST_CASE("EXR: linear float RGBA and the raw depth as Z") {
     CHECK(px[2] == 2.0f);
     // GL's (1, 3) is file row 0.
     CHECK(px[static_cast<std::size_t>(1 * 5 + 4)] == 0.123456789f);
+    CHECK(listing(p.parent_path()) == std::vector<std::string>{"frame.exr"});  // no temporary of OIIO's either
 }
 
 TEST_CASE("half EXR keeps Z in full float") {
     Image2D<glm::vec4> color(2, 2, glm::vec4(0.1f));
     Image2D<float> depth(2, 2, 0.999999f);
-    const fs::path p = scratch("half.exr");
+    const fs::path p = fresh_dir("half") / "half.exr";
     const ExrChannel z{"Z", &depth};
     write_exr(p.string(), &color, std::span<const ExrChannel>(&z, 1), true);
     OIIO::ImageSpec spec;
@@ -79,17 +159,120 @@ TEST_CASE("half EXR keeps Z in full float") {
     CHECK(px[4] == 0.999999f);
 }
 
-TEST_CASE("a failed write throws, names the file, and leaves nothing behind") {
+TEST_CASE("without the OpenImageIO module EXR is a one-line error naming the file; PNG needs none") {
+    // The module is located on first use; this process has not used it in this test case's
+    // child, so the check runs in a child process with the variable pointing nowhere.
+    const fs::path dir = fresh_dir("no_module");
+    const std::string exe = fs::read_symlink("/proc/self/exe").string();
+    const std::string cmd = "RASTERKIT_OIIO_MODULE=/nonexistent/rk.so '" + exe +
+                            "' -tc='*module*child*' > '" + (dir / "log").string() + "' 2>&1";
+    if (std::getenv("RK_TEST_CHILD") == nullptr) {
+        CHECK(std::system(("RK_TEST_CHILD=1 " + cmd).c_str()) == 0);
+        CHECK(read_text(dir / "log").find("SUCCESS") != std::string::npos);
+    }
+}
+
+TEST_CASE("module child: EXR without the module") {
+    if (std::getenv("RK_TEST_CHILD") == nullptr) return;  // run by the test case above
+    const fs::path dir = fs::path(RASTERKIT_BINARY_DIR) / "test_image_output" / "no_module";
     Image2D<glm::vec4> img(2, 2, glm::vec4(1));
-    const fs::path dir = scratch("no-such-folder") / "x.png";
-    CHECK_THROWS_WITH_AS(write_png(dir.string(), img), doctest::Contains("no-such-folder"), std::runtime_error);
-    const fs::path folder = scratch("a-folder.png");
-    fs::create_directories(folder);
-    CHECK_THROWS_AS(write_png(folder.string(), img), std::runtime_error);
-    CHECK_THROWS_AS(write_exr(folder.string() + "/../a-folder.png", &img), std::runtime_error);
-    // No temporary files are left in the scratch folder.
-    for (const auto& e : fs::directory_iterator(scratch("")))
-        CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+    CHECK_THROWS_WITH_AS(write_exr((dir / "x.exr").string(), &img),
+                         doctest::Contains("x.exr: writing EXR needs the OpenImageIO module rasterkit_oiio.so, which "
+                                           "cannot be loaded: not found at /nonexistent/rk.so"),
+                         std::runtime_error);
+    CHECK_NOTHROW(write_png((dir / "x.png").string(), img));
+}
+
+TEST_CASE("a failed write throws, names the user's path, and leaves nothing behind") {
+    Image2D<glm::vec4> img(2, 2, glm::vec4(1));
+    const fs::path dir = fresh_dir("failed");
+    CHECK_THROWS_WITH_AS(write_png((dir / "no-such-folder" / "x.png").string(), img),
+                         doctest::Contains("no-such-folder/x.png: cannot write: folder"), std::runtime_error);
+    fs::create_directories(dir / "a-folder.png");
+    CHECK_THROWS_WITH_AS(write_png((dir / "a-folder.png").string(), img), doctest::Contains("a-folder.png: cannot write: it is a folder"),
+                         std::runtime_error);
+    CHECK(listing(dir) == std::vector<std::string>{"a-folder.png"});
+}
+
+TEST_CASE("an injected failing disk: the error names the path and the errno text, no file is left") {
+    const fs::path dir = fresh_dir("injected");
+    const std::vector<std::uint8_t> bytes(100000, 7);
+    for (const int err : {ENOSPC, EIO}) {
+        long calls = 0;
+        // The first write succeeds partly, the second fails: a disk that fills up mid-file.
+        set_write_function_for_testing([&](int, const void*, std::size_t size) -> long {
+            if (++calls == 1) return long(size / 2);
+            errno = err;
+            return -1;
+        });
+        const std::string expected = (dir / "f.png").string() + ": cannot write: " + std::strerror(err);
+        std::string message;
+        try {
+            write_whole_file((dir / "f.png").string(), bytes);
+        } catch (const std::runtime_error& e) {
+            message = e.what();
+        }
+        CHECK(message == expected);
+        set_write_function_for_testing(nullptr);
+        CHECK(calls == 2);
+        CHECK(listing(dir).empty());
+    }
+    // A write(2) that stores nothing is a full disk too, not an endless loop.
+    set_write_function_for_testing([](int, const void*, std::size_t) -> long { return 0; });
+    CHECK_THROWS_WITH_AS(write_whole_file((dir / "g.png").string(), bytes), doctest::Contains("No space left on device"),
+                         std::runtime_error);
+    set_write_function_for_testing(nullptr);
+    CHECK(listing(dir).empty());
+}
+
+TEST_CASE("a real full disk (a 64 KiB tmpfs, where mounting is allowed)") {
+    const fs::path dir = fresh_dir("tmpfs");
+    if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=64k") != 0) {
+        MESSAGE("cannot mount a tmpfs here (" << std::strerror(errno) << "): covered by the injected writer");
+        return;
+    }
+    // 1 MiB of noise does not fit in 64 KiB.
+    std::vector<std::uint8_t> bytes(1 << 20);
+    std::uint32_t state = 1;
+    for (auto& b : bytes) b = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+    CHECK_THROWS_WITH_AS(write_whole_file((dir / "big.png").string(), bytes),
+                         doctest::Contains("big.png: cannot write: No space left on device"), std::runtime_error);
+    CHECK(listing(dir).empty());
+    // An old file survives a failed replacement whole.
+    const std::vector<std::uint8_t> small(1000, 1);
+    write_whole_file((dir / "old.png").string(), small);
+    CHECK_THROWS_AS(write_whole_file((dir / "old.png").string(), bytes), std::runtime_error);
+    CHECK(fs::file_size(dir / "old.png") == 1000);
+    CHECK(listing(dir) == std::vector<std::string>{"old.png"});
+    ::umount(dir.c_str());
+}
+
+TEST_CASE("a symbolic link is followed: its target is replaced, the link stays") {
+    const fs::path dir = fresh_dir("symlink");
+    fs::create_directories(dir / "real");
+    write_whole_file((dir / "real" / "a.png").string(), {1, 2, 3});
+    fs::create_symlink("real/a.png", dir / "link.png");
+    write_whole_file((dir / "link.png").string(), {4, 5, 6, 7});
+    CHECK(fs::is_symlink(dir / "link.png"));
+    CHECK(fs::file_size(dir / "real" / "a.png") == 4);
+    CHECK(listing(dir / "real") == std::vector<std::string>{"a.png"});
+    // A dangling link creates its target, as cp does.
+    fs::create_symlink("real/new.png", dir / "dangling.png");
+    write_whole_file((dir / "dangling.png").string(), {1});
+    CHECK(fs::is_regular_file(dir / "real" / "new.png"));
+}
+
+TEST_CASE("a read-only file is refused (even for root), and the mode of a replaced file is kept") {
+    const fs::path dir = fresh_dir("readonly");
+    write_whole_file((dir / "ro.png").string(), {1, 2, 3});
+    fs::permissions(dir / "ro.png", fs::perms::owner_read | fs::perms::group_read);
+    CHECK_THROWS_WITH_AS(write_whole_file((dir / "ro.png").string(), {9}),
+                         doctest::Contains("ro.png: cannot write: the file is read-only"), std::runtime_error);
+    CHECK(fs::file_size(dir / "ro.png") == 3);
+    write_whole_file((dir / "rw.png").string(), {1});
+    fs::permissions(dir / "rw.png", fs::perms::owner_read | fs::perms::owner_write);
+    write_whole_file((dir / "rw.png").string(), {1, 2});
+    CHECK((fs::status(dir / "rw.png").permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write));
 }
 
 TEST_CASE("image sizes are bounded by 16384 with a clear error") {

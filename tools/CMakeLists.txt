@@ -1,5 +1,13 @@
-# tools/: the rasterkit command line.
+# tools/: the rasterkit command line. Everything but main() is a library, so that the tests and
+# the argument-parser fuzz target (tests/fuzz) use the same code the executable runs.
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(rasterkit ${TOOL_SOURCES})
-target_link_libraries(rasterkit PRIVATE rasterkit_scenes CLI11::CLI11)
+list(REMOVE_ITEM TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(rasterkit_cli STATIC ${TOOL_SOURCES})
+target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files CLI11::CLI11)
+
+add_executable(rasterkit main.cpp)
+target_link_libraries(rasterkit PRIVATE rasterkit_cli)
 set_target_properties(rasterkit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# EXR files need the OpenImageIO module beside the executable (scenes/image_files/oiio_module.h).
+add_dependencies(rasterkit rasterkit_oiio)
+install(TARGETS rasterkit RUNTIME DESTINATION bin)

@@ -1,13 +1,14 @@
 #include "tools/frame_output.h"
 
-#include "pipeline/image_output.h"
 #include "raster/color.h"
+#include "scenes/image_files/image_output.h"
+#include "scenes/image_files/whole_files.h"
 #include "tools/cli_errors.h"
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <limits>
-#include <unistd.h>
 
 namespace rk::cli {
 
@@ -15,54 +16,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Files written under temporary names, renamed into place together by commit(); whatever was
-// not committed is removed when this goes out of scope (an exception on the way out).
-class StagedFiles {
-public:
-    StagedFiles() = default;
-    StagedFiles(const StagedFiles&) = delete;
-    StagedFiles& operator=(const StagedFiles&) = delete;
-    ~StagedFiles() {
-        std::error_code ec;
-        for (const auto& [tmp, path] : files_) fs::remove(tmp, ec);
-    }
-
-    // A hidden name beside `path` with its extension (the writers pick the format by it).
-    std::string stage(const std::string& path) {
-        const fs::path p(path);
-        const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-        std::string name = ".";
-        name += p.stem().string();
-        name += ".rk-" + std::to_string(::getpid()) + "-" + std::to_string(files_.size());
-        name += p.extension().string();
-        const std::string tmp = (dir / name).string();
-        files_.emplace_back(tmp, path);
-        return tmp;
-    }
-
-    // A rename fails only for a destination that cannot be replaced (a folder, a vanished
-    // folder): checked for all first, so that a failure leaves none renamed.
-    std::vector<std::string> commit() {
-        std::vector<std::string> written;
-        for (const auto& [tmp, path] : files_) {
-            std::error_code ec;
-            if (fs::is_directory(path, ec)) throw std::runtime_error(path + ": cannot write: it is a folder");
-        }
-        for (const auto& [tmp, path] : files_) {
-            std::error_code ec;
-            fs::rename(tmp, path, ec);
-            if (ec) throw std::runtime_error(path + ": cannot write: " + ec.message());
-            written.push_back(path);
-        }
-        files_.clear();
-        return written;
-    }
-
-private:
-    std::vector<std::pair<std::string, std::string>> files_;  // (temporary, destination)
-};
-
 using Channel = std::pair<std::string, Image2D<float>>;
+
+// One file of a frame: where it goes and how its bytes are made. Planned first, all of them,
+// so that two outputs naming one file are refused before anything is encoded or written.
+struct PlannedFile {
+    std::string path;
+    std::function<std::vector<std::uint8_t>()> encode;
+};
+using Plan = std::vector<PlannedFile>;
 
 struct AovGroup {
     std::string name;
@@ -120,26 +82,26 @@ std::pair<float, float> covered_range(const Image2D<float>& channel, const Image
 }
 
 // A colour PNG whose bytes are `encode(value)`·255 directly, without the sRGB curve (normal and
-// position maps are data, not colour). write_png applies the sRGB encoding, so the value is
+// position maps are data, not colour). encode_png applies the sRGB encoding, so the value is
 // passed through its inverse first: linear_to_srgb(srgb_to_linear(v)) = v.
 // Where nothing was drawn (depth 1) the pixel is black.
 template <class Encode>
-void write_data_png(const std::string& path, const AovGroup& g, const Image2D<float>& depth, Encode encode) {
+std::vector<std::uint8_t> encode_data_png(const AovGroup& g, const Image2D<float>& depth, Encode encode) {
     const Image2D<float>& x = g.channels[0]->second;
     Image2D<glm::vec4> image(x.width, x.height, glm::vec4(0.0f));
     for (std::size_t i = 0; i < image.texels.size(); ++i)
         for (int c = 0; c < 3 && depth.texels[i] < 1.0f; ++c)
             image.texels[i][c] = srgb_to_linear(std::clamp(encode(c, g.channels[std::size_t(c)]->second.texels[i]), 0.0f, 1.0f));
-    write_png(path, image);
+    return encode_png(image);
 }
 
-void write_colour_png(const std::string& path, const AovGroup& g) {
+std::vector<std::uint8_t> encode_colour_png(const AovGroup& g) {
     const Image2D<float>& r = g.channels[0]->second;
     Image2D<glm::vec4> image(r.width, r.height);
     for (std::size_t i = 0; i < image.texels.size(); ++i)
         image.texels[i] = glm::vec4(g.channels[0]->second.texels[i], g.channels[1]->second.texels[i],
                                     g.channels[2]->second.texels[i], 1.0f);
-    write_png(path, image);
+    return encode_png(image);
 }
 
 bool has_suffixes(const AovGroup& g, const char* a, const char* b, const char* c) {
@@ -153,28 +115,38 @@ bool has_suffixes(const AovGroup& g, const char* a, const char* b, const char* c
 //   position   RGB = each axis stretched over the drawn pixels' range, background black
 //   R, G, B    colour (sRGB-encoded like the main image): albedo, the scenes' lit colour
 //   others     grey, 0..1, one file per channel (masks)
-void write_aov_pngs(StagedFiles& staged, const std::string& png, const RenderedFrame& frame,
-                    const std::vector<AovGroup>& groups, const std::string& aov) {
+// (The groups live in write_frame's `groups`, which outlives the plan.)
+void plan_aov_pngs(Plan& plan, const std::string& png, const RenderedFrame& frame, const std::vector<AovGroup>& groups,
+                   const std::string& aov) {
     if (aov == "depth") {
-        auto [lo, hi] = covered_range(frame.depth, frame.depth);
-        if (hi <= lo) hi = lo + 1.0f;
-        write_png_gray(staged.stage(aov_png_path(png, "depth")), frame.depth, lo, hi);
+        plan.push_back({aov_png_path(png, "depth"), [&frame] {
+                            auto [lo, hi] = covered_range(frame.depth, frame.depth);
+                            if (hi <= lo) hi = lo + 1.0f;
+                            return encode_png_gray(frame.depth, lo, hi);
+                        }});
         return;
     }
     const AovGroup& g = *std::find_if(groups.begin(), groups.end(), [&](const AovGroup& x) { return x.name == aov; });
+    const Image2D<float>& depth = frame.depth;
     if (aov == "normal" && has_suffixes(g, "X", "Y", "Z")) {
-        write_data_png(staged.stage(aov_png_path(png, aov)), g, frame.depth, [](int, float v) { return 0.5f * v + 0.5f; });
+        plan.push_back({aov_png_path(png, aov), [&g, &depth] {
+                            return encode_data_png(g, depth, [](int, float v) { return 0.5f * v + 0.5f; });
+                        }});
     } else if (aov == "position" && has_suffixes(g, "X", "Y", "Z")) {
-        std::pair<float, float> range[3];
-        for (int c = 0; c < 3; ++c) range[c] = covered_range(g.channels[std::size_t(c)]->second, frame.depth);
-        write_data_png(staged.stage(aov_png_path(png, aov)), g, frame.depth,
-                       [&](int c, float v) { return (v - range[c].first) / (range[c].second - range[c].first); });
+        plan.push_back({aov_png_path(png, aov), [&g, &depth] {
+                            std::pair<float, float> range[3];
+                            for (int c = 0; c < 3; ++c) range[c] = covered_range(g.channels[std::size_t(c)]->second, depth);
+                            return encode_data_png(g, depth, [&](int c, float v) {
+                                return (v - range[c].first) / (range[c].second - range[c].first);
+                            });
+                        }});
     } else if (has_suffixes(g, "R", "G", "B")) {
-        write_colour_png(staged.stage(aov_png_path(png, aov)), g);
+        plan.push_back({aov_png_path(png, aov), [&g] { return encode_colour_png(g); }});
     } else if (g.channels.size() == 1) {
-        write_png_gray(staged.stage(aov_png_path(png, aov)), g.channels[0]->second);
+        plan.push_back({aov_png_path(png, aov), [&g] { return encode_png_gray(g.channels[0]->second); }});
     } else {
-        for (const Channel* c : g.channels) write_png_gray(staged.stage(aov_png_path(png, c->first)), c->second);
+        for (const Channel* c : g.channels)
+            plan.push_back({aov_png_path(png, c->first), [c] { return encode_png_gray(c->second); }});
     }
 }
 
@@ -207,17 +179,34 @@ void check_output_path(const std::string& path) {
                          (ext.empty() ? std::string("no file extension") : "unknown extension '" + ext + "'") +
                          " (use .png for sRGB 8-bit or .exr for linear float)");
     }
-    const fs::path p(path);
-    const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (fs::is_directory(p, ec)) throw std::runtime_error(path + ": cannot write: it is a folder");
-    const fs::file_status status = fs::status(dir, ec);
-    if (status.type() == fs::file_type::not_found)
-        throw std::runtime_error(path + ": cannot write: folder '" + dir.string() + "' does not exist");
-    if (status.type() != fs::file_type::directory)
-        throw std::runtime_error(path + ": cannot write: '" + dir.string() + "' is not a folder");
-    if (::access(dir.c_str(), W_OK | X_OK) != 0)
-        throw std::runtime_error(path + ": cannot write: no permission to write in folder '" + dir.string() + "'");
+    checked_destination(path);  // throws std::runtime_error naming the path
+}
+
+void check_distinct_files(const std::vector<std::string>& paths) {
+    // Compared as the files they name: "d/./y.png", "d/y.png" and a link to it are one file.
+    std::vector<std::pair<std::string, std::string>> seen;  // (file, path as given)
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        const fs::path absolute = fs::absolute(followed_links(path), ec);
+        std::string file = fs::weakly_canonical(absolute, ec).string();
+        if (ec) file = absolute.lexically_normal().string();
+        for (const auto& [other_file, other_path] : seen)
+            if (other_file == file)
+                throw UsageError("--out " + path + ": two outputs would write the same file" +
+                                 (other_path == path ? std::string() : " (also written as " + other_path + ")"));
+        seen.emplace_back(file, path);
+    }
+}
+
+std::vector<std::string> planned_files(const std::vector<std::string>& paths, const std::vector<std::string>& aovs) {
+    std::vector<std::string> files;
+    for (const std::string& path : paths) {
+        files.push_back(path);
+        if (!has_extension(path, ".png")) continue;
+        for (const std::string& aov : aovs)
+            if (aov != "all") files.push_back(aov_png_path(path, aov));
+    }
+    return files;
 }
 
 std::string aov_png_path(const std::string& png_path, const std::string& suffix) {
@@ -231,20 +220,27 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                                      const std::vector<std::string>& requested_aovs, bool half) {
     const std::vector<std::string> aovs = resolve_aovs(frame, requested_aovs);
     const std::vector<AovGroup> groups = aov_groups(frame);
-    StagedFiles staged;
+    Plan plan;
     for (const std::string& path : paths) {
         if (has_extension(path, ".exr")) {
-            // Z always: the raw depth buffer is what an EXR of rasterkit is diffed by.
-            std::vector<ExrChannel> channels{{"Z", &frame.depth}};
-            for (const AovGroup& g : groups)
-                if (std::find(aovs.begin(), aovs.end(), g.name) != aovs.end())
-                    for (const Channel* c : g.channels) channels.push_back({c->first, &c->second});
-            write_exr(staged.stage(path), &frame.color, channels, half);
+            plan.push_back({path, [&, path] {
+                                // Z always: the raw depth buffer is what an EXR of rasterkit is diffed by.
+                                std::vector<ExrChannel> channels{{"Z", &frame.depth}};
+                                for (const AovGroup& g : groups)
+                                    if (std::find(aovs.begin(), aovs.end(), g.name) != aovs.end())
+                                        for (const Channel* c : g.channels) channels.push_back({c->first, &c->second});
+                                return encode_exr(path, &frame.color, channels, half);
+                            }});
         } else {
-            write_png(staged.stage(path), frame.color);
-            for (const std::string& aov : aovs) write_aov_pngs(staged, path, frame, groups, aov);
+            plan.push_back({path, [&frame] { return encode_png(frame.color); }});
+            for (const std::string& aov : aovs) plan_aov_pngs(plan, path, frame, groups, aov);
         }
     }
+    std::vector<std::string> files;
+    for (const PlannedFile& f : plan) files.push_back(f.path);
+    check_distinct_files(files);
+    WholeFiles staged;
+    for (const PlannedFile& f : plan) staged.add(f.path, f.encode());
     return staged.commit();
 }
 

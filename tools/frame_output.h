@@ -2,10 +2,10 @@
 // .exr: linear float RGBA plus the raw depth buffer as Z) and the AOVs asked for by --aov —
 // extra channels of the EXR, and for PNG output one file each next to the main image.
 //
-// Nothing half-written: every file of a frame is first written under a temporary name in its
-// destination folder (the writers of pipeline/image_output.h themselves write to a temporary
-// and rename), and only when all of them succeeded are they renamed into place. A failure
-// removes the temporaries, so a failed frame leaves no file at all.
+// Nothing half-written: every file of a frame is encoded in memory, written to a temporary in its
+// destination folder with every write checked, and only when all of them succeeded are they
+// renamed into place, once (scenes/image_files/whole_files.h). A failure removes the
+// temporaries, so a failed frame leaves no file at all.
 #pragma once
 
 #include "scenes/scene.h"
@@ -31,8 +31,16 @@ std::string aov_of_channel(const std::string& channel);
 std::vector<std::string> available_aovs(const RenderedFrame& frame);
 
 // Checks before anything is rendered, so a bad --out costs no render and writes nothing:
-// the extension (a UsageError) and the destination folder (a std::runtime_error, exit 1).
+// the extension (a UsageError) and the destination (a std::runtime_error, exit 1: a missing or
+// read-only folder, a folder named as the file, a read-only file; symbolic links are followed).
 void check_output_path(const std::string& path);
+
+// The files `paths` (main outputs) and the AOVs named in `aovs` would write ("all" and
+// multi-channel AOV groups are only known once rendered; write_frame checks those).
+std::vector<std::string> planned_files(const std::vector<std::string>& paths, const std::vector<std::string>& aovs);
+
+// A UsageError if two of `paths` name one file (after following links and "." / ".." parts).
+void check_distinct_files(const std::vector<std::string>& paths);
 
 // Writes one frame to `paths` (already expanded from a sequence pattern) with the AOVs in
 // `aovs` (validated against the frame: an AOV it does not have is a UsageError). `half` writes

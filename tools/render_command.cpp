@@ -1,5 +1,5 @@
 // rasterkit render: one frame or a sequence, of a built-in scene or a model file.
-#include "pipeline/image_output.h"
+#include "scenes/image_files/image_output.h"
 #include "scenes/model.h"
 #include "scenes/model_renderer.h"
 #include "scenes/scene.h"
@@ -202,6 +202,7 @@ void run_render(const RenderArgs& a) {
     };
     // A missing output folder is found before the model is even loaded.
     for (const std::string& p : paths_of(range.first)) check_output_path(p);
+    check_distinct_files(planned_files(paths_of(range.first), aovs));
 
     double load_ms = 0.0;
     const FrameSource render = is_model ? model_source(a, aovs, width, height, load_ms) : scene_source(a, width, height);

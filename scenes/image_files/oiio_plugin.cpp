@@ -1,0 +1,129 @@
+// The OpenImageIO module (rasterkit_oiio.so): the only code of rasterkit that links
+// OpenImageIO. Interface and reasons in oiio_module.h. Both directions work in memory through
+// OpenImageIO's I/O proxies, so OpenImageIO opens no file of its own (and leaves no temporary).
+#include "scenes/image_files/oiio_module.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+void set_error(char* error, std::size_t size, const std::string& text) {
+    if (!error || size == 0) return;
+    std::string line = text.empty() ? std::string("OpenImageIO failed without a message") : text;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    const std::size_t n = std::min(line.size(), size - 1);
+    std::memcpy(error, line.data(), n);
+    error[n] = '\0';
+}
+
+int encode_exr(const RkExrImage* image, RkByteSink* sink, char* error, std::size_t error_size) {
+    try {
+        const int nc = image->channels;
+        OIIO::ImageSpec spec(image->width, image->height, nc, OIIO::TypeDesc::FLOAT);
+        spec.channelnames.assign(image->names, image->names + nc);
+        spec.channelformats.resize(static_cast<std::size_t>(nc));
+        for (int i = 0; i < nc; ++i)
+            spec.channelformats[std::size_t(i)] = image->half[i] ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+        spec.alpha_channel = image->alpha_channel;
+        spec.z_channel = image->z_channel;
+        spec.attribute("compression", "zip");
+
+        std::vector<unsigned char> bytes;
+        OIIO::Filesystem::IOVecOutput proxy(bytes);
+        auto out = OIIO::ImageOutput::create("memory.exr");
+        if (!out) {
+            set_error(error, error_size, OIIO::geterror());
+            return 0;
+        }
+        if (!out->supports("ioproxy") || !out->set_ioproxy(&proxy)) {
+            set_error(error, error_size, "this OpenImageIO's EXR writer cannot write to memory");
+            return 0;
+        }
+        const bool ok = out->open("memory.exr", spec) && out->write_image(OIIO::TypeDesc::FLOAT, image->pixels) &&
+                        out->close();
+        if (!ok) {
+            set_error(error, error_size, out->geterror());
+            return 0;
+        }
+        out.reset();
+        if (!sink->append(sink->context, bytes.data(), bytes.size())) {
+            set_error(error, error_size, "out of memory");
+            return 0;
+        }
+        return 1;
+    } catch (const std::exception& e) {
+        set_error(error, error_size, e.what());
+        return 0;
+    }
+}
+
+int alpha_channel_of(const OIIO::ImageSpec& spec) {
+    if (spec.alpha_channel >= 0) return spec.alpha_channel;
+    if (spec.nchannels == 2 || spec.nchannels == 4) return spec.nchannels - 1;
+    return -1;
+}
+
+int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, int max_side, RkPixelSink* sink,
+                 char* error, std::size_t error_size) {
+    try {
+        OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
+        // Textures hold straight alpha; OpenImageIO would premultiply unless told not to.
+        // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
+        // "oiio:ioproxy" attribute is honoured either way.)
+        OIIO::ImageSpec config;
+        config.attribute("oiio:UnassociatedAlpha", 1);
+        OIIO::Filesystem::IOProxy* proxy = &reader;
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        auto in = OIIO::ImageInput::open(name, &config);
+        if (!in) {
+            set_error(error, error_size, OIIO::geterror());
+            return 0;
+        }
+        const OIIO::ImageSpec spec = in->spec();
+        if (spec.width <= 0 || spec.height <= 0 || spec.width > max_side || spec.height > max_side ||
+            spec.nchannels <= 0 || spec.nchannels > 64) {
+            set_error(error, error_size,
+                      "unsupported image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                          " with " + std::to_string(spec.nchannels) + " channels");
+            return 0;
+        }
+        const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
+        const int channels = spec.nchannels;
+        std::vector<unsigned char> raw(pixels * std::size_t(channels));
+        // OpenImageIO converts any stored type to 8 bits; the values stay as encoded (sRGB).
+        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data())) {
+            set_error(error, error_size, in->geterror());
+            return 0;
+        }
+        in->close();
+        unsigned char* out = sink->allocate(sink->context, spec.width, spec.height);
+        if (!out) {
+            set_error(error, error_size, "out of memory");
+            return 0;
+        }
+        const int alpha = alpha_channel_of(spec);
+        const bool gray = channels <= 2;
+        for (std::size_t i = 0; i < pixels; ++i) {
+            const unsigned char* src = &raw[i * std::size_t(channels)];
+            unsigned char* dst = out + i * 4;
+            for (int c = 0; c < 3; ++c) dst[c] = gray ? src[0] : src[std::min(c, channels - 1)];
+            dst[3] = alpha >= 0 ? src[alpha] : 255;
+        }
+        return 1;
+    } catch (const std::exception& e) {
+        set_error(error, error_size, e.what());
+        return 0;
+    }
+}
+
+const RkOiioModule module{rk_oiio_abi_version, encode_exr, decode_rgba8};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const RkOiioModule* rasterkit_oiio_module(void) { return &module; }

@@ -1,0 +1,108 @@
+#include "scenes/image_files/png_codec.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <new>
+
+// stb_image: only the formats it is used for, only from memory, with its own size limit set to
+// the one rasterkit accepts (stb checks it before allocating).
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_BMP
+#define STBI_ONLY_GIF
+#define STBI_NO_STDIO
+#define STBI_FAILURE_USERMSG  // "Corrupt PNG" rather than "bad IHDR len"
+#define STBI_MAX_DIMENSIONS 16384
+#include <stb/stb_image.h>
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#include <stb/stb_image_write.h>
+
+namespace rk {
+
+namespace {
+
+// stb_image_write calls this with each piece of the encoded file; a failed allocation is
+// remembered (an exception must not cross stb's C frames, which would leak its buffers).
+struct PngSink {
+    std::vector<std::uint8_t> bytes;
+    bool out_of_memory = false;
+};
+
+void append_to_sink(void* context, void* data, int size) {
+    auto* sink = static_cast<PngSink*>(context);
+    if (sink->out_of_memory || size <= 0) return;
+    try {
+        const auto* p = static_cast<const std::uint8_t*>(data);
+        sink->bytes.insert(sink->bytes.end(), p, p + size);
+    } catch (const std::bad_alloc&) {
+        sink->out_of_memory = true;
+    }
+}
+
+bool starts_with(std::span<const std::uint8_t> b, std::initializer_list<std::uint8_t> magic) {
+    return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(int width, int height, int channels, const std::uint8_t* pixels) {
+    PngSink sink;
+    stbi_write_png_compression_level = png_compression_level;
+    const int ok = stbi_write_png_to_func(append_to_sink, &sink, width, height, channels, pixels, width * channels);
+    // stb returns 0 only when its own malloc failed.
+    if (!ok || sink.out_of_memory) throw std::bad_alloc();
+    return std::move(sink.bytes);
+}
+
+bool stb_reads(std::span<const std::uint8_t> b) {
+    return starts_with(b, {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A}) || starts_with(b, {0xFF, 0xD8, 0xFF}) ||
+           starts_with(b, {'B', 'M'}) || starts_with(b, {'G', 'I', 'F', '8'});
+}
+
+bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, std::string& error) {
+    if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        error = "the image is larger than 2 GiB";
+        return false;
+    }
+    const auto* data = encoded.data();
+    const int size = static_cast<int>(encoded.size());
+    int w = 0, h = 0, channels_in_file = 0;
+    const bool sixteen = stbi_is_16_bit_from_memory(data, size);
+    void* pixels = sixteen ? static_cast<void*>(stbi_load_16_from_memory(data, size, &w, &h, &channels_in_file, 4))
+                           : static_cast<void*>(stbi_load_from_memory(data, size, &w, &h, &channels_in_file, 4));
+    if (!pixels) {
+        const char* why = stbi_failure_reason();
+        error = std::string("cannot decode the image: ") + (why ? why : "unknown error");
+        return false;
+    }
+    if (w <= 0 || h <= 0 || w > max_decoded_side || h > max_decoded_side) {
+        stbi_image_free(pixels);
+        error = "unsupported image size " + std::to_string(w) + "x" + std::to_string(h);
+        return false;
+    }
+    try {
+        const std::size_t n = std::size_t(w) * std::size_t(h) * 4;
+        out.width = w;
+        out.height = h;
+        out.rgba8.resize(n);
+        if (sixteen) {
+            // To nearest: (v·255 + 32767) / 65535, the rounding of a UNORM16 → UNORM8 conversion.
+            const auto* p16 = static_cast<const std::uint16_t*>(pixels);
+            for (std::size_t i = 0; i < n; ++i)
+                out.rgba8[i] = static_cast<std::uint8_t>((std::uint32_t(p16[i]) * 255u + 32767u) / 65535u);
+        } else {
+            std::memcpy(out.rgba8.data(), pixels, n);
+        }
+    } catch (...) {
+        stbi_image_free(pixels);
+        throw;
+    }
+    stbi_image_free(pixels);
+    return true;
+}
+
+}  // namespace rk

@@ -1,0 +1,88 @@
+#include "tools/command_line.h"
+
+#include "tools/cli_errors.h"
+#include "tools/flag_suggestion.h"
+
+#include <new>
+
+namespace rk::cli {
+
+namespace {
+
+const char* const main_footer = R"(
+Examples:
+  rasterkit render --out out/default.png --out out/default.exr
+  rasterkit render --model model.glb --stage --size 1280x720 --out model.png
+  rasterkit info model.glb
+  rasterkit scenes
+Run `rasterkit COMMAND --help` for a command's flags. Exit status: 0 success, 1 input/output
+error, 2 usage error, 128+N stopped by signal N; errors are one line on stderr.
+Guide: docs/command-line.md)";
+
+// The name of the command a parse error belongs to, for "rasterkit render: ..." messages.
+std::string command_name(const CLI::App& app) {
+    for (const CLI::App* sub : app.get_subcommands()) return "rasterkit " + sub->get_name();
+    return "rasterkit";
+}
+
+}  // namespace
+
+CommandLine::CommandLine() {
+    app.footer(main_footer);
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "rasterkit 0.1");
+    render = add_render_command(app, render_args);
+    scenes = add_scenes_command(app);
+    figures = add_figures_command(app, figures_args);
+    info = add_info_command(app, info_args);
+}
+
+std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* const* argv, std::ostream& out,
+                                      std::ostream& err) {
+    if (argc <= 1) {
+        err << "rasterkit: a command is needed: render, scenes, figures or info (see rasterkit --help)\n";
+        return exit_usage_error;
+    }
+    try {
+        cl.app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cl.app.exit(e, out, err);  // --help: the help text on stdout, exit 0
+    } catch (const CLI::CallForAllHelp& e) {
+        return cl.app.exit(e, out, err);
+    } catch (const CLI::CallForVersion& e) {
+        return cl.app.exit(e, out, err);
+    } catch (const CLI::ParseError& e) {
+        // A typo in a flag's name explains most other parse errors ("--ot x.png" → "--out is
+        // required"): it is reported first.
+        if (const std::optional<std::string> unknown = find_unknown_argument(cl.app, argc, argv)) {
+            err << *unknown << "\n";
+        } else {
+            const std::string where = command_name(cl.app);
+            err << where << ": " << e.what() << " (see " << where << " --help)\n";
+        }
+        return exit_usage_error;
+    }
+    return std::nullopt;
+}
+
+int run_command_line(const CommandLine& cl, std::ostream& err) {
+    try {
+        if (*cl.render) run_render(cl.render_args);
+        if (*cl.scenes) run_scenes();
+        if (*cl.figures) run_figures(cl.figures_args);
+        if (*cl.info) run_info(cl.info_args);
+        return exit_success;
+    } catch (const UsageError& e) {
+        err << "rasterkit: " << e.what() << "\n";
+        return exit_usage_error;
+    } catch (const std::bad_alloc&) {
+        err << "rasterkit: out of memory (a smaller --size may fit)\n";
+        return exit_io_error;
+    } catch (const std::exception& e) {
+        // rk::ModelError, image output errors: what() is "<file>: <what is wrong>".
+        err << "rasterkit: " << e.what() << "\n";
+        return exit_io_error;
+    }
+}
+
+}  // namespace rk::cli
