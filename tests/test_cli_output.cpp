@@ -4,6 +4,7 @@
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
 #include "tools/frame_output.h"
+#include "tools/memory_budget.h"
 
 #include <doctest/doctest.h>
 
@@ -141,4 +142,16 @@ TEST_CASE("a PNG frame's files are renamed once, with no temporary left") {
     const auto written = write_frame(small_frame(), {(dir / "f.png").string()}, {"depth"}, false);
     CHECK(written.size() == 2);
     CHECK(listing(dir) == std::vector<std::string>{"f.depth.png", "f.png"});
+}
+
+TEST_CASE("a frame that does not fit in memory is refused with the size it needs") {
+    // 16384² PNG: (16 + 4 + 2·3) B per pixel · 2^28 pixels + 64 MiB = 6.6 GiB.
+    const std::uint64_t need = frame_bytes(16384, 16384, 0, false);
+    CHECK(need == 26ull * 16384 * 16384 + (64ull << 20));
+    CHECK_THROWS_WITH_AS(check_fits("16384x16384", need, 4ull << 30),
+                         "--size 16384x16384: the frame needs about 6.6 GiB of memory, but only 4.0 GiB are available",
+                         std::runtime_error);
+    CHECK_NOTHROW(check_fits("16384x16384", need, need));
+    CHECK_NOTHROW(check_fits("16384x16384", need, 0));  // unknown: no check
+    CHECK(available_bytes() > 0);
 }

@@ -7,6 +7,7 @@
 #include "tools/cli_options.h"
 #include "tools/commands.h"
 #include "tools/frame_output.h"
+#include "tools/memory_budget.h"
 #include "tools/progress_bar.h"
 #include "tools/stats_report.h"
 
@@ -204,6 +205,14 @@ void run_render(const RenderArgs& a) {
     for (const std::string& p : paths_of(range.first)) check_output_path(p);
     check_distinct_files(planned_files(paths_of(range.first), aovs));
 
+    // Before loading or allocating anything: a frame that cannot fit is refused, not killed.
+    {
+        const bool all = std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
+        const int aov_channels = all ? 10 : 3 * static_cast<int>(aovs.size());
+        const bool exr = std::any_of(a.outputs.begin(), a.outputs.end(), [](const std::string& p) { return has_extension(p, ".exr"); });
+        check_fits(std::to_string(width) + "x" + std::to_string(height), frame_bytes(width, height, aov_channels, exr),
+                   available_bytes());
+    }
     double load_ms = 0.0;
     const FrameSource render = is_model ? model_source(a, aovs, width, height, load_ms) : scene_source(a, width, height);
 

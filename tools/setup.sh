@@ -7,6 +7,8 @@ packages=(
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
   libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  clang-14 libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of the fuzz targets (tests/fuzz)
+  hyperfine                     # start-up and write timings (docs/robustness.md)
 )
 missing=()
 for p in "${packages[@]}"; do

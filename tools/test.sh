@@ -1,7 +1,76 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds everything and runs the whole test suite through CTest
-# (unit tests per stage, the OpenGL-oracle tests on Mesa llvmpipe, the command-line tests).
+# The whole test: installs what is missing, then
+#   1. builds everything (Release) and runs the whole suite through CTest (unit tests per stage,
+#      the OpenGL-oracle tests on Mesa llvmpipe, the command-line tests);
+#   2. the whole suite again in an AddressSanitizer + UndefinedBehaviorSanitizer build
+#      (every report stops the test: halt_on_error, -fno-sanitize-recover);
+#   3. the multi-threaded render tests in a ThreadSanitizer build;
+#   4. each fuzz target for FUZZ_SECONDS (default 60) on its corpus, so that every crash found
+#      once stays a regression test (needs clang-14; skipped with a note without it).
+# Mesa's own sanitizer reports are suppressed by tests/sanitizers/*.supp, nothing of rasterkit's.
+# Parts can be chosen: tools/test.sh release asan tsan fuzz (default: all). Each part prints its
+# time. ccache is used when installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/build.sh
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+tools/setup.sh
+parts=("$@")
+[ ${#parts[@]} -gt 0 ] || parts=(release asan tsan fuzz)
+jobs=$(nproc)
+if command -v ccache >/dev/null; then export CMAKE_CXX_COMPILER_LAUNCHER=ccache; fi
+supp=$PWD/tests/sanitizers
+# The tests that render with several threads (frames must not depend on the thread count).
+threaded_tests=(test_coverage test_model_render test_fireplace)
+
+timed() {  # timed NAME COMMAND...: runs, then prints how long it took
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "test.sh: $name took $((SECONDS - start)) s"
+}
+
+release() {
+  tools/build.sh
+  ctest --test-dir build --output-on-failure -j"$jobs"
+}
+
+asan() {
+  # -O1: the sanitizers' recommended level; the frames are not compared here, the checks are.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DRASTERKIT_SANITIZE=address,undefined >/dev/null
+  cmake --build build-asan -j"$jobs"
+  ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
+    LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0 \
+    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+}
+
+tsan() {
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DRASTERKIT_SANITIZE=thread >/dev/null
+  cmake --build build-tsan -j"$jobs" --target "${threaded_tests[@]}"
+  local regex
+  regex="^($(IFS='|'; echo "${threaded_tests[*]}"))\$"
+  TSAN_OPTIONS="halt_on_error=1:suppressions=$supp/tsan.supp" \
+    ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R "$regex"
+}
+
+fuzz() {
+  if ! command -v clang++-14 >/dev/null; then
+    echo "test.sh: clang++-14 is not installed: the fuzz regression pass is skipped"
+    return 0
+  fi
+  CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRASTERKIT_FUZZ=ON \
+    -DRASTERKIT_TESTS=OFF >/dev/null
+  cmake --build build-fuzz -j"$jobs" --target fuzz_all
+  rm -rf build-fuzz/ci
+  JOBS=$jobs tests/fuzz/run.sh build-fuzz/fuzz "${FUZZ_SECONDS:-60}" build-fuzz/ci
+}
+
+total=$SECONDS
+for part in "${parts[@]}"; do
+  case $part in
+    release | asan | tsan | fuzz) timed "$part" "$part" ;;
+    *) echo "test.sh: unknown part '$part' (parts: release asan tsan fuzz)" >&2; exit 2 ;;
+  esac
+done
+echo "test.sh: all parts took $((SECONDS - total)) s"

@@ -137,4 +137,15 @@ expect_stderr_has "m.exr: writing EXR needs the OpenImageIO module" "EXR without
 RASTERKIT_OIIO_MODULE=/nonexistent/rk.so run render --size 8x8 --out "$O/m.png"
 expect_status 0 "PNG without the module"
 
+# ---- A frame that would not fit in memory is refused, naming the size ----------------------
+if ldd "$RK" | grep -qE 'lib(a|t)san'; then
+  echo "note: a sanitized build reserves terabytes of address space: the ulimit -v check is skipped"
+else
+  checks=$((checks + 1))
+  err=$( (ulimit -v 1000000 && "$RK" render --size 16384x16384 --out "$O/huge.png") 2>&1 >/dev/null)
+  status=$?
+  [ "$status" -eq 1 ] || fail "a frame beyond memory: exit status $status, expected 1 ($err)"
+  expect_stderr_has "--size 16384x16384: the frame needs about 6.6 GiB of memory, but only" "a frame beyond memory"
+fi
+
 finish
