@@ -123,6 +123,15 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     CHECK_FALSE(decode_image_rgba8(png, d, error));
     CHECK(error.find('\n') == std::string::npos);
     CHECK(error.find("cannot decode") != std::string::npos);
+    // Found by fuzzing: an unknown critical chunk whose type bytes hold a newline; stb's
+    // message would carry it (tests/fuzz/corpus/image/crash-unknown-chunk-type-newline.png).
+    std::ifstream crash(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/crash-unknown-chunk-type-newline.png",
+                        std::ios::binary);
+    const std::vector<std::uint8_t> chunk{std::istreambuf_iterator<char>(crash), std::istreambuf_iterator<char>()};
+    REQUIRE(chunk.size() == 301);
+    CHECK_FALSE(decode_image_rgba8(chunk, d, error));
+    CHECK(error.find('\n') == std::string::npos);
+    CHECK(error.find("cannot decode the image: ") == 0);
     const std::vector<std::uint8_t> text{'h', 'e', 'l', 'l', 'o'};
     CHECK_FALSE(decode_image_rgba8(text, d, error));
     CHECK(error == "not a PNG, JPEG, BMP, GIF or WebP image");

@@ -75,8 +75,12 @@ bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, s
     void* pixels = sixteen ? static_cast<void*>(stbi_load_16_from_memory(data, size, &w, &h, &channels_in_file, 4))
                            : static_cast<void*>(stbi_load_from_memory(data, size, &w, &h, &channels_in_file, 4));
     if (!pixels) {
-        const char* why = stbi_failure_reason();
-        error = std::string("cannot decode the image: ") + (why ? why : "unknown error");
+        // Without STBI_FAILURE_USERMSG, stb puts the raw bytes of an unknown chunk's type into
+        // its message (a newline, a NUL — found by fuzzing): a message is kept printable anyway.
+        std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown error";
+        for (char& c : why)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+        error = "cannot decode the image: " + why;
         return false;
     }
     if (w <= 0 || h <= 0 || w > max_decoded_side || h > max_decoded_side) {

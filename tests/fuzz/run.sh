@@ -46,8 +46,11 @@ for t in "${targets[@]}"; do
   cov=$(grep -o 'cov: [0-9]*' <<<"$last" | grep -o '[0-9]*')
   ft=$(grep -o 'ft: [0-9]*' <<<"$last" | grep -o '[0-9]*')
   corp=$(grep -o 'corp: [0-9]*' <<<"$last" | grep -o '[0-9]*')
-  crashes=$(find "$work/crashes/$t" -type f | wc -l)
-  echo "fuzz_$t: ${execs:-?} executions in ${seconds} s, cov ${cov:-?}, ft ${ft:-?}, corpus ${corp:-?}, crashes $crashes (log $log)"
+  # crash-, leak-, timeout- and oom- files are failures; slow-unit- files only name the slowest
+  # inputs (on a loaded machine, any input can be slow once).
+  crashes=$(find "$work/crashes/$t" -type f ! -name 'slow-unit-*' | wc -l)
+  slow=$(find "$work/crashes/$t" -type f -name 'slow-unit-*' | wc -l)
+  echo "fuzz_$t: ${execs:-?} executions in ${seconds} s, cov ${cov:-?}, ft ${ft:-?}, corpus ${corp:-?}, crashes $crashes, slow units $slow (log $log)"
   if [ "$crashes" -gt 0 ] || grep -qE 'ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error:' "$log"; then
     status=1
     echo "  FAILED: see $log and $work/crashes/$t/"
