@@ -52,6 +52,7 @@ bool starts_with(std::span<const std::uint8_t> b, std::initializer_list<std::uin
 std::vector<std::uint8_t> encode_png(int width, int height, int channels, const std::uint8_t* pixels) {
     PngSink sink;
     stbi_write_png_compression_level = png_compression_level;
+    stbi_write_force_png_filter = png_filter;
     const int ok = stbi_write_png_to_func(append_to_sink, &sink, width, height, channels, pixels, width * channels);
     // stb returns 0 only when its own malloc failed.
     if (!ok || sink.out_of_memory) throw std::bad_alloc();

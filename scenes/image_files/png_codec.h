@@ -11,10 +11,17 @@
 
 namespace rk {
 
-// zlib level of written PNGs. Measured on a 4096² frame of the basic scene: level 8 (stb's
-// default) took 1.16 s to write, more than the 0.9 s of rendering it; see docs/robustness.md
-// for the table behind this choice.
-inline constexpr int png_compression_level = 2;
+// How PNGs are compressed, chosen so that writing a frame costs less than rendering it. CPU ms
+// to encode a 4096² frame (min of 3, stb_image_write, this 2-core machine under load):
+//                          basic scene           fireplace scene
+//   adaptive filter, 8     1169 ms  553,601 B    1361 ms  3,506,657 B   (stb's default)
+//   adaptive filter, 5     1012 ms  553,984 B    1260 ms  3,589,148 B
+//   Paeth filter, 5         770 ms  559,544 B     953 ms  3,600,609 B
+//   Sub filter, 5           620 ms  556,404 B     848 ms  3,775,922 B   (chosen)
+// stb raises any level below 5 to 5; trying all five filters on every row is what costs most.
+// Rendering the basic scene at 4096² takes about 900 ms.
+inline constexpr int png_compression_level = 5;
+inline constexpr int png_filter = 1;  // PNG filter type 1, "Sub" (PNG spec §9.2)
 
 // 8-bit PNG of `channels` (1 grey, 3 RGB, 4 RGBA) interleaved channels, rows top first.
 // Throws std::bad_alloc when the encoder runs out of memory.
