@@ -59,7 +59,7 @@ inline GuardedResult guarded_draw(int width, int height, int guard, PixelRect bo
     RenderTarget target(width, height);
     RenderPass pass(target.fb(), 1);
     pass.clear(guard_clear, 0.5f);
-    box = intersect(box, PixelRect{guard, guard, width - guard, height - guard});
+    box = overlap(box, PixelRect{guard, guard, width - guard, height - guard});
     state.raster.scissor_test = true;
     state.raster.scissor = box;
     pass.draw(vertices, {}, GuardedVS{}, GuardedFS{}, state);
