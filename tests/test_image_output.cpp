@@ -132,6 +132,19 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     CHECK_FALSE(decode_image_rgba8(chunk, d, error));
     CHECK(error.find('\n') == std::string::npos);
     CHECK(error.find("cannot decode the image: ") == 0);
+    // Found by fuzzing: a JPEG whose DHT segment declares more than 256 codes; Debian's stb
+    // would write past its 257-byte table (tests/fuzz/corpus/image/crash-jpeg-dht-over-256-codes.jpg).
+    std::ifstream jpeg(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/crash-jpeg-dht-over-256-codes.jpg",
+                       std::ios::binary);
+    const std::vector<std::uint8_t> dht{std::istreambuf_iterator<char>(jpeg), std::istreambuf_iterator<char>()};
+    REQUIRE(dht.size() == 529);
+    CHECK_FALSE(decode_image_rgba8(dht, d, error));
+    CHECK(error == "cannot decode the image: Corrupt JPEG (a Huffman table with more than 256 codes)");
+    // A valid JPEG still decodes (its tables pass the check).
+    std::ifstream good(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/grad.jpg", std::ios::binary);
+    const std::vector<std::uint8_t> grad{std::istreambuf_iterator<char>(good), std::istreambuf_iterator<char>()};
+    CHECK(decode_image_rgba8(grad, d, error));
+    CHECK(d.width == 9);
     const std::vector<std::uint8_t> text{'h', 'e', 'l', 'l', 'o'};
     CHECK_FALSE(decode_image_rgba8(text, d, error));
     CHECK(error == "not a PNG, JPEG, BMP, GIF or WebP image");

@@ -47,6 +47,46 @@ bool starts_with(std::span<const std::uint8_t> b, std::initializer_list<std::uin
     return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
 }
 
+// Debian 12's stb_image (git 2022-09-08) trusts a JPEG's DHT segment: the 16 code counts of a
+// Huffman table may add up to 16·255, and stbi__build_huffman writes one byte per code into a
+// 257-byte array, past its end into the decoder's state (found by fuzz_image; upstream checks
+// n > 256 since 2.28). So every DHT segment is checked here first (ITU T.81 §B.2.4.2: a table
+// has at most 256 codes, and its values follow the counts within the segment), in every part
+// of the file — progressive JPEGs define tables between scans.
+bool jpeg_huffman_tables_valid(std::span<const std::uint8_t> b) {
+    std::size_t i = 2;  // after SOI
+    while (i + 1 < b.size()) {
+        if (b[i] != 0xFF) {  // entropy-coded data of a scan: skip to the next marker
+            ++i;
+            continue;
+        }
+        const std::uint8_t m = b[i + 1];
+        if (m == 0xFF) {  // fill byte
+            ++i;
+            continue;
+        }
+        if (m == 0x00 || (m >= 0xD0 && m <= 0xD7) || m == 0x01 || m == 0xD8) {  // stuffed 0, RSTn, TEM, SOI
+            i += 2;
+            continue;
+        }
+        if (m == 0xD9) return true;  // EOI
+        if (i + 3 >= b.size()) return true;  // truncated: stb reports it
+        const std::size_t length = std::size_t(b[i + 2]) << 8 | b[i + 3];
+        if (m == 0xC4) {
+            std::size_t p = i + 4, end = std::min(b.size(), i + 2 + length);
+            while (p < end) {
+                if (p + 17 > end) return false;
+                std::size_t codes = 0;
+                for (int k = 1; k <= 16; ++k) codes += b[p + std::size_t(k)];
+                if (codes > 256) return false;
+                p += 17 + codes;
+            }
+        }
+        i += 2 + length;
+    }
+    return true;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(int width, int height, int channels, const std::uint8_t* pixels) {
@@ -67,6 +107,10 @@ bool stb_reads(std::span<const std::uint8_t> b) {
 bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, std::string& error) {
     if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         error = "the image is larger than 2 GiB";
+        return false;
+    }
+    if (starts_with(encoded, {0xFF, 0xD8, 0xFF}) && !jpeg_huffman_tables_valid(encoded)) {
+        error = "cannot decode the image: Corrupt JPEG (a Huffman table with more than 256 codes)";
         return false;
     }
     const auto* data = encoded.data();
