@@ -8,6 +8,14 @@ namespace rk::cli {
 
 namespace {
 
+// An argument as a message may show it: control characters (a newline would break the
+// one-line contract; found by fuzz_cli) become '?'.
+std::string printable(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    return s;
+}
+
 bool looks_like_flag(const std::string& t) {
     if (t.size() < 2 || t[0] != '-') return false;
     if (t[1] == '-') return true;
@@ -48,7 +56,7 @@ std::optional<std::string> check_flags(const CLI::App& cmd, int& i, int argc, co
         const std::string name = is_long ? token.substr(0, eq) : token.substr(0, 2);
         const CLI::Option* opt = find_option(cmd, name);
         if (!opt) {
-            return "unknown flag " + name + suggestion(name, long_flags(cmd));
+            return "unknown flag " + printable(name) + suggestion(name, long_flags(cmd));
         }
         const bool value_attached = is_long ? eq != std::string::npos : token.size() > 2;
         if (opt->get_type_size_max() == 0 || value_attached) continue;  // a flag, or --x=value
@@ -108,7 +116,7 @@ std::optional<std::string> find_unknown_argument(const CLI::App& app, int argc, 
         const std::optional<std::string> best = closest_name(command, names);
         std::string list;
         for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-        return "rasterkit: unknown command '" + command + "' (" + (best ? "did you mean " + *best + "? " : "") +
+        return "rasterkit: unknown command '" + printable(command) + "' (" + (best ? "did you mean " + *best + "? " : "") +
                "commands: " + list + ")";
     }
     ++i;

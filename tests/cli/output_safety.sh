@@ -108,6 +108,9 @@ expect_error 2 "rasterkit render: unknown flag --ot (did you mean --out?)" "--ot
 expect_error 2 "unknown flag --modle (did you mean --model?)" "--modle" render --modle m.glb --out "$O/x.png"
 expect_error 2 "unknown command 'rendr' (did you mean render?" "rendr" rendr --out "$O/x.png"
 expect_error 2 "unknown flag --sise (did you mean --size?)" "--sise" render --sise 8x8 --out "$O/x.png"
+# Found by fuzz_cli: a newline in an unknown name must not break the one-line message.
+expect_error 2 "unknown command 'rendr?'" "a newline in a command" $'rendr\n' --out "$O/x.png"
+expect_error 2 "unknown flag --o?t" "a newline in a flag" render $'--o\nt' "$O/x.png"
 
 # ---- A truncated PNG texture: one line of rasterkit's, no decoder chatter -------------------
 T=$SCRATCH/texture
