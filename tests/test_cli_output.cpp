@@ -4,6 +4,7 @@
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
 #include "tools/frame_output.h"
+#include "tools/memory_budget.h"
 
 #include <doctest/doctest.h>
 
@@ -113,4 +114,44 @@ TEST_CASE("flag values") {
     CHECK(parse_frame_range("7").count() == 1);
     for (const char* bad : {"5-2", "-1-3", "a-b", "1-", "", "1--2"}) CHECK_THROWS_AS(parse_frame_range(bad), UsageError);
     CHECK(split_list("depth, normal,,depth ,albedo") == std::vector<std::string>{"depth", "normal", "albedo"});
+}
+
+TEST_CASE("two outputs naming one file are refused before anything is written") {
+    const fs::path dir = fresh_dir("clash");
+    const std::string png = (dir / "y.png").string(), depth_png = (dir / "y.depth.png").string();
+    // The example of the bug: --out d/y.png --aov depth --out d/y.depth.png.
+    CHECK(planned_files({png, depth_png}, {"depth"}) ==
+          std::vector<std::string>{png, depth_png, depth_png, (dir / "y.depth.depth.png").string()});
+    CHECK_THROWS_WITH_AS(check_distinct_files(planned_files({png, depth_png}, {"depth"})),
+                         doctest::Contains("y.depth.png: two outputs would write the same file"), UsageError);
+    CHECK_THROWS_AS(write_frame(small_frame(), {png, depth_png}, {"depth"}, false), UsageError);
+    CHECK(listing(dir).empty());
+    // "all" is expanded at write time, and still refused before writing.
+    CHECK_THROWS_AS(write_frame(small_frame(), {png, (dir / "y.normal.png").string()}, {"all"}, false), UsageError);
+    CHECK(listing(dir).empty());
+    // Spelled differently, one file: "./" parts and a symbolic link to it.
+    CHECK_THROWS_AS(check_distinct_files({png, (dir / "." / "y.png").string()}), UsageError);
+    fs::create_symlink("y.png", dir / "link.png");
+    CHECK_THROWS_WITH_AS(check_distinct_files({png, (dir / "link.png").string()}), doctest::Contains("also written as"),
+                         UsageError);
+    CHECK_NOTHROW(check_distinct_files({png, (dir / "y.exr").string()}));
+}
+
+TEST_CASE("a PNG frame's files are renamed once, with no temporary left") {
+    const fs::path dir = fresh_dir("once");
+    const auto written = write_frame(small_frame(), {(dir / "f.png").string()}, {"depth"}, false);
+    CHECK(written.size() == 2);
+    CHECK(listing(dir) == std::vector<std::string>{"f.depth.png", "f.png"});
+}
+
+TEST_CASE("a frame that does not fit in memory is refused with the size it needs") {
+    // 16384² PNG: (16 + 4 + 2·3) B per pixel · 2^28 pixels + 64 MiB = 6.6 GiB.
+    const std::uint64_t need = frame_bytes(16384, 16384, 0, false);
+    CHECK(need == 26ull * 16384 * 16384 + (64ull << 20));
+    CHECK_THROWS_WITH_AS(check_fits("16384x16384", need, 4ull << 30),
+                         "--size 16384x16384: the frame needs about 6.6 GiB of memory, but only 4.0 GiB are available",
+                         std::runtime_error);
+    CHECK_NOTHROW(check_fits("16384x16384", need, need));
+    CHECK_NOTHROW(check_fits("16384x16384", need, 0));  // unknown: no check
+    CHECK(available_bytes() > 0);
 }

@@ -1,0 +1,157 @@
+#include "scenes/image_files/png_codec.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <new>
+
+// stb_image: only the formats it is used for, only from memory, with its own size limit set to
+// the one rasterkit accepts (stb checks it before allocating).
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_BMP
+#define STBI_ONLY_GIF
+#define STBI_NO_STDIO
+#define STBI_FAILURE_USERMSG  // "Corrupt PNG" rather than "bad IHDR len"
+#define STBI_MAX_DIMENSIONS 16384
+#include <stb/stb_image.h>
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#include <stb/stb_image_write.h>
+
+namespace rk {
+
+namespace {
+
+// stb_image_write calls this with each piece of the encoded file; a failed allocation is
+// remembered (an exception must not cross stb's C frames, which would leak its buffers).
+struct PngSink {
+    std::vector<std::uint8_t> bytes;
+    bool out_of_memory = false;
+};
+
+void append_to_sink(void* context, void* data, int size) {
+    auto* sink = static_cast<PngSink*>(context);
+    if (sink->out_of_memory || size <= 0) return;
+    try {
+        const auto* p = static_cast<const std::uint8_t*>(data);
+        sink->bytes.insert(sink->bytes.end(), p, p + size);
+    } catch (const std::bad_alloc&) {
+        sink->out_of_memory = true;
+    }
+}
+
+bool starts_with(std::span<const std::uint8_t> b, std::initializer_list<std::uint8_t> magic) {
+    return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
+}
+
+// Debian 12's stb_image (git 2022-09-08) trusts a JPEG's DHT segment: the 16 code counts of a
+// Huffman table may add up to 16·255, and stbi__build_huffman writes one byte per code into a
+// 257-byte array, past its end into the decoder's state (found by fuzz_image; upstream checks
+// n > 256 since 2.28). So every DHT segment is checked here first (ITU T.81 §B.2.4.2: a table
+// has at most 256 codes, and its values follow the counts within the segment), in every part
+// of the file — progressive JPEGs define tables between scans.
+bool jpeg_huffman_tables_valid(std::span<const std::uint8_t> b) {
+    std::size_t i = 2;  // after SOI
+    while (i + 1 < b.size()) {
+        if (b[i] != 0xFF) {  // entropy-coded data of a scan: skip to the next marker
+            ++i;
+            continue;
+        }
+        const std::uint8_t m = b[i + 1];
+        if (m == 0xFF) {  // fill byte
+            ++i;
+            continue;
+        }
+        if (m == 0x00 || (m >= 0xD0 && m <= 0xD7) || m == 0x01 || m == 0xD8) {  // stuffed 0, RSTn, TEM, SOI
+            i += 2;
+            continue;
+        }
+        if (m == 0xD9) return true;  // EOI
+        if (i + 3 >= b.size()) return true;  // truncated: stb reports it
+        const std::size_t length = std::size_t(b[i + 2]) << 8 | b[i + 3];
+        if (m == 0xC4) {
+            std::size_t p = i + 4, end = std::min(b.size(), i + 2 + length);
+            while (p < end) {
+                if (p + 17 > end) return false;
+                std::size_t codes = 0;
+                for (int k = 1; k <= 16; ++k) codes += b[p + std::size_t(k)];
+                if (codes > 256) return false;
+                p += 17 + codes;
+            }
+        }
+        i += 2 + length;
+    }
+    return true;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(int width, int height, int channels, const std::uint8_t* pixels) {
+    PngSink sink;
+    stbi_write_png_compression_level = png_compression_level;
+    stbi_write_force_png_filter = png_filter;
+    const int ok = stbi_write_png_to_func(append_to_sink, &sink, width, height, channels, pixels, width * channels);
+    // stb returns 0 only when its own malloc failed.
+    if (!ok || sink.out_of_memory) throw std::bad_alloc();
+    return std::move(sink.bytes);
+}
+
+bool stb_reads(std::span<const std::uint8_t> b) {
+    return starts_with(b, {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A}) || starts_with(b, {0xFF, 0xD8, 0xFF}) ||
+           starts_with(b, {'B', 'M'}) || starts_with(b, {'G', 'I', 'F', '8'});
+}
+
+bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, std::string& error) {
+    if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        error = "the image is larger than 2 GiB";
+        return false;
+    }
+    if (starts_with(encoded, {0xFF, 0xD8, 0xFF}) && !jpeg_huffman_tables_valid(encoded)) {
+        error = "cannot decode the image: Corrupt JPEG (a Huffman table with more than 256 codes)";
+        return false;
+    }
+    const auto* data = encoded.data();
+    const int size = static_cast<int>(encoded.size());
+    int w = 0, h = 0, channels_in_file = 0;
+    const bool sixteen = stbi_is_16_bit_from_memory(data, size);
+    void* pixels = sixteen ? static_cast<void*>(stbi_load_16_from_memory(data, size, &w, &h, &channels_in_file, 4))
+                           : static_cast<void*>(stbi_load_from_memory(data, size, &w, &h, &channels_in_file, 4));
+    if (!pixels) {
+        // Without STBI_FAILURE_USERMSG, stb puts the raw bytes of an unknown chunk's type into
+        // its message (a newline, a NUL — found by fuzzing): a message is kept printable anyway.
+        std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown error";
+        for (char& c : why)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+        error = "cannot decode the image: " + why;
+        return false;
+    }
+    if (w <= 0 || h <= 0 || w > max_decoded_side || h > max_decoded_side) {
+        stbi_image_free(pixels);
+        error = "unsupported image size " + std::to_string(w) + "x" + std::to_string(h);
+        return false;
+    }
+    try {
+        const std::size_t n = std::size_t(w) * std::size_t(h) * 4;
+        out.width = w;
+        out.height = h;
+        out.rgba8.resize(n);
+        if (sixteen) {
+            // To nearest: (v·255 + 32767) / 65535, the rounding of a UNORM16 → UNORM8 conversion.
+            const auto* p16 = static_cast<const std::uint16_t*>(pixels);
+            for (std::size_t i = 0; i < n; ++i)
+                out.rgba8[i] = static_cast<std::uint8_t>((std::uint32_t(p16[i]) * 255u + 32767u) / 65535u);
+        } else {
+            std::memcpy(out.rgba8.data(), pixels, n);
+        }
+    } catch (...) {
+        stbi_image_free(pixels);
+        throw;
+    }
+    stbi_image_free(pixels);
+    return true;
+}
+
+}  // namespace rk
