@@ -5,8 +5,10 @@
 // as written into the file (glm::perspective · inverse(node matrix)), independently of
 // rasterkit's own camera code, so a wrong view or projection in the CLI shows up here.
 //
-// Pass criteria (issue 5): coverage identical except within 1 px of a silhouette, depth within
-// 2^-20 where both drew.
+// Pass criteria, each the observed value (Mesa 22.3 llvmpipe, Debian 12) plus a stated margin:
+// coverage identical at every pixel, silhouettes included (observed: 0 differences in both tests;
+// margin 0, as coverage is exact integer arithmetic on snapped vertices with llvmpipe's fill
+// rule); depth within 2^-20 where both drew (observed at most 0.69 × 2^-20; margin ×1.45).
 #include "oracle/gl_oracle.h"
 #include "scenes/meshes.h"
 
@@ -217,27 +219,14 @@ std::vector<float> oracle_depth(const std::vector<Placed>& objects, const glm::m
 
 struct DepthComparison {
     int covered_gl = 0, covered_rk = 0;
-    int coverage_differs = 0;            // anywhere
-    int coverage_differs_inside = 0;     // more than 1 px from a silhouette (must be 0)
-    int depth_over_tolerance = 0;        // both drew, |Δz| > 2^-20 (must be 0)
+    int coverage_differs = 0;      // anywhere, silhouettes included (must be 0)
+    int depth_over_tolerance = 0;  // both drew, |Δz| > 2^-20 (must be 0)
     double max_depth_difference = 0.0;
 };
 
 DepthComparison compare(const std::vector<float>& rk_depth, const std::vector<float>& gl_depth, int w, int h) {
     DepthComparison c;
     const auto covered = [&](const std::vector<float>& d, int x, int y) { return d[std::size_t(y) * w + x] < 1.0f; };
-    // Within 1 px of a silhouette: the 3×3 neighbourhood holds covered and uncovered pixels in
-    // GL's image.
-    const auto near_silhouette = [&](int x, int y) {
-        bool any_in = false, any_out = false;
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int nx = x + dx, ny = y + dy;
-                if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-                (covered(gl_depth, nx, ny) ? any_in : any_out) = true;
-            }
-        return any_in && any_out;
-    };
     constexpr double tolerance = 1.0 / (1 << 20);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -246,7 +235,6 @@ DepthComparison compare(const std::vector<float>& rk_depth, const std::vector<fl
             c.covered_gl += b;
             if (a != b) {
                 ++c.coverage_differs;
-                if (!near_silhouette(x, y)) ++c.coverage_differs_inside;
             } else if (a) {
                 const double d = std::abs(double(rk_depth[std::size_t(y) * w + x]) - gl_depth[std::size_t(y) * w + x]);
                 c.max_depth_difference = std::max(c.max_depth_difference, d);
@@ -258,11 +246,11 @@ DepthComparison compare(const std::vector<float>& rk_depth, const std::vector<fl
 
 void check(const DepthComparison& c, int w, int h) {
     MESSAGE("covered: rasterkit ", c.covered_rk, ", GL ", c.covered_gl, " of ", w * h, "; coverage differs at ",
-            c.coverage_differs, " (", c.coverage_differs_inside, " away from silhouettes); max |dz| ",
+            c.coverage_differs, "; max |dz| ",
             c.max_depth_difference, " (", c.max_depth_difference * (1 << 20), " x 2^-20), ", c.depth_over_tolerance,
             " over 2^-20");
     CHECK(c.covered_gl > w * h / 4);  // the model fills a good part of the frame
-    CHECK(c.coverage_differs_inside == 0);
+    CHECK(c.coverage_differs == 0);
     CHECK(c.depth_over_tolerance == 0);
 }
 
