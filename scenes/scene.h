@@ -25,10 +25,19 @@ struct FrameRequest {
     int threads = 0;               // 0 = all hardware threads
 };
 
+// A caption a frame asks for, e.g. the name of each panel of a side-by-side figure. The scene
+// only declares it; `rasterkit figures` draws it over the colour image (tools/label_overlay.h).
+struct FrameLabel {
+    std::string text;      // UTF-8
+    int x = 0, y = 0;      // top-left corner of the text, in pixels of the written image (y down)
+    int size = 12;         // line height in pixels
+};
+
 struct RenderedFrame {
     Image2D<glm::vec4> color;  // linear, premultiplied
     Image2D<float> depth;      // the raw depth buffer (window z, cleared to 1)
     std::vector<std::pair<std::string, Image2D<float>>> aovs;  // extra named channels
+    std::vector<FrameLabel> labels;  // captions for `rasterkit figures`; not part of the pixels
     PassStats stats;
 };
 

@@ -400,6 +400,16 @@ public:
             f.stats += pass.stats();
         }
 
+        // Panel captions (drawn by `rasterkit figures`), in the panels' order: top left first.
+        const int panels = static_cast<int>(spec.pcf_panels.size());
+        for (int i = 0; panels > 1 && i < panels; ++i) {
+            const int n = spec.pcf_panels[static_cast<std::size_t>(i)];
+            const int size = std::max(6, req.height / 28);
+            f.labels.push_back({n == 1 ? "1×1: one NEAREST compare" : n == 2 ? "2×2: LINEAR compare"
+                                                                       : std::to_string(n) + "×" + std::to_string(n) + " PCF",
+                                (i % 2) * (req.width / 2) + size / 2, (i / 2) * (req.height / 2) + size / 2, size});
+        }
+
         const auto channel = [&](const Image2D<glm::vec4>& src, int c) {
             Image2D<float> img(req.width, req.height);
             for (std::size_t i = 0; i < img.texels.size(); ++i) img.texels[i] = src.texels[i][c];

@@ -6,6 +6,7 @@
 #include "tools/cli_options.h"
 #include "tools/commands.h"
 #include "tools/frame_output.h"
+#include "tools/label_overlay.h"
 #include "tools/progress_bar.h"
 
 #include <filesystem>
@@ -64,6 +65,7 @@ void run_figures(const FiguresArgs& a) {
             } catch (const std::invalid_argument& e) {
                 throw UsageError(e.what());  // e.g. a --size too small for the frame's panels
             }
+            draw_labels(frame);  // the captions the scene declared for its panels
             write_frame(frame, {path}, {}, false);
             progress.update(++done, path);
         }

@@ -6,6 +6,7 @@ packages=(
   g++ cmake make pkg-config
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
   libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
+  fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
 )
 missing=()
