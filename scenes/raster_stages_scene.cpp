@@ -3,7 +3,7 @@
 #include "pipeline/render_pass.h"
 #include "raster/clip.h"
 #include "raster/framebuffer.h"
-#include "raster/rasterize.h"
+#include "raster/coverage.h"
 #include "raster/setup.h"
 #include "scenes/diagram_canvas.h"
 
@@ -261,7 +261,7 @@ RenderedFrame tiles_frame(const FrameRequest& req) {
         for (int tx = 0; tx < size; tx += tile_size) {
             // Binning: the tile is visited only when the triangle's bounding box touches it.
             const PixelRect tile{tx, ty, tx + tile_size, ty + tile_size};
-            if (intersect(tile, t.bounds).empty()) continue;
+            if (overlap(tile, t.bounds).empty()) continue;
             for (int by = ty; by < ty + tile_size; by += 16)
                 for (int bx = tx; bx < tx + tile_size; bx += 16) {
                     const BlockClass c16 = classify_block(t, bx, by, 16);
