@@ -126,8 +126,7 @@ void draw_cells(DiagramCanvas& canvas, const Image2D<glm::vec4>& img) {
 
 void draw_outline(DiagramCanvas& canvas, const std::vector<FlatVertex>& tris, float width_px, glm::vec4 color) {
     for (std::size_t i = 0; i + 2 < tris.size(); i += 3)
-        for (int e = 0; e < 3; ++e)
-            canvas.line(tris[i + e].position, tris[i + (e + 1) % 3].position, width_px, color);
+        for (int e = 0; e < 3; ++e) canvas.line(tris[i + e].position, tris[i + (e + 1) % 3].position, width_px, color);
 }
 
 // Builds the frame: caption strip, canvases drawn by one pass into the colour image.
@@ -225,8 +224,10 @@ RenderedFrame clipping_frame(const FrameRequest& req) {
     canvas.line(out[n - 1].position, out[0].position, 2.0f, edge_line);
     for (int e = 0; e < 3; ++e) canvas.line(tri[e], tri[(e + 1) % 3], 1.5f, {0.7f, 0.7f, 0.7f, 0.8f});
     // The volume's boundary, then the polygon's vertices: new ones (on a plane) are ringed.
-    for (const auto& [a, b] : {std::pair{glm::vec2(-1, -1), glm::vec2(1, -1)}, {glm::vec2(1, -1), glm::vec2(1, 1)},
-                               {glm::vec2(1, 1), glm::vec2(-1, 1)}, {glm::vec2(-1, 1), glm::vec2(-1, -1)}})
+    for (const auto& [a, b] : {std::pair{glm::vec2(-1, -1), glm::vec2(1, -1)},
+                               {glm::vec2(1, -1), glm::vec2(1, 1)},
+                               {glm::vec2(1, 1), glm::vec2(-1, 1)},
+                               {glm::vec2(-1, 1), glm::vec2(-1, -1)}})
         canvas.line(a, b, 2.0f, {0.45f, 0.65f, 1.0f, 1.0f});
     for (int i = 0; i < n; ++i) {
         canvas.dot(out[i].position, 5.0f, white);
@@ -316,7 +317,8 @@ struct LaneRecorder {
     void operator()(const FragmentQuad<LaneVaryings>& q, FragmentQuadOut& out) const {
         for (int i = 0; i < 4; ++i) {
             const int x = int(q.frag_coord[i].x), y = int(q.frag_coord[i].y);
-            if (x >= 0 && y >= 0 && x < lanes->width && y < lanes->height) lanes->at(x, y) = q.is_helper(i) ? 2.0f : 1.0f;
+            if (x >= 0 && y >= 0 && x < lanes->width && y < lanes->height)
+                lanes->at(x, y) = q.is_helper(i) ? 2.0f : 1.0f;
             out.lane[i].color0 = glm::vec4(1.0f);
         }
     }
@@ -343,11 +345,12 @@ RenderedFrame quads_frame(const FrameRequest& req) {
     draw_cells(canvas, cells);
     canvas.grid({0, 0}, {quad_w, quad_h}, 2.0f, std::max(2.0f, canvas.scale() / 8.0f), {0.8f, 0.8f, 0.85f, 1.0f});
     for (int y = 0; y < quad_h; ++y)
-        for (int x = 0; x < quad_w; ++x) canvas.dot({x + 0.5f, y + 0.5f}, 0.05f * canvas.scale(), {0.8f, 0.8f, 0.8f, 0.8f});
+        for (int x = 0; x < quad_w; ++x)
+            canvas.dot({x + 0.5f, y + 0.5f}, 0.05f * canvas.scale(), {0.8f, 0.8f, 0.8f, 0.8f});
     draw_outline(canvas, tri, std::max(1.0f, canvas.scale() / 14.0f), white);
     render_canvases(f, {canvas}, req.threads);
-    caption(f, l, 0, 0, "2×2 quads: " + std::to_string(live) + " covered lanes (blue) and " + std::to_string(helpers) +
-                            " helper");
+    caption(f, l, 0, 0,
+            "2×2 quads: " + std::to_string(live) + " covered lanes (blue) and " + std::to_string(helpers) + " helper");
     caption(f, l, 1, 0, "lanes (orange): they feed dFdx/dFdy, write nothing");
     return f;
 }
@@ -362,9 +365,8 @@ struct FloorVertex {
 // The same texture coordinate twice: once perspective-correct, once linear in window space.
 struct TwoWayVaryings {
     float u, v, u_np, v_np;
-    static constexpr std::array<Interpolation, 4> interpolation = {Interpolation::smooth, Interpolation::smooth,
-                                                                   Interpolation::noperspective,
-                                                                   Interpolation::noperspective};
+    static constexpr std::array<Interpolation, 4> interpolation = {
+        Interpolation::smooth, Interpolation::smooth, Interpolation::noperspective, Interpolation::noperspective};
 };
 
 struct FloorVertexShader {
@@ -390,7 +392,8 @@ struct CheckerShader {
 RenderedFrame interpolation_frame(const FrameRequest& req) {
     RenderedFrame f = blank_frame(req);
     const Layout l = layout_for(req, 2);
-    const FloorVertex floor[4] = {{{-1, 0, 1}, {0, 0}}, {{1, 0, 1}, {1, 0}}, {{1, 0, -7}, {1, 1}}, {{-1, 0, -7}, {0, 1}}};
+    const FloorVertex floor[4] = {
+        {{-1, 0, 1}, {0, 0}}, {{1, 0, 1}, {1, 0}}, {{1, 0, -7}, {1, 1}}, {{-1, 0, -7}, {0, 1}}};
     const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
     Camera camera;
     camera.eye = {0.0f, 1.7f, 2.4f};
@@ -426,7 +429,8 @@ struct StageFrame {
 
 const std::vector<StageFrame>& stage_frames() {
     static const std::vector<StageFrame> frames = {
-        {"fill-rule", "pixel centres on shared edges: each drawn once (left and bottom edges own them)", fill_rule_frame},
+        {"fill-rule", "pixel centres on shared edges: each drawn once (left and bottom edges own them)",
+         fill_rule_frame},
         {"clipping", "a triangle clipped against the clip volume, and the fan of pieces", clipping_frame},
         {"tiles", "64x64 tiles, 16x16 and 4x4 blocks with trivial accept and reject, pixel tests", tiles_frame},
         {"quads", "2x2 quads: covered lanes and helper lanes", quads_frame},

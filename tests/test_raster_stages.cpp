@@ -38,7 +38,8 @@ TEST_CASE("fill rule figure: centres on the fan's shared edges are drawn exactly
             CAPTURE(y);
             CHECK(count.at(x, y) <= 1.0f);  // no pixel drawn twice
             bool spoke = false;
-            for (std::size_t i = 0; i < fan.size(); i += 3) spoke = spoke || strictly_inside_segment(p, fan[i], fan[i + 1]);
+            for (std::size_t i = 0; i < fan.size(); i += 3)
+                spoke = spoke || strictly_inside_segment(p, fan[i], fan[i + 1]);
             if (spoke) {
                 ++on_spokes;
                 CHECK(count.at(x, y) == 1.0f);

@@ -46,8 +46,9 @@ const Font& label_font() {
         f.data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
         if (!in.good() && !in.eof()) f.data.clear();
         if (f.data.empty() || !stbtt_InitFont(&f.info, f.data.data(), stbtt_GetFontOffsetForIndex(f.data.data(), 0)))
-            throw std::runtime_error(std::string(label_font_path) +
-                                     ": cannot read the caption font (Debian package fonts-dejavu-core; tools/setup.sh)");
+            throw std::runtime_error(
+                std::string(label_font_path) +
+                ": cannot read the caption font (Debian package fonts-dejavu-core; tools/setup.sh)");
         return f;
     }();
     return font;
@@ -84,8 +85,8 @@ void draw_label(Image2D<glm::vec4>& img, const FrameLabel& label) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         int w = 0, h = 0, ox = 0, oy = 0;
         const float shift = pen[i] - std::floor(pen[i]);
-        unsigned char* bitmap = stbtt_GetCodepointBitmapSubpixel(&font.info, scale, scale, shift, 0.0f, text[i], &w,
-                                                                 &h, &ox, &oy);
+        unsigned char* bitmap =
+            stbtt_GetCodepointBitmapSubpixel(&font.info, scale, scale, shift, 0.0f, text[i], &w, &h, &ox, &oy);
         const int x0 = int(std::floor(pen[i])) + ox, y0 = baseline + oy;
         for (int j = 0; j < h; ++j)
             for (int k = 0; k < w; ++k)

@@ -41,7 +41,7 @@ struct ShadowBias {
 };
 
 // The depth bias subtracted from the receiver's reference depth D_ref before the comparison
-// (the sheet adds it to the stored depth instead: D_ref ≤ D_t + b is the same test):
+// (the course adds it to the stored depth instead, docs/course.md: D_ref ≤ D_t + b is the same test):
 //     none: 0,   constant: b,   slope-scaled: max(k·(1 − N·L), b_min)
 // n_dot_l is clamped to [0, 1] (a surface facing away is unlit anyway).
 inline float shadow_bias(const ShadowBias& b, float n_dot_l) {

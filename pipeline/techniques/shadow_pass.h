@@ -1,4 +1,4 @@
-// Shadow mapping, pass 1 and the glue to pass 2 (slides "Shadow Mapping"; the course exercise's first task):
+// Shadow mapping, pass 1 and the glue to pass 2 (slides "Shadow Mapping"; the course's first task, docs/course.md):
 //   1. the light pass renders the casters' depth from the light into a depth texture, the
 //      shadow map (perspective for a spot light, orthographic for a directional one);
 //   2. the camera pass takes each visible point into the light's homogeneous texture space,

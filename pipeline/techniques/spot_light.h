@@ -13,7 +13,7 @@ namespace rk {
 
 // How the cone goes from full intensity (cos θ ≥ cos_inner) to none (cos θ ≤ cos_outer), with
 //     u = clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0, 1):
-//   linear      cone = u — the usual GLSL spot light; the sheet's figure 1a matches it
+//   linear      cone = u — the usual GLSL spot light; the course's result image for the shadow task matches it
 //   smoothstep  cone = u²(3 − 2u) — C¹ at both ends: a brighter centre and a darker rim
 enum class ConeProfile : std::uint8_t { linear, smoothstep };
 
