@@ -129,12 +129,15 @@ void draw_outline(DiagramCanvas& canvas, const std::vector<FlatVertex>& tris, fl
         for (int e = 0; e < 3; ++e) canvas.line(tris[i + e].position, tris[i + (e + 1) % 3].position, width_px, color);
 }
 
-// Builds the frame: caption strip, canvases drawn by one pass into the colour image.
+// The frame's statistics for --stats: every figure pass is recorded here, in one place.
+void record_pass(RenderedFrame& f, const RenderPass& pass) { f.stats += pass.stats(); }
+
+// Draws the canvases into the frame's colour image, in one pass.
 void render_canvases(RenderedFrame& f, const std::vector<DiagramCanvas>& canvases, int threads) {
     RenderPass pass(Framebuffer{&f.color, &f.depth}, threads);
     for (const DiagramCanvas& c : canvases) c.draw(pass);
     pass.finish();
-    f.stats += pass.stats();
+    record_pass(f, pass);
 }
 
 // ---- Fill rule ---------------------------------------------------------------------------------------
@@ -411,7 +414,7 @@ RenderedFrame interpolation_frame(const FrameRequest& req) {
                   CheckerShader{i == 0}, state);
     }
     pass.finish();
-    f.stats += pass.stats();
+    record_pass(f, pass);
     caption(f, l, 0, 0, "smooth: (u/w) / (1/w)");
     caption(f, l, 1, 0, "perspective-correct");
     caption(f, l, 0, req.width / 2, "noperspective: linear in x, y");
