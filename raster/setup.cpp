@@ -15,10 +15,14 @@ WindowVertex to_window(const glm::vec4& clip, const Viewport& vp) {
     const float inv_w = 1.0f / clip.w;
     const float xd = clip.x * inv_w, yd = clip.y * inv_w, zd = clip.z * inv_w;
     const float px = static_cast<float>(vp.width), py = static_cast<float>(vp.height);
+    // x_w = s·x_d + o with one rounding (std::fma), as llvmpipe evaluates it (lp_build_fmuladd in
+    // its viewport transform): rounding s·x_d first can move a vertex by one 1/256 snapping step
+    // and change coverage (tests/test_coverage.cpp, the W3 case). The rest of the project keeps
+    // -ffp-contract=off, so this is the only fused operation.
     WindowVertex w;
-    w.x = (px * 0.5f) * xd + (static_cast<float>(vp.x) + px * 0.5f);
-    w.y = (py * 0.5f) * yd + (static_cast<float>(vp.y) + py * 0.5f);
-    w.z = ((vp.depth_far - vp.depth_near) * 0.5f) * zd + (vp.depth_near + vp.depth_far) * 0.5f;
+    w.x = std::fma(px * 0.5f, xd, static_cast<float>(vp.x) + px * 0.5f);
+    w.y = std::fma(py * 0.5f, yd, static_cast<float>(vp.y) + py * 0.5f);
+    w.z = std::fma((vp.depth_far - vp.depth_near) * 0.5f, zd, (vp.depth_near + vp.depth_far) * 0.5f);
     w.inv_w = inv_w;
     return w;
 }

@@ -1,6 +1,7 @@
 // Coverage against OpenGL (Mesa llvmpipe): fill rule, snapping, watertightness, culling.
 // Every case renders the same triangles through rasterkit and through GL and demands
 // identical frames; additive blending turns each frame into a per-pixel hit count.
+#include "bench/workload_geometry.h"
 #include "mirror_draw.h"
 
 #include <doctest/doctest.h>
@@ -213,4 +214,24 @@ TEST_CASE("threads do not change the frame") {
     const GlFrame five = render_rk(spec, {d}, 5);
     CHECK(count_color_mismatches(one, two) == 0);
     CHECK(count_color_mismatches(one, five) == 0);
+}
+
+// The viewport transform x_w = (p_x/2)·x_d + o_x is one fused multiply-add in llvmpipe
+// (lp_build_fmuladd): rounding the product first moves a few vertices by one 1/256 step after
+// snapping. On the 100,000 triangles of the benchmark's W3 (about 2 million fragments, many
+// centres within rounding of an edge) that showed as 1,996,650 fragments against GL's
+// 1,996,648 before raster/setup.cpp used std::fma; now every pixel's hit count must agree.
+TEST_CASE("the benchmark's W3 triangles cover exactly GL's pixels (fused viewport transform)") {
+    const GlFrameSpec spec{bench::frame_width, bench::frame_height};
+    GlDraw d = additive_draw();
+    for (const bench::ColorVertex& v : bench::w3_triangles())
+        d.vertices.push_back(vertex(glm::vec4(v.position, 1.0f), glm::vec4(1.0f, 0.0f, 0.0f, 0.0f)));
+    const GlFrame g = gl().render(spec, {d});
+    const GlFrame r = render_rk(spec, {d});
+    double gl_fragments = 0, rk_fragments = 0;
+    for (std::size_t i = 0; i < g.color.size(); ++i) gl_fragments += g.color[i].r, rk_fragments += r.color[i].r;
+    MESSAGE("W3 fragments: GL " << std::uint64_t(gl_fragments) << ", rasterkit " << std::uint64_t(rk_fragments));
+    CHECK(gl_fragments == 1996648.0);  // the count glbench's GL_SAMPLES_PASSED query reports
+    INFO(describe_mismatches(r, g));
+    CHECK(count_color_mismatches(r, g) == 0);
 }
