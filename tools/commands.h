@@ -56,4 +56,14 @@ struct InfoArgs {
 CLI::App* add_info_command(CLI::App& app, InfoArgs& args);
 void run_info(const InfoArgs& args);
 
+// rasterkit bench — the benchmark workloads W0–W4, timed, with their check values verified.
+struct BenchArgs {
+    int threads = 0;
+    std::string only;  // comma-separated group names; empty = all
+    int frames = 30;
+    int warmup = 3;
+};
+CLI::App* add_bench_command(CLI::App& app, BenchArgs& args);
+void run_bench(const BenchArgs& args);
+
 }  // namespace rk::cli

@@ -3,6 +3,7 @@
 //   rasterkit scenes                                                          the built-in scenes
 //   rasterkit figures  --out DIR                                              every named frame
 //   rasterkit info     FILE                                                   what a model holds
+//   rasterkit bench    [--threads N] [--only W1,W2] [--frames N]                  the benchmark workloads
 // Exit status: 0 success, 1 input/output error, 2 usage error (tools/cli_errors.h). Errors are
 // one line on stderr; success prints nothing but what a command is asked to show.
 #include "scenes/model.h"
@@ -43,10 +44,12 @@ int main(int argc, char** argv) {
     RenderArgs render_args;
     FiguresArgs figures_args;
     InfoArgs info_args;
+    BenchArgs bench_args;
     CLI::App* render = add_render_command(app, render_args);
     CLI::App* scenes = add_scenes_command(app);
     CLI::App* figures = add_figures_command(app, figures_args);
     CLI::App* info = add_info_command(app, info_args);
+    CLI::App* bench = add_bench_command(app, bench_args);
 
     try {
         app.parse(argc, argv);
@@ -60,9 +63,9 @@ int main(int argc, char** argv) {
         const std::string where = command_name(app);
         const std::string first = argc > 1 ? argv[1] : "";
         if (argc == 1)
-            std::cerr << "rasterkit: a command is needed: render, scenes, figures or info (see rasterkit --help)\n";
+            std::cerr << "rasterkit: a command is needed: render, scenes, figures, info or bench (see rasterkit --help)\n";
         else if (app.get_subcommands().empty() && !first.starts_with("-"))
-            std::cerr << "rasterkit: unknown command '" << first << "' (commands: render, scenes, figures, info)\n";
+            std::cerr << "rasterkit: unknown command '" << first << "' (commands: render, scenes, figures, info, bench)\n";
         else
             std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
         return exit_usage_error;
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
         if (*scenes) run_scenes();
         if (*figures) run_figures(figures_args);
         if (*info) run_info(info_args);
+        if (*bench) run_bench(bench_args);
         return exit_success;
     } catch (const UsageError& e) {
         std::cerr << "rasterkit: " << e.what() << "\n";

@@ -1,0 +1,338 @@
+#include "bench/workloads.h"
+
+#include "bench/workload_geometry.h"
+#include "pipeline/render_pass.h"
+#include "raster/shadow_sampler.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace rk::bench {
+
+namespace {
+
+constexpr int W = frame_width, H = frame_height;
+constexpr double pixels = double(W) * H;
+
+// The reference's check values are printed with 5 decimals (depth with 6): a mean matches when
+// it rounds to the same printed value, i.e. lies within half a unit of the last printed digit.
+constexpr double mean_tolerance = 0.5e-5;
+
+std::string format_mean(const glm::dvec4& m) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.5f, %.5f, %.5f, %.5f)", m.r, m.g, m.b, m.a);
+    return buf;
+}
+
+template <class Texel>
+glm::dvec4 mean_of(const Image2D<Texel>& image) {
+    glm::dvec4 sum(0.0);
+    for (const Texel& t : image.texels) {
+        if constexpr (std::is_same_v<Texel, Rgba8>)
+            sum += glm::dvec4(t.r, t.g, t.b, t.a) / 255.0;
+        else
+            sum += glm::dvec4(t);
+    }
+    return sum / double(image.texels.size());
+}
+
+// An RGBA8 target may end one step of 1/255 away from llvmpipe's: rasterkit blends fixed-point
+// targets exactly as GL's equations say (in float, then rounded once to the nearest byte), while
+// llvmpipe blends in 8-bit arithmetic that can round differently. Observed on W1_8: red 159/255
+// against llvmpipe's 158/255, green, blue and alpha equal; allowed: one step, no margin.
+constexpr double unorm8_step = 1.0 / 255.0;
+
+// Empty when `mean` matches the reference's printed `want` (within `extra` more), else what differs.
+std::string check_mean(const char* what, const glm::dvec4& mean, const glm::dvec4& want, double extra = 0.0) {
+    for (int k = 0; k < 4; ++k)
+        if (!(std::fabs(mean[k] - want[k]) <= mean_tolerance + extra))
+            return std::string(what) + " mean " + format_mean(mean) + ", the reference has " + format_mean(want);
+    return {};
+}
+
+std::string check_count(const char* what, std::uint64_t got, std::uint64_t want) {
+    if (got == want) return {};
+    return std::string(what) + " " + std::to_string(got) + ", the reference has " + std::to_string(want);
+}
+
+// Runs the checks in order and returns the first failure.
+std::string first_failure(std::initializer_list<std::string> results) {
+    for (const std::string& r : results)
+        if (!r.empty()) return r;
+    return {};
+}
+
+// The counters of one frame.
+PassStats frame_stats(RenderPass& pass, const std::function<void()>& frame) {
+    const PassStats before = pass.stats();
+    frame();
+    PassStats s = pass.stats();
+    s.fragments_shaded -= before.fragments_shaded;
+    s.fragments_depth_rejected -= before.fragments_depth_rejected;
+    s.fragments_written -= before.fragments_written;
+    s.triangles_rasterized -= before.triangles_rasterized;
+    return s;
+}
+
+// ---- W0: clear only.
+std::vector<Measurement> make_w0(int threads) {
+    auto target = std::make_shared<RenderTarget>(W, H);
+    auto pass = std::make_shared<RenderPass>(target->fb(), threads);
+    Measurement m;
+    m.id = "W0_clear_rgba32f_d32f";
+    m.frame = [pass] {
+        pass->clear(glm::vec4(0.0f), 1.0f);
+        pass->finish();
+    };
+    m.work1 = pixels / 1e6;
+    m.unit1 = "Mpix/s";
+    m.check = [target, f = m.frame] {
+        f();
+        const double depth = mean_of(target->depth).x;
+        return first_failure({check_mean("colour", mean_of(target->color), glm::dvec4(0.0)),
+                              depth == 1.0 ? std::string() : "depth mean " + std::to_string(depth) + ", not 1"});
+    };
+    return {m};
+}
+
+// ---- W1: 16 full-screen premultiplied quads, dst = src + dst·(1 − src.a).
+struct FullScreenVS {
+    using Varyings = NoVaryings;
+    void operator()(const glm::vec2& p, VertexOut<NoVaryings>& out) const { out.position = glm::vec4(p, 0.0f, 1.0f); }
+};
+struct ConstantColorFS {
+    glm::vec4 color;
+    void operator()(const NoVaryings&, const FragmentIn&, FragmentOut& out) const { out.color0 = color; }
+};
+
+template <class Texel>
+std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_mean) {
+    auto image = std::make_shared<Image2D<Texel>>(W, H);
+    Framebuffer fb;
+    if constexpr (std::is_same_v<Texel, Rgba8>)
+        fb.color8 = image.get();
+    else
+        fb.color = image.get();
+    auto pass = std::make_shared<RenderPass>(fb, threads);
+    auto quad = std::make_shared<std::vector<glm::vec2>>(w1_quad());
+    RenderState state;
+    state.blend.enabled = true;
+    state.blend.src_factor_rgb = state.blend.src_factor_alpha = BlendFactor::one;
+    state.blend.dst_factor_rgb = state.blend.dst_factor_alpha = BlendFactor::one_minus_src_alpha;
+    Measurement m;
+    m.id = id;
+    m.frame = [pass, quad, state] {
+        pass->clear_color(glm::vec4(0.0f));
+        for (int i = 0; i < 16; ++i)
+            pass->draw(std::span<const glm::vec2>(*quad), {}, FullScreenVS{}, ConstantColorFS{w1_color(i)}, state);
+        pass->finish();
+    };
+    m.work1 = 16.0 * pixels / 1e6;
+    m.unit1 = "Mfrag/s";
+    m.check = [pass, image, f = m.frame, want_mean] {
+        const PassStats s = frame_stats(*pass, f);
+        return first_failure({check_count("fragments", s.fragments_shaded, 16ull * W * H),
+                              check_mean("colour", mean_of(*image), want_mean,
+                                         std::is_same_v<Texel, Rgba8> ? unorm8_step : 0.0)});
+    };
+    return {m};
+}
+
+// ---- W2 and W3: identity-MVP colour triangles, depth LESS with writes.
+struct ColorVaryings {
+    glm::vec3 color;
+};
+struct MvpColorVS {
+    using Varyings = ColorVaryings;
+    glm::mat4 mvp{1.0f};  // identity, but a real 4×4 transform per vertex
+    void operator()(const ColorVertex& v, VertexOut<ColorVaryings>& out) const {
+        out.position = mvp * glm::vec4(v.position, 1.0f);
+        out.varyings.color = v.color;
+    }
+};
+struct ColorFS {
+    void operator()(const ColorVaryings& in, const FragmentIn&, FragmentOut& out) const {
+        out.color0 = glm::vec4(in.color, 1.0f);
+    }
+};
+
+RenderState depth_less() {
+    RenderState s;
+    s.depth.test = true;
+    s.depth.func = CompareFunc::less;
+    s.depth.write = true;
+    return s;
+}
+
+std::vector<Measurement> make_triangles(int threads, const char* id, std::shared_ptr<IndexedMesh> mesh,
+                                        double triangles, std::uint64_t want_passing, std::uint64_t want_rasterized,
+                                        glm::dvec4 want_mean) {
+    auto target = std::make_shared<RenderTarget>(W, H);
+    auto pass = std::make_shared<RenderPass>(target->fb(), threads);
+    Measurement m;
+    m.id = id;
+    m.frame = [pass, mesh] {
+        pass->clear(glm::vec4(0.0f), 1.0f);
+        pass->draw(std::span<const ColorVertex>(mesh->vertices), std::span<const std::uint32_t>(mesh->indices),
+                   MvpColorVS{}, ColorFS{}, depth_less());
+        pass->finish();
+    };
+    m.work1 = triangles / 1e6;
+    m.unit1 = "Mtri/s";
+    m.work2 = double(want_rasterized) / 1e6;
+    m.unit2 = "Mfrag/s";
+    m.check = [pass, target, f = m.frame, want_passing, want_rasterized, want_mean] {
+        // Early depth: every rasterized fragment is either rejected before shading or shaded.
+        const PassStats s = frame_stats(*pass, f);
+        return first_failure(
+            {check_count("fragments rasterized", s.fragments_shaded + s.fragments_depth_rejected, want_rasterized),
+             check_count("fragments passing depth", s.fragments_shaded, want_passing),
+             check_mean("colour", mean_of(target->color), want_mean)});
+    };
+    return {m};
+}
+
+// ---- W4: shadow pass into a 2048² depth texture, then the lit, shadowed camera pass.
+struct LightVS {
+    using Varyings = NoVaryings;
+    glm::mat4 light;
+    void operator()(const TerrainVertex& v, VertexOut<NoVaryings>& out) const {
+        out.position = light * glm::vec4(v.position, 1.0f);
+    }
+};
+struct TerrainVaryings {
+    glm::vec3 normal;
+    glm::vec3 shadow;  // the light's window coordinates (s, t, depth)
+};
+struct TerrainVS {
+    using Varyings = TerrainVaryings;
+    glm::mat4 camera, light;
+    void operator()(const TerrainVertex& v, VertexOut<TerrainVaryings>& out) const {
+        const glm::vec4 p(v.position, 1.0f);
+        const glm::vec4 lc = light * p;
+        out.varyings.normal = v.normal;
+        out.varyings.shadow = glm::vec3(lc) / lc.w * 0.5f + 0.5f;
+        out.position = camera * p;
+    }
+};
+struct TerrainFS {
+    const Image2D<float>* map;
+    ShadowSampler sampler;
+    glm::vec3 light_dir;
+    void operator()(const TerrainVaryings& in, const FragmentIn&, FragmentOut& out) const {
+        const glm::vec3 n = glm::normalize(in.normal);
+        const float ndl = std::max(glm::dot(n, light_dir), 0.0f);
+        const float lit = texture_shadow(*map, sampler, glm::vec3(in.shadow.x, in.shadow.y, in.shadow.z - w4_shadow_bias));
+        out.color0 = glm::vec4(glm::vec3(0.55f, 0.70f, 0.40f) * (0.15f + 0.85f * ndl * lit), 1.0f);
+    }
+};
+
+std::vector<Measurement> make_w4(int threads) {
+    auto terrain = std::make_shared<Terrain>(w4_terrain());
+    auto map = std::make_shared<Image2D<float>>(w4_shadow_map_size, w4_shadow_map_size, 1.0f);
+    auto target = std::make_shared<RenderTarget>(W, H);
+    auto light_pass = std::make_shared<RenderPass>(Framebuffer{nullptr, map.get()}, threads);
+    auto camera_pass = std::make_shared<RenderPass>(target->fb(), threads);
+    const double triangles = double(terrain->indices.size() / 3);
+    constexpr std::uint64_t camera_fragments = 1774909;
+
+    const auto shadow_frame = [light_pass, terrain] {
+        light_pass->clear_depth(1.0f);
+        light_pass->draw(std::span<const TerrainVertex>(terrain->vertices),
+                         std::span<const std::uint32_t>(terrain->indices), LightVS{terrain->light_view_projection},
+                         DepthOnly{}, depth_less());
+        light_pass->finish();
+    };
+    std::vector<Measurement> out;
+    const char* names[2] = {"pcf2x2", "nearest"};
+    const glm::dvec4 want_means[2] = {{0.21789, 0.27732, 0.15847, 0.85596}, {0.21793, 0.27736, 0.15849, 0.85596}};
+    for (int f = 0; f < 2; ++f) {
+        ShadowSampler sampler;
+        sampler.filter = f == 0 ? Filter::linear : Filter::nearest;
+        sampler.wrap_s = sampler.wrap_t = Wrap::clamp_to_edge;
+        sampler.compare_func = CompareFunc::lequal;
+        const TerrainFS fs{map.get(), sampler, terrain->light_dir};
+        const auto camera_frame = [camera_pass, terrain, fs] {
+            camera_pass->clear(glm::vec4(0.0f), 1.0f);
+            camera_pass->draw(std::span<const TerrainVertex>(terrain->vertices),
+                              std::span<const std::uint32_t>(terrain->indices),
+                              TerrainVS{terrain->camera_view_projection, terrain->light_view_projection}, fs,
+                              depth_less());
+            camera_pass->finish();
+        };
+        const auto check_camera = [camera_pass, target, camera_frame, want = want_means[f]] {
+            const PassStats s = frame_stats(*camera_pass, camera_frame);
+            return first_failure({check_count("camera fragments", s.fragments_shaded, camera_fragments),
+                                  check_count("camera fragments rejected by depth", s.fragments_depth_rejected, 0),
+                                  check_mean("camera colour", mean_of(target->color), want)});
+        };
+        const auto check_map = [light_pass, map, shadow_frame] {
+            shadow_frame();
+            const double depth = mean_of(*map).x;
+            if (std::fabs(depth - 0.726615) <= 0.5e-6) return std::string();
+            return "shadow-map mean depth " + std::to_string(depth) + ", the reference has 0.726615";
+        };
+        const std::string base = std::string("W4_") + names[f];
+        Measurement both;
+        both.id = base + "_both";
+        both.frame = [shadow_frame, camera_frame] {
+            shadow_frame();
+            camera_frame();
+        };
+        both.work1 = 2.0 * triangles / 1e6;
+        both.unit1 = "Mtri/s";
+        both.work2 = double(camera_fragments) / 1e6;
+        both.unit2 = "Mfrag/s(cam)";
+        both.check = [check_map, check_camera] { return first_failure({check_map(), check_camera()}); };
+        Measurement shadow;
+        shadow.id = f == 0 ? "W4_shadow_pass" : "W4_shadow_pass_rep";
+        shadow.frame = shadow_frame;
+        shadow.work1 = triangles / 1e6;
+        shadow.unit1 = "Mtri/s";
+        shadow.work2 = 2331645.0 / 1e6;
+        shadow.unit2 = "Mfrag/s";
+        shadow.check = check_map;
+        Measurement camera;
+        camera.id = base + "_camera_pass";
+        camera.frame = camera_frame;
+        camera.work1 = triangles / 1e6;
+        camera.unit1 = "Mtri/s";
+        camera.work2 = double(camera_fragments) / 1e6;
+        camera.unit2 = "Mfrag/s";
+        camera.check = check_camera;
+        out.push_back(both);
+        out.push_back(shadow);
+        out.push_back(camera);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<WorkloadGroup> bench_workloads() {
+    return {
+        {"W0", make_w0},
+        {"W1",
+         [](int t) {
+             return make_w1<glm::vec4>(t, "W1_fill_blend_rgba32f", {0.62120, 0.44546, 0.28124, 0.99999});
+         }},
+        {"W1_8",
+         [](int t) { return make_w1<Rgba8>(t, "W1_fill_blend_rgba8", {0.61961, 0.44706, 0.28235, 1.00000}); }},
+        {"W2",
+         [](int t) {
+             return make_triangles(t, "W2_tri_grid_1M", std::make_shared<IndexedMesh>(w2_grid()), 1e6, 2073600,
+                                   2073600, {0.5, 0.5, 0.5, 1.0});
+         }},
+        {"W3",
+         [](int t) {
+             auto mesh = std::make_shared<IndexedMesh>();
+             mesh->vertices = w3_triangles();
+             return make_triangles(t, "W3_tri_random_100k", mesh, 1e5, 1602588, 1996648,
+                                   {0.30923, 0.30914, 0.30888, 0.61813});
+         }},
+        {"W4", make_w4},
+    };
+}
+
+}  // namespace rk::bench

@@ -1,0 +1,123 @@
+// rasterkit bench: the benchmark workloads W0–W4 (tools/bench/workloads.h), timed the way the
+// OpenGL reference benchmark times them on llvmpipe — warm-up frames, then timed frames, the
+// median, min and max wall time, the median process CPU time, throughput and page faults — and
+// printed in its machine-readable RESULT format, so tools/bench_vs_glbench.sh can put the two
+// side by side. A workload whose check values differ from the reference's fails the command.
+#include "bench/workloads.h"
+#include "tools/cli_errors.h"
+#include "tools/commands.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace rk::cli {
+
+namespace {
+
+double wall_ms() {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+long minor_faults() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_minflt;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Timing {
+    double median_ms, min_ms, max_ms, cpu_ms, faults_per_frame;
+};
+
+Timing time_frames(const std::function<void()>& frame, int warmup, int frames) {
+    for (int i = 0; i < warmup; ++i) frame();
+    std::vector<double> wall, cpu;
+    const long faults0 = minor_faults();
+    for (int i = 0; i < frames; ++i) {
+        const double c0 = cpu_ms(), t0 = wall_ms();
+        frame();
+        const double t1 = wall_ms(), c1 = cpu_ms();
+        wall.push_back(t1 - t0);
+        cpu.push_back(c1 - c0);
+    }
+    const long faults1 = minor_faults();
+    return {median(wall), *std::min_element(wall.begin(), wall.end()), *std::max_element(wall.begin(), wall.end()),
+            median(cpu), double(faults1 - faults0) / frames};
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    for (std::string item; std::getline(in, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+}  // namespace
+
+CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
+    CLI::App* cmd = app.add_subcommand("bench", "time the benchmark workloads W0-W4 and verify their check values");
+    cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--only", a.only, "comma-separated workloads: W0,W1,W1_8,W2,W3,W4 (default all)");
+    cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
+    cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
+    cmd->footer("\nPrints one line per measurement and a machine-readable line\n"
+                "RESULT,<id>,<threads>,<median_ms>,<min_ms>,<max_ms>,<cpu_ms>,<thr1>,<unit1>,<thr2>,<unit2>,<faults>\n"
+                "Exit status 1 when a workload's check values differ from the reference's.");
+    return cmd;
+}
+
+void run_bench(const BenchArgs& a) {
+    const std::vector<bench::WorkloadGroup> groups = bench::bench_workloads();
+    const std::vector<std::string> only = split_list(a.only);
+    for (const std::string& name : only)
+        if (std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.name == name; }))
+            throw UsageError("bench: unknown workload '" + name + "' (workloads: W0, W1, W1_8, W2, W3, W4)");
+    const int threads = a.threads > 0 ? a.threads : std::max(1, int(std::thread::hardware_concurrency()));
+    std::printf("rasterkit bench: threads = %d, frames = %d (median reported), warmup = %d\n", threads, a.frames,
+                a.warmup);
+    std::fflush(stdout);
+    std::vector<std::string> failures;
+    for (const bench::WorkloadGroup& g : groups) {
+        if (!only.empty() && std::find(only.begin(), only.end(), g.name) == only.end()) continue;
+        for (const bench::Measurement& m : g.make(threads)) {
+            const Timing t = time_frames(m.frame, a.warmup, a.frames);
+            const double thr1 = m.work1 / (t.median_ms * 1e-3), thr2 = m.work2 / (t.median_ms * 1e-3);
+            const std::string check = m.check();
+            std::printf("  %-28s median %9.3f ms  [min %9.3f max %9.3f]  cpu %9.3f ms/frame  %10.2f %s", m.id.c_str(),
+                        t.median_ms, t.min_ms, t.max_ms, t.cpu_ms, thr1, m.unit1.c_str());
+            if (m.work2 > 0) std::printf("  %10.2f %s", thr2, m.unit2.c_str());
+            std::printf("  (%.0f page faults/frame)  check %s\n", t.faults_per_frame, check.empty() ? "ok" : "FAILED");
+            std::printf("RESULT,%s,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%s,%.3f,%s,%.1f\n", m.id.c_str(), threads, t.median_ms,
+                        t.min_ms, t.max_ms, t.cpu_ms, thr1, m.unit1.c_str(), m.work2 > 0 ? thr2 : 0.0,
+                        m.work2 > 0 ? m.unit2.c_str() : "-", t.faults_per_frame);
+            std::fflush(stdout);
+            if (!check.empty()) failures.push_back(m.id + ": " + check);
+        }
+    }
+    if (!failures.empty()) {
+        std::string all = failures.front();
+        if (failures.size() > 1) all += " (and " + std::to_string(failures.size() - 1) + " more failed checks)";
+        throw std::runtime_error("bench: check values differ: " + all);
+    }
+}
+
+}  // namespace rk::cli
