@@ -333,7 +333,7 @@ public:
     }
     std::vector<NamedItem> frames() const override {
         std::vector<NamedItem> f{
-            {"default", "the three fires of the sheet's figure 1b (animated by FrameRequest::time)"},
+            {"default", "the three fires of the course's result image (animated by FrameRequest::time)"},
             {"particle-layer",
              "the particles alone as one premultiplied layer (alpha = coverage); AOVs opaque.R/G/B: the frame "
              "without them"}};
@@ -420,7 +420,7 @@ private:
     // "particle-layer": the particles alone, as ONE premultiplied layer over transparent black,
     // occluded by the logs (the opaque pass's depth buffer). Every pile is drawn with the
     // premultiplied-alpha equivalent of its own output — (smoke·a, a), (fire·a, 0), the mix —
-    // which is the sheet's point: (ONE, ONE_MINUS_SRC_ALPHA) reproduces both other blends. Its
+    // which is the course's point: (ONE, ONE_MINUS_SRC_ALPHA) reproduces both other blends. Its
     // alpha is the coverage 1 − Π(1 − aᵢ) (the additive fire adds none). AOVs "opaque.R/G/B"
     // hold the frame without particles, and Porter–Duff "over" gives back the default frame:
     //   default ≈ layer.rgb + (1 − layer.a) · opaque        (up to float rounding)

@@ -1,8 +1,8 @@
-// The "fireplace" scene: sheet 07 task 2 ("Blending", figure 1b) and the figures of the
+// The "fireplace" scene: the course's second task ("Blending", docs/course.md) and the figures of the
 // slides' blend modes.
 //
 // Three log piles at x = −15, 0, 15 on a dark ground, each with a particle effect drawn with a
-// different blend state (the sheet's three cases):
+// different blend state (the course's three cases):
 //   left    smoke, alpha blending        glBlendFunc(SRC_ALPHA, ONE_MINUS_SRC_ALPHA)  (smoke, a)
 //   middle  fire, additive blending      glBlendFunc(ONE, ONE)                        (fire·a, a)
 //   right   smoke and fire in ONE draw,  glBlendFunc(ONE, ONE_MINUS_SRC_ALPHA)
@@ -31,7 +31,7 @@ struct FireplacePile {
     const char* name;       // "smoke", "fire", "smoke+fire"
     glm::vec3 base;         // centre of the fire bed
     float yaw_degrees;      // rotation of the log pile about +y
-    int smoke_count;        // particles of each kind (the sheet's sliders: 256 smoke, 1024 fire)
+    int smoke_count;        // particles of each kind (the course's sliders: 256 smoke, 1024 fire)
     int fire_count;
     ParticleOutput output;  // what the fragment shader writes …
     BlendState blend;       // … and how the blend unit combines it

@@ -28,8 +28,8 @@ ShadowSceneSetup shadow_scene_setup() {
     s.light.emission = 450.0f;
     s.camera.eye = {22.23f, 25.59f, 18.17f};
     s.camera.target = s.camera.eye + glm::normalize(glm::vec3(-0.631f, -0.625f, -0.460f));
-    // Not in the README: 60° matches the figure (the cylinder and the torus land where the
-    // sheet has them).
+    // Not given by the course (docs/course.md): 60° matches its result image (the cylinder and
+    // the torus land where the image has them).
     s.camera.fov_y_degrees = 60.0f;
     s.camera.near_plane = 0.5f;
     s.camera.far_plane = 200.0f;
@@ -92,7 +92,7 @@ enum class View : std::uint8_t {
 
 // A value shown as grey. Like the course's framework, visualisations are written as colours
 // (linear, so the PNG encodes them to sRGB like any radiance): the near face then matches the
-// sheet's figure to within ±2 of 255.
+// course's result image to within ±2 of 255.
 inline glm::vec4 grey(float v) { return {v, v, v, 1.0f}; }
 
 struct SurfaceShader {
@@ -274,7 +274,7 @@ ShadowBias normal_offset_bias() {
 std::vector<FrameSpec> frame_specs(const ShadowSceneSetup& setup) {
     const ShadowBias course = setup.bias;  // constant 0.003
     return {
-        {"shadows", "the sheet's figure 1a: camera view with shadows and shading (bias 0.003)", View::shaded, course,
+        {"shadows", "the course's result image: camera view with shadows and shading (bias 0.003)", View::shaded, course,
          {1}, false, "sheet"},
         {"no-shadows", "camera view without shadows (slide 'Kameraansicht ohne Schatten')", View::unshadowed, course,
          {1}, false, "sheet"},

@@ -22,7 +22,7 @@ namespace rk {
 // OpenGL and compare.
 struct ShadowSceneSetup {
     SpotLight light;                    // the course's spot light (docs/shadow-mapping.md)
-    Camera camera;                      // the sheet's view
+    Camera camera;                      // the course's view
     std::vector<TriangleMesh> objects;  // world space: slab, torus, cylinder, sphere
     float albedo = 0.8f;                // grey; 0.8 matches the figure's brightness
     int shadow_map_size = 1024;         // 1024², 32-bit float depth
