@@ -494,6 +494,8 @@ TEST_CASE("shadow scene: every frame renders, with the EXR channels") {
         double sum = 0.0;
         for (const glm::vec4& c : f.color.texels) sum += c.r;
         CHECK(sum > 0.0);  // not black
+        // The PCF frame names its four panels (drawn by `rasterkit figures`); the others have one panel.
+        CHECK(f.labels.size() == (frame.name == "pcf" ? 4u : 0u));
     }
     FrameRequest unknown;
     unknown.frame = "nope";
