@@ -1,5 +1,5 @@
 // Particle effects: smoke and fire as camera-facing textured quads (billboards), the geometry of
-// the "Fireplace" scene (sheet 07 task 2) and of the slides' "Blending" section.
+// the "Fireplace" scene (the course's second task, docs/course.md) and of the slides' "Blending" section.
 //
 // A particle is a closed-form function of (seed, index, time): nothing is carried from frame to
 // frame, so any frame of the animation can be rendered on its own and always gives the same
