@@ -1,10 +1,14 @@
-// Specialised blend paths for the common float-target blend states.
+// Specialised blend paths for the common blend states, for float and for 8-bit (RGBA8, sRGB8)
+// targets.
 //
 // The blend unit (raster/blend.h) evaluates GL's general formula with a switch per factor. A
 // draw whose state is one of the frequent cases instead gets a fragment stage compiled for
 // exactly that formula, chosen once per draw (never per fragment). Each path evaluates the
 // same float expression as blend_float does for that state, so results are bit-identical
-// (tests/test_blend_path.cpp checks this) — only the switches are gone.
+// (tests/test_blend_path.cpp checks this) — only the switches are gone. The 8-bit paths do
+// what blend_unorm8 does around that expression (clamp the source, decode the destination,
+// encode the result); none of the specialised states reads Source Color 1 or the constant
+// colour, so their clamps can be left out.
 #pragma once
 
 #include "raster/blend.h"
@@ -51,6 +55,29 @@ inline glm::vec4 blend_float_path(const BlendState& b, const glm::vec4& src0, co
     } else {
         const glm::vec4 v = b.enabled ? blend_float(b, src0, src1, dst) : src0;
         return apply_write_mask(b.write_mask, v, dst);
+    }
+}
+
+// The new value of an 8-bit target (RGBA8, or sRGB8_ALPHA8 when srgb) for blend path P (write
+// mask applied), bit-identical to blend_unorm8 + apply_write_mask.
+template <BlendPath P>
+[[gnu::always_inline]] inline Rgba8 blend_unorm8_path(const BlendState& b, const glm::vec4& src0, const glm::vec4& src1, Rgba8 dst,
+                               bool srgb) {
+    if constexpr (P == BlendPath::general) {
+        return apply_write_mask(b.write_mask, blend_unorm8(b, src0, src1, dst, srgb), dst);
+    } else {
+        // glm::clamp's min(max(x, 0), 1), written out so it is inlined (NaN stays NaN, then 0).
+        const auto clamp01 = [](float x) {
+            const float m = x < 0.0f ? 0.0f : x;
+            return 1.0f < m ? 1.0f : m;
+        };
+        const glm::vec4 s(clamp01(src0.r), clamp01(src0.g), clamp01(src0.b), clamp01(src0.a));
+        glm::vec4 result = s;
+        if constexpr (P != BlendPath::replace) {
+            const glm::vec4 d = srgb ? srgb8_alpha8_to_linear(dst) : rgba8_to_vec4(dst);
+            result = blend_float_path<P>(b, s, s, d);
+        }
+        return srgb ? linear_to_srgb8_alpha8(result) : vec4_to_rgba8(result);
     }
 }
 

@@ -104,15 +104,14 @@ inline void early_depth(const FragmentContext& c, QuadLanes& q, PassStats& stats
 // Stage: colour output of one fragment — blending into attachment 0, then the extra draw
 // buffers replaced (with the colour write mask).
 template <BlendPath P>
-inline void write_color(const FragmentContext& c, int px, int py, const FragmentOut& out) {
+[[gnu::always_inline]] inline void write_color(const FragmentContext& c, int px, int py, const FragmentOut& out) {
     const BlendState& b = c.state.blend;
     if (c.fb.color) {
         glm::vec4& dst = c.fb.color->at(px, py);
         dst = blend_float_path<P>(b, out.color0, out.color1, dst);
     } else if (c.fb.color8) {
         Rgba8& dst = c.fb.color8->at(px, py);
-        const Rgba8 v = blend_unorm8(b, out.color0, out.color1, dst, c.fb.srgb8);
-        dst = apply_write_mask(b.write_mask, v, dst);
+        dst = blend_unorm8_path<P>(b, out.color0, out.color1, dst, c.fb.srgb8);
     }
     for (int i = 0; i < c.extra_color; ++i)
         if (Image2D<glm::vec4>* image = c.fb.extra_color[static_cast<std::size_t>(i)]) {
@@ -125,7 +124,7 @@ inline void write_color(const FragmentContext& c, int px, int py, const Fragment
 // discard or writes depth), then the colour output. `depth` points into the depth buffer, or
 // is null without a depth test.
 template <class FS, BlendPath P>
-inline void output_fragment(const FragmentContext& c, int px, int py, float z, float* depth,
+[[gnu::always_inline]] inline void output_fragment(const FragmentContext& c, int px, int py, float z, float* depth,
                             const FragmentOut& out, PassStats& stats) {
     constexpr bool late_depth = may_discard<FS>() || writes_depth<FS>();
     if constexpr (may_discard<FS>())

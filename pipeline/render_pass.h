@@ -80,7 +80,7 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     d->varying_count = varying_count<V>;
     d->fragment_shader = std::make_shared<const FS>(fs);
     // One fragment stage per blend path, picked here once for the whole draw.
-    switch (fb_.color ? classify_blend(d->state.blend) : BlendPath::general) {
+    switch (fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general) {
         case BlendPath::replace: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::replace>; break;
         case BlendPath::additive: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::additive>; break;
         case BlendPath::premultiplied_over:

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <array>
 #include <cstdint>
 
 namespace rk {
@@ -23,15 +24,30 @@ struct Rgba8 {
 };
 
 // GL 4.5 §2.3.5.1: f = c / (2^b − 1).
-inline float unorm8_to_float(std::uint8_t c) { return static_cast<float>(c) / 255.0f; }
+// Read from a table of the 256 quotients (computed at compile time with the same float division),
+// so the hot blend loops do no division.
+namespace detail {
+inline constexpr auto unorm8_table = [] {
+    std::array<float, 256> t{};
+    for (int c = 0; c < 256; ++c) t[static_cast<std::size_t>(c)] = static_cast<float>(c) / 255.0f;
+    return t;
+}();
+}  // namespace detail
+[[gnu::always_inline]] inline float unorm8_to_float(std::uint8_t c) { return detail::unorm8_table[c]; }
 
 // GL 4.5 §2.3.5.2: f is clamped to [0, 1], then c = convert_float_uint(f · (2^b − 1)), "rounding
 // to nearest preferred". Ties (f · 255 exactly k + ½) round to even (GL allows either
 // neighbour). NaN converts to 0.
-inline std::uint8_t float_to_unorm8(float f) {
+[[gnu::always_inline]] inline std::uint8_t float_to_unorm8(float f) {
     if (!(f > 0.0f)) return 0;  // also NaN
     if (f >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(std::lrint(f * 255.0f));
+    // Round to nearest, ties to even, without a call to lrint (which g++ does not inline without
+    // -fno-math-errno): for 0 ≤ x < 2²² adding and subtracting 1.5·2²³ leaves x rounded to an
+    // integer in the current rounding mode (round-to-nearest-even by default, as lrint uses),
+    // because the sum's last mantissa bit has weight 1. tests/test_blend.cpp compares with lrint.
+    constexpr float round_magic = 0x1.8p23f;
+    const float x = f * 255.0f;
+    return static_cast<std::uint8_t>(static_cast<int>((x + round_magic) - round_magic));
 }
 
 // GL 4.5 §8.24 (sRGB texture colour conversion), applied to R, G, B:
@@ -64,10 +80,10 @@ float srgb8_to_linear(std::uint8_t c);
 inline std::uint8_t linear_to_srgb8(float cl) { return float_to_unorm8(linear_to_srgb(cl)); }
 
 // Whole pixels. The sRGB variants convert R, G, B and keep alpha linear (§8.24, §17.3.7).
-inline glm::vec4 rgba8_to_vec4(Rgba8 c) {
+[[gnu::always_inline]] inline glm::vec4 rgba8_to_vec4(Rgba8 c) {
     return {unorm8_to_float(c.r), unorm8_to_float(c.g), unorm8_to_float(c.b), unorm8_to_float(c.a)};
 }
-inline Rgba8 vec4_to_rgba8(glm::vec4 v) {
+[[gnu::always_inline]] inline Rgba8 vec4_to_rgba8(glm::vec4 v) {
     return {float_to_unorm8(v.r), float_to_unorm8(v.g), float_to_unorm8(v.b), float_to_unorm8(v.a)};
 }
 inline glm::vec4 srgb8_alpha8_to_linear(Rgba8 c) {

@@ -17,6 +17,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cstring>
+
 #include "mirror_draw.h"  // the oracle, gl() and the GL enum mappings
 
 #include <algorithm>
@@ -261,6 +263,24 @@ TEST_CASE("unorm8 conversion follows GL 4.5 §2.3.5") {
     CHECK(float_to_unorm8(2.0f) == 255);
     CHECK(float_to_unorm8(std::nanf("")) == 0);
     CHECK(float_to_unorm8(0.25f) == 64);  // 63.75
+}
+
+TEST_CASE("float_to_unorm8 rounds as lrint does (ties to even), over a sweep of every 61st float in [0, 1]") {
+    int differ = 0, ties = 0;
+    for (std::uint32_t bits = 0; bits <= 0x3f800000u; bits += 61) {
+        float f;
+        std::memcpy(&f, &bits, sizeof f);
+        differ += float_to_unorm8(f) != static_cast<int>(std::lrint(f * 255.0f));
+    }
+    // Exact ties k + ½ = f·255: both must pick the even neighbour.
+    for (int k = 0; k < 255; ++k) {
+        const float f = static_cast<float>((k + 0.5) / 255.0);
+        if (f * 255.0f != k + 0.5f) continue;  // not exactly a tie in float
+        ++ties;
+        differ += float_to_unorm8(f) != static_cast<int>(std::lrint(f * 255.0f));
+    }
+    CHECK(differ == 0);
+    MESSAGE("exact ties checked: " << ties);
 }
 
 TEST_CASE("sRGB conversions follow GL 4.5 §8.24 and §17.3.7") {

@@ -24,7 +24,36 @@ void check_path(const BlendState& state) {
     }
 }
 
+// 8-bit targets: every destination byte value, sources beyond [0, 1] too, RGBA8 and sRGB8.
+template <BlendPath P>
+void check_unorm8_path(const BlendState& state) {
+    REQUIRE(classify_blend(state) == P);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<float> u(-0.25f, 1.25f);
+    std::uniform_int_distribution<int> byte(0, 255);
+    int differ = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const glm::vec4 s0(u(rng), u(rng), u(rng), u(rng)), s1(u(rng), u(rng), u(rng), u(rng));
+        const std::uint8_t c = static_cast<std::uint8_t>(i % 256);  // every byte in every channel
+        const Rgba8 d{c, static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(255 - c),
+                      static_cast<std::uint8_t>(byte(rng))};
+        for (const bool srgb : {false, true}) {
+            const Rgba8 general = blend_unorm8_path<BlendPath::general>(state, s0, s1, d, srgb);
+            const Rgba8 fast = blend_unorm8_path<P>(state, s0, s1, d, srgb);
+            differ += !(general == fast);
+        }
+    }
+    CHECK(differ == 0);
+}
+
 }  // namespace
+
+TEST_CASE("each fast 8-bit blend path equals blend_unorm8 bit for bit") {
+    check_unorm8_path<BlendPath::replace>(BlendState{});
+    check_unorm8_path<BlendPath::additive>(blend_additive());
+    check_unorm8_path<BlendPath::premultiplied_over>(blend_premultiplied_alpha());
+    check_unorm8_path<BlendPath::alpha_over>(blend_alpha());
+}
 
 TEST_CASE("each fast blend path equals blend_float bit for bit") {
     check_path<BlendPath::replace>(BlendState{});
