@@ -28,8 +28,8 @@ ShadowSceneSetup shadow_scene_setup() {
     s.light.emission = 450.0f;
     s.camera.eye = {22.23f, 25.59f, 18.17f};
     s.camera.target = s.camera.eye + glm::normalize(glm::vec3(-0.631f, -0.625f, -0.460f));
-    // Not in the README: 60° matches the figure (the cylinder and the torus land where the
-    // sheet has them).
+    // Not given by the course (docs/course.md): 60° matches its result image (the cylinder and
+    // the torus land where the image has them).
     s.camera.fov_y_degrees = 60.0f;
     s.camera.near_plane = 0.5f;
     s.camera.far_plane = 200.0f;
@@ -94,7 +94,7 @@ enum class View : std::uint8_t {
 
 // A value shown as grey. Like the course's framework, visualisations are written as colours
 // (linear, so the PNG encodes them to sRGB like any radiance): the near face then matches the
-// sheet's figure to within ±2 of 255.
+// course's result image to within ±2 of 255.
 inline glm::vec4 grey(float v) { return {v, v, v, 1.0f}; }
 
 struct ReceiverShader {
@@ -284,7 +284,7 @@ std::vector<FrameSpec> frame_specs(const ShadowSceneSetup& setup) {
     const ShadowBias course = setup.bias;  // constant 0.003
     return {
         {"shadows",
-         "the sheet's figure 1a: camera view with shadows and shading (bias 0.003)",
+         "the course's result image: camera view with shadows and shading (bias 0.003)",
          View::shaded,
          course,
          {1},
@@ -472,6 +472,16 @@ public:
             }
             pass.finish();
             f.passes.push_back({t.name, pass.stats()});
+        }
+
+        // Panel captions (drawn by `rasterkit figures`), in the panels' order: top left first.
+        const int panels = static_cast<int>(spec.pcf_panels.size());
+        for (int i = 0; panels > 1 && i < panels; ++i) {
+            const int n = spec.pcf_panels[static_cast<std::size_t>(i)];
+            const int size = std::max(6, req.height / 28);
+            f.labels.push_back({n == 1 ? "1×1: one NEAREST compare" : n == 2 ? "2×2: LINEAR compare"
+                                                                       : std::to_string(n) + "×" + std::to_string(n) + " PCF",
+                                (i % 2) * (req.width / 2) + size / 2, (i / 2) * (req.height / 2) + size / 2, size});
         }
 
         add_channel_aovs(f, aov_light, {"light.depth", "shadow.mask", "light.ref"});

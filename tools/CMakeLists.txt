@@ -1,9 +1,10 @@
 # tools/: the rasterkit command line. Everything but main() is a library, so that the tests and
 # the argument-parser fuzz target (tests/fuzz) use the same code the executable runs.
+add_subdirectory(bench)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rasterkit_cli STATIC ${TOOL_SOURCES})
-target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files CLI11::CLI11)
+target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files rasterkit_bench CLI11::CLI11)
 
 add_executable(rasterkit main.cpp)
 target_link_libraries(rasterkit PRIVATE rasterkit_cli)

@@ -15,6 +15,7 @@ Examples:
   rasterkit render --model model.glb --stage --size 1280x720 --out model.png
   rasterkit info model.glb
   rasterkit scenes
+  rasterkit bench --only W1,W4
 Run `rasterkit COMMAND --help` for a command's flags. Exit status: 0 success, 1 input/output
 error, 2 usage error, 128+N stopped by signal N; errors are one line on stderr.
 Guide: docs/command-line.md)";
@@ -35,12 +36,13 @@ CommandLine::CommandLine() {
     scenes = add_scenes_command(app);
     figures = add_figures_command(app, figures_args);
     info = add_info_command(app, info_args);
+    bench = add_bench_command(app, bench_args);
 }
 
 std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* const* argv, std::ostream& out,
                                       std::ostream& err) {
     if (argc <= 1) {
-        err << "rasterkit: a command is needed: render, scenes, figures or info (see rasterkit --help)\n";
+        err << "rasterkit: a command is needed: render, scenes, figures, info or bench (see rasterkit --help)\n";
         return exit_usage_error;
     }
     try {
@@ -71,6 +73,7 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
         if (*cl.scenes) run_scenes();
         if (*cl.figures) run_figures(cl.figures_args);
         if (*cl.info) run_info(cl.info_args);
+        if (*cl.bench) run_bench(cl.bench_args);
         return exit_success;
     } catch (const UsageError& e) {
         err << "rasterkit: " << e.what() << "\n";

@@ -16,10 +16,12 @@ struct CommandLine {
     RenderArgs render_args;
     FiguresArgs figures_args;
     InfoArgs info_args;
+    BenchArgs bench_args;
     CLI::App* render = nullptr;
     CLI::App* scenes = nullptr;
     CLI::App* figures = nullptr;
     CLI::App* info = nullptr;
+    CLI::App* bench = nullptr;
 
     CommandLine();
     CommandLine(const CommandLine&) = delete;
