@@ -26,7 +26,7 @@ namespace detail {
 template <class V>
 V interpolate(const Plane* planes, float dx, float dy, float w) {
     V v;
-    if constexpr (varying_count<V> > 0) {
+    if constexpr (0 < varying_count<V>) {
         float f[varying_count<V>];
         for (int k = 0; k < varying_count<V>; ++k) {
             f[k] = planes[k].at(dx, dy);
@@ -43,8 +43,8 @@ struct FragmentContext {
     const RenderState& state;
     bool depth_test, depth_write;
     float zmin, zmax;
-    bool write_color;     // attachment 0 and the extra ones are written at all
-    int extra_color;      // extra colour attachment slots in use (multiple render targets)
+    bool write_color;  // attachment 0 and the extra ones are written at all
+    int extra_color;   // extra colour attachment slots in use (multiple render targets)
 };
 
 // GL §17.3.5: with the depth test disabled (or no depth buffer) the test passes and the depth
@@ -67,10 +67,10 @@ FragmentContext make_context(const Framebuffer& fb, const RenderState& st) {
 // One 2×2 quad of a 4×4 block: its lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1).
 struct QuadLanes {
     int qx, qy;
-    unsigned live;             // bit i: lane i is covered (and, after early depth, passed)
-    float dx[4], dy[4];        // pixel centres relative to the triangle's reference point
-    float z[4];                // window depth, clamped to the depth range
-    float* depth[4];           // the lanes' depth-buffer texels, or null without a depth test
+    unsigned live;       // bit i: lane i is covered (and, after early depth, passed)
+    float dx[4], dy[4];  // pixel centres relative to the triangle's reference point
+    float z[4];          // window depth, clamped to the depth range
+    float* depth[4];     // the lanes' depth-buffer texels, or null without a depth test
 };
 
 // Stage: lane positions and depth (straight-line code the compiler can keep in one vector
@@ -125,7 +125,7 @@ template <BlendPath P>
 // is null without a depth test.
 template <class FS, BlendPath P>
 [[gnu::always_inline]] inline void output_fragment(const FragmentContext& c, int px, int py, float z, float* depth,
-                            const FragmentOut& out, PassStats& stats) {
+                                                   const FragmentOut& out, PassStats& stats) {
     constexpr bool late_depth = may_discard<FS>() || writes_depth<FS>();
     if constexpr (may_discard<FS>())
         if (out.discarded) return;

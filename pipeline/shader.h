@@ -21,6 +21,17 @@
 // discards nor writes depth):
 //     static constexpr bool may_discard = true;   // it may call out.discard()
 //     static constexpr bool writes_depth = true;  // it sets out.depth (gl_FragDepth)
+//
+// Lane-generic shaders (the decided interface for the SIMD fragment paths, docs/performance.md;
+// the two forms above stay supported unchanged, so shaders written today keep working):
+//     template <class L>  // L = float: one fragment, the readable reference; L = rk::Pack: 8 lanes
+//     void operator()(const Lanes<V, L>& in, LaneOut<L>& out) const;
+// Lanes<V, L> has every varying float as an L (in.v.color.r is an L), frag_coord as Vec4<L> and
+// front_facing; LaneOut<L> has color0, color1, extra_color[i] as Vec4<L>, depth as L and
+// discard(Mask<L>). Porting a per-fragment shader is mechanical: float → L, glm::vec3 → Vec3<L>
+// (dot, normalize, max, min, mix, clamp, sampling functions exist for both), a branch on a
+// per-fragment value → select(mask, a, b). Both instantiations do the same IEEE operations in
+// the same order (no contraction), so tests compare them bit for bit.
 #pragma once
 
 #include "raster/clip.h"

@@ -10,7 +10,7 @@ struct PolygonOffset {
     bool enabled = false;  // GL_POLYGON_OFFSET_FILL
     float factor = 0.0f;
     float units = 0.0f;
-    float clamp = 0.0f;    // 0 = no clamp
+    float clamp = 0.0f;  // 0 = no clamp
 };
 
 // The offset o of one triangle (§14.6.5):

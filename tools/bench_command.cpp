@@ -79,9 +79,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
     cmd->add_option("--only", a.only, "comma-separated workloads: W0,W1,W1_8,W2,W3,W4 (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
-    cmd->footer("\nPrints one line per measurement and a machine-readable line\n"
-                "RESULT,<id>,<threads>,<median_ms>,<min_ms>,<max_ms>,<cpu_ms>,<thr1>,<unit1>,<thr2>,<unit2>,<faults>\n"
-                "Exit status 1 when a workload's check values differ from the reference's.");
+    cmd->footer(
+        "\nPrints one line per measurement and a machine-readable line\n"
+        "RESULT,<id>,<threads>,<median_ms>,<min_ms>,<max_ms>,<cpu_ms>,<thr1>,<unit1>,<thr2>,<unit2>,<faults>\n"
+        "Exit status 1 when a workload's check values differ from the reference's.");
     return cmd;
 }
 

@@ -25,13 +25,19 @@ for r in $(seq 1 "$rounds"); do
     echo "round $r of $rounds done" >&2
 done
 # Median of the per-run medians, per id and side; then the table.
-cat "$log"/gl.* | awk -F, '{print "gl", $2, $4}' > "$log/all"
+cat "$log"/gl.* | awk -F, '{print "gl", $2, $4, $7}' > "$log/all"
 cat "$log"/rk.* | awk -F, '{print "rk", $2, $4, $7}' >> "$log/all"
-printf "| workload | rasterkit ms | llvmpipe ms | ratio (lp/rk) | rasterkit CPU ms |\n|---|---|---|---|---|\n"
+# On a shared machine the wall times depend on the other load; the CPU-time ratio is the steadier one.
+med() { sort -g | awk '{a[NR]=$1} END{if(NR==0)print "";else print (NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2}'; }
+printf "| workload | rasterkit ms | llvmpipe ms | ratio (lp/rk) | rasterkit CPU ms | llvmpipe CPU ms | CPU ratio |\n"
+printf "|---|---|---|---|---|---|---|\n"
 for id in $(awk '$1=="gl"{print $2}' "$log/all" | awk '!seen[$0]++'); do
-    gl=$(awk -v id="$id" '$1=="gl" && $2==id {print $3}' "$log/all" | sort -g | awk '{a[NR]=$1} END{print (NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2}')
-    rk=$(awk -v id="$id" '$1=="rk" && $2==id {print $3}' "$log/all" | sort -g | awk '{a[NR]=$1} END{if(NR==0)print "";else print (NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2}')
-    cpu=$(awk -v id="$id" '$1=="rk" && $2==id {print $4}' "$log/all" | sort -g | awk '{a[NR]=$1} END{if(NR==0)print "";else print (NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2}')
-    if [ -z "$rk" ]; then printf "| %s | - | %.1f | - | - |\n" "$id" "$gl"; continue; fi
-    printf "| %s | %.1f | %.1f | %.2f | %.1f |\n" "$id" "$rk" "$gl" "$(awk -v a="$gl" -v b="$rk" 'BEGIN{print a / b}')" "$cpu"
+    gl=$(awk -v id="$id" '$1=="gl" && $2==id {print $3}' "$log/all" | med)
+    glcpu=$(awk -v id="$id" '$1=="gl" && $2==id {print $4}' "$log/all" | med)
+    rk=$(awk -v id="$id" '$1=="rk" && $2==id {print $3}' "$log/all" | med)
+    rkcpu=$(awk -v id="$id" '$1=="rk" && $2==id {print $4}' "$log/all" | med)
+    if [ -z "$rk" ]; then printf "| %s | - | %.1f | - | - | %.1f | - |\n" "$id" "$gl" "$glcpu"; continue; fi
+    printf "| %s | %.1f | %.1f | %.2f | %.1f | %.1f | %.2f |\n" "$id" "$rk" "$gl" \
+        "$(awk -v a="$gl" -v b="$rk" 'BEGIN{print a / b}')" "$rkcpu" "$glcpu" \
+        "$(awk -v a="$glcpu" -v b="$rkcpu" 'BEGIN{print a / b}')"
 done

@@ -132,9 +132,9 @@ std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_me
     m.unit1 = "Mfrag/s";
     m.check = [pass, image, f = m.frame, want_mean] {
         const PassStats s = frame_stats(*pass, f);
-        return first_failure({check_count("fragments", s.fragments_shaded, 16ull * W * H),
-                              check_mean("colour", mean_of(*image), want_mean,
-                                         std::is_same_v<Texel, Rgba8> ? unorm8_step : 0.0)});
+        return first_failure(
+            {check_count("fragments", s.fragments_shaded, 16ull * W * H),
+             check_mean("colour", mean_of(*image), want_mean, std::is_same_v<Texel, Rgba8> ? unorm8_step : 0.0)});
     };
     return {m};
 }
@@ -223,7 +223,8 @@ struct TerrainFS {
     void operator()(const TerrainVaryings& in, const FragmentIn&, FragmentOut& out) const {
         const glm::vec3 n = glm::normalize(in.normal);
         const float ndl = std::max(glm::dot(n, light_dir), 0.0f);
-        const float lit = texture_shadow(*map, sampler, glm::vec3(in.shadow.x, in.shadow.y, in.shadow.z - w4_shadow_bias));
+        const float lit =
+            texture_shadow(*map, sampler, glm::vec3(in.shadow.x, in.shadow.y, in.shadow.z - w4_shadow_bias));
         out.color0 = glm::vec4(glm::vec3(0.55f, 0.70f, 0.40f) * (0.15f + 0.85f * ndl * lit), 1.0f);
     }
 };
@@ -255,10 +256,9 @@ std::vector<Measurement> make_w4(int threads) {
         const TerrainFS fs{map.get(), sampler, terrain->light_dir};
         const auto camera_frame = [camera_pass, terrain, fs] {
             camera_pass->clear(glm::vec4(0.0f), 1.0f);
-            camera_pass->draw(std::span<const TerrainVertex>(terrain->vertices),
-                              std::span<const std::uint32_t>(terrain->indices),
-                              TerrainVS{terrain->camera_view_projection, terrain->light_view_projection}, fs,
-                              depth_less());
+            camera_pass->draw(
+                std::span<const TerrainVertex>(terrain->vertices), std::span<const std::uint32_t>(terrain->indices),
+                TerrainVS{terrain->camera_view_projection, terrain->light_view_projection}, fs, depth_less());
             camera_pass->finish();
         };
         const auto check_camera = [camera_pass, target, camera_frame, want = want_means[f]] {
@@ -318,11 +318,13 @@ std::vector<WorkloadGroup> bench_workloads() {
              return make_w1<glm::vec4>(t, "W1_fill_blend_rgba32f", {0.62120, 0.44546, 0.28124, 0.99999});
          }},
         {"W1_8",
-         [](int t) { return make_w1<Rgba8>(t, "W1_fill_blend_rgba8", {0.61961, 0.44706, 0.28235, 1.00000}); }},
+         [](int t) {
+             return make_w1<Rgba8>(t, "W1_fill_blend_rgba8", {0.61961, 0.44706, 0.28235, 1.00000});
+         }},
         {"W2",
          [](int t) {
-             return make_triangles(t, "W2_tri_grid_1M", std::make_shared<IndexedMesh>(w2_grid()), 1e6, 2073600,
-                                   2073600, {0.5, 0.5, 0.5, 1.0});
+             return make_triangles(t, "W2_tri_grid_1M", std::make_shared<IndexedMesh>(w2_grid()), 1e6, 2073600, 2073600,
+                                   {0.5, 0.5, 0.5, 1.0});
          }},
         {"W3",
          [](int t) {
