@@ -7,6 +7,7 @@
 #include "raster/color.h"
 #include "raster/framebuffer.h"
 #include "scenes/meshes.h"
+#include "scenes/noise.h"
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,8 +19,8 @@
 
 namespace rk {
 
-using particle_noise::fbm;
-using particle_noise::hash01;
+using noise::fbm;
+using noise::hash01;
 
 namespace {
 
@@ -42,15 +43,16 @@ struct FireLight {
     glm::vec3 intensity;  // linear RGB
 };
 
-struct SurfaceVaryings {
+// The opaque surfaces lit by the fires: the logs' bark and the ground.
+struct FireLitVaryings {
     glm::vec3 world;   // world-space position (lighting)
     glm::vec3 normal;  // world-space normal
     glm::vec3 local;   // object-space position (the bark pattern moves with the log)
 };
 
 // model is rigid (rotation + translation), so normals transform by its rotation part.
-struct SurfaceVertexShader {
-    using Varyings = SurfaceVaryings;
+struct FireLitVertexShader {
+    using Varyings = FireLitVaryings;
     glm::mat4 view_projection;
     glm::mat4 model;
     void operator()(const MeshVertex& in, VertexOut<Varyings>& out) const {
@@ -68,7 +70,7 @@ enum class Surface : std::uint8_t { bark, ground };
 // procedural pattern (bark furrows along the log's axis, patches of ash on the ground). The
 // ground also "emits" the background colour, so that away from the fires it has exactly the
 // clear colour and no horizon shows (the figure has none).
-struct SurfaceFragmentShader {
+struct FireLitShader {
     std::array<FireLight, 3> lights;
     glm::vec3 ambient;
     glm::vec3 albedo;
@@ -76,7 +78,7 @@ struct SurfaceFragmentShader {
     Surface surface;
     std::uint32_t seed;
 
-    void operator()(const SurfaceVaryings& in, const FragmentIn&, FragmentOut& out) const {
+    void operator()(const FireLitVaryings& in, const FragmentIn&, FragmentOut& out) const {
         const glm::vec3 n = glm::normalize(in.normal);
         glm::vec3 irradiance = ambient;
         for (const FireLight& light : lights) {
@@ -88,7 +90,7 @@ struct SurfaceFragmentShader {
         out.color0 = glm::vec4(albedo * pattern(in) * irradiance + emission, 1.0f);
     }
 
-    float pattern(const SurfaceVaryings& in) const {
+    float pattern(const FireLitVaryings& in) const {
         if (surface == Surface::bark) {
             // The cylinder's axis is object y: noise squeezed across it gives lengthwise furrows.
             // (x, z) rather than the angle around the axis, which would have a seam.
@@ -123,10 +125,10 @@ std::vector<Log> make_pile(const FireplacePile& pile, std::uint32_t seed) {
         float length, radius;
     };
     const Spec specs[] = {
-        {{0.0f, 1.2f, -3.6f}, {1.0f, 0.0f, 0.15f}, 11.0f, 1.2f},     // back, on the ground
-        {{-0.6f, 1.9f, 0.4f}, {0.7f, 0.22f, -0.7f}, 11.0f, 1.15f},   // front-left to back-right, onto the back log
-        {{0.6f, 2.9f, 0.2f}, {0.7f, -0.3f, 0.7f}, 11.0f, 1.15f},     // back-left to front-right, crossing it
-        {{0.4f, 1.1f, 4.2f}, {0.12f, 0.0f, 1.0f}, 7.0f, 1.1f},       // in front, pointing at the viewer
+        {{0.0f, 1.2f, -3.6f}, {1.0f, 0.0f, 0.15f}, 11.0f, 1.2f},    // back, on the ground
+        {{-0.6f, 1.9f, 0.4f}, {0.7f, 0.22f, -0.7f}, 11.0f, 1.15f},  // front-left to back-right, onto the back log
+        {{0.6f, 2.9f, 0.2f}, {0.7f, -0.3f, 0.7f}, 11.0f, 1.15f},    // back-left to front-right, crossing it
+        {{0.4f, 1.1f, 4.2f}, {0.12f, 0.0f, 1.0f}, 7.0f, 1.1f},      // in front, pointing at the viewer
     };
     const glm::mat4 to_world = glm::translate(glm::mat4(1.0f), pile.base) *
                                glm::rotate(glm::mat4(1.0f), glm::radians(pile.yaw_degrees), glm::vec3(0, 1, 0));
@@ -182,11 +184,16 @@ constexpr PanelFrame panel_frames[] = {
 
 BlendState panel_blend(PanelMode mode) {
     switch (mode) {
-        case PanelMode::alpha: return blend_alpha();
-        case PanelMode::additive: return blend_additive();
-        case PanelMode::weighted_additive: return blend_weighted_additive();
-        case PanelMode::premultiplied_additive: return blend_premultiplied_additive();
-        case PanelMode::premultiplied_alpha: return blend_premultiplied_alpha();
+        case PanelMode::alpha:
+            return blend_alpha();
+        case PanelMode::additive:
+            return blend_additive();
+        case PanelMode::weighted_additive:
+            return blend_weighted_additive();
+        case PanelMode::premultiplied_additive:
+            return blend_premultiplied_additive();
+        case PanelMode::premultiplied_alpha:
+            return blend_premultiplied_alpha();
     }
     return {};
 }
@@ -197,7 +204,7 @@ struct PanelVertex {
     glm::vec2 uv;
 };
 constexpr PanelVertex panel_quad[] = {{{-1, -1}, {0, 0}}, {{1, -1}, {1, 0}}, {{1, 1}, {1, 1}},
-                                      {{-1, -1}, {0, 0}}, {{1, 1}, {1, 1}}, {{-1, 1}, {0, 1}}};
+                                      {{-1, -1}, {0, 0}}, {{1, 1}, {1, 1}},  {{-1, 1}, {0, 1}}};
 
 struct PanelVaryings {
     glm::vec2 uv;
@@ -276,11 +283,15 @@ struct SpriteShader {
             glm::vec4 src;
             switch (mode) {
                 case PanelMode::alpha:
-                case PanelMode::weighted_additive: src = glm::vec4(c, a); break;
+                case PanelMode::weighted_additive:
+                    src = glm::vec4(c, a);
+                    break;
                 case PanelMode::additive:
                     src = glm::vec4(glm::vec3(texture_at_lambda(*glow, sampler, uv[lane], lambda)), 1.0f);
                     break;
-                case PanelMode::premultiplied_additive: src = glm::vec4(c * a, a); break;
+                case PanelMode::premultiplied_additive:
+                    src = glm::vec4(c * a, a);
+                    break;
                 case PanelMode::premultiplied_alpha: {
                     const float heat = sprite_heat(uv[lane]);
                     src = glm::vec4(sprite_smoke * a, a) * (1.0f - heat) + glm::vec4(c * a, 0.0f) * heat;
@@ -328,7 +339,8 @@ public:
 
     std::string name() const override { return "fireplace"; }
     std::string description() const override {
-        return "the exercise's second task: smoke (alpha), fire (additive), smoke+fire (premultiplied) over three log piles; "
+        return "the exercise's second task: smoke (alpha), fire (additive), smoke+fire (premultiplied) over three log "
+               "piles; "
                "the blend-mode panels of the slides";
     }
     std::vector<NamedItem> frames() const override {
@@ -345,20 +357,17 @@ public:
     }
 
     RenderedFrame render(const FrameRequest& req) const override {
-        if (req.frame.empty() || req.frame == "default") return render_fires(req);
-        if (req.frame == "particle-layer") return render_particle_layer(req);
-        for (const PanelFrame& p : panel_frames)
-            if (req.frame == p.frame) return render_panels(p.mode, req);
-        std::string names = "default, particle-layer";
-        for (const PanelFrame& p : panel_frames) names += std::string(", ") + p.frame;
-        throw std::invalid_argument("scene 'fireplace' has no frame '" + req.frame + "' (frames: " + names + ")");
+        // frames(): default, particle-layer, then the panels.
+        const std::size_t frame = find_named(frames(), req.frame, "frame", name());
+        if (frame == 0) return render_fires(req);
+        if (frame == 1) return render_particle_layer(req);
+        return render_panels(panel_frames[frame - 2].mode, req);
     }
 
 private:
     Camera request_camera(const FrameRequest& req) const {
         if (req.custom_camera) return *req.custom_camera;
-        if (!req.camera.empty() && req.camera != "default")
-            throw std::invalid_argument("scene 'fireplace' has no camera '" + req.camera + "' (cameras: default)");
+        find_named(cameras(), req.camera, "camera", name());
         return fireplace_camera();
     }
 
@@ -370,14 +379,14 @@ private:
         const auto lights = fire_lights(t);
         const glm::vec3 ambient(0.004f, 0.002f, 0.002f);
         pass.draw(std::span<const MeshVertex>(ground_.vertices), std::span<const std::uint32_t>(ground_.indices),
-                  SurfaceVertexShader{vp, glm::mat4(1.0f)},
-                  SurfaceFragmentShader{lights, ambient, glm::vec3(0.010f, 0.008f, 0.007f), glm::vec3(background),
-                                        Surface::ground, 5u},
+                  FireLitVertexShader{vp, glm::mat4(1.0f)},
+                  FireLitShader{lights, ambient, glm::vec3(0.010f, 0.008f, 0.007f), glm::vec3(background),
+                                Surface::ground, 5u},
                   opaque);
         for (const Log& log : logs_)
             pass.draw(std::span<const MeshVertex>(log.mesh.vertices), std::span<const std::uint32_t>(log.mesh.indices),
-                      SurfaceVertexShader{vp, log.model},
-                      SurfaceFragmentShader{lights, ambient, log.albedo, glm::vec3(0.0f), Surface::bark, 9u}, opaque);
+                      FireLitVertexShader{vp, log.model},
+                      FireLitShader{lights, ambient, log.albedo, glm::vec3(0.0f), Surface::bark, 9u}, opaque);
     }
 
     // Each pile's particles at time t, sorted back to front for `view`.
@@ -413,7 +422,7 @@ private:
         for (std::size_t i = 0; i < piles.size(); ++i)
             draw_particles(pass, sorted[i], view, vp, particle_shader(piles[i].output), piles[i].blend, buffers[i]);
         pass.finish();
-        f.stats = pass.stats();
+        f.passes.push_back({"colour", pass.stats()});
         return f;
     }
 
@@ -425,9 +434,8 @@ private:
     // hold the frame without particles, and Porter–Duff "over" gives back the default frame:
     //   default ≈ layer.rgb + (1 − layer.a) · opaque        (up to float rounding)
     RenderedFrame render_particle_layer(const FrameRequest& req) const {
-        static constexpr ParticleOutput premultiplied[3] = {ParticleOutput::premultiplied_smoke,
-                                                            ParticleOutput::premultiplied_fire,
-                                                            ParticleOutput::premultiplied_mix};
+        static constexpr ParticleOutput premultiplied[3] = {
+            ParticleOutput::premultiplied_smoke, ParticleOutput::premultiplied_fire, ParticleOutput::premultiplied_mix};
         const Camera cam = request_camera(req);
         const glm::mat4 view = cam.view();
         const glm::mat4 vp = cam.projection(static_cast<float>(req.width) / static_cast<float>(req.height)) * view;
@@ -441,7 +449,7 @@ private:
             pass.clear(background, 1.0f);
             draw_opaque(pass, vp, req.time);
             pass.finish();
-            f.stats = pass.stats();
+            f.passes.push_back({"opaque", pass.stats()});
         }
         f.color = Image2D<glm::vec4>(req.width, req.height);
         Image2D<float> depth = f.depth;  // tested, never written: a copy keeps f.depth the opaque one
@@ -452,13 +460,8 @@ private:
             draw_particles(pass, sorted[i], view, vp, particle_shader(premultiplied[i]), blend_premultiplied_alpha(),
                            buffers[i]);
         pass.finish();
-        f.stats += pass.stats();
-        static constexpr const char* names[3] = {"opaque.R", "opaque.G", "opaque.B"};
-        for (int c = 0; c < 3; ++c) {
-            Image2D<float> channel(req.width, req.height);
-            for (std::size_t k = 0; k < opaque.texels.size(); ++k) channel.texels[k] = opaque.texels[k][c];
-            f.aovs.emplace_back(names[c], std::move(channel));
-        }
+        f.passes.push_back({"particle layer", pass.stats()});
+        add_channel_aovs(f, opaque, {"opaque.R", "opaque.G", "opaque.B"});
         return f;
     }
 
@@ -482,22 +485,22 @@ private:
         const std::span<const PanelVertex> quad(panel_quad);
         const std::span<const std::uint32_t> no_indices;
 
-        PassStats stats;
-        const auto render_panel = [&](bool destination, bool source, const RenderState& sprite_state) {
+        RenderedFrame f;
+        const auto render_panel = [&](const char* name, bool destination, bool source,
+                                      const RenderState& sprite_state) {
             Image2D<glm::vec4> image(side, side, glm::vec4(0.0f));
             RenderPass pass(Framebuffer{&image, nullptr}, req.threads);
             pass.clear_color(glm::vec4(0.0f));
             if (destination) pass.draw(quad, no_indices, PanelVertexShader{}, DestinationShader{}, replace);
             if (source) pass.draw(quad, no_indices, PanelVertexShader{}, sprite, sprite_state);
             pass.finish();
-            stats += pass.stats();
+            f.passes.push_back({name, pass.stats()});
             return image;
         };
-        const Image2D<glm::vec4> src = render_panel(false, true, replace);
-        const Image2D<glm::vec4> dst = render_panel(true, false, replace);
-        const Image2D<glm::vec4> final_color = render_panel(true, true, blended);
+        const Image2D<glm::vec4> src = render_panel("panel source", false, true, replace);
+        const Image2D<glm::vec4> dst = render_panel("panel destination", true, false, replace);
+        const Image2D<glm::vec4> final_color = render_panel("panel final", true, true, blended);
 
-        RenderedFrame f;
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.02f, 0.02f, 0.02f, 1.0f));
         f.depth = Image2D<float>(req.width, req.height, 1.0f);
         const auto opaque_rgb = [](const glm::vec4& c) { return glm::vec4(glm::vec3(c), 1.0f); };
@@ -507,7 +510,7 @@ private:
         blit(f.color, src, x0 + 2 * step, y0, [](const glm::vec4& c) { return glm::vec4(c.a, c.a, c.a, 1.0f); });
         blit(f.color, final_color, x0 + 3 * step, y0, opaque_rgb);
 
-        static constexpr const char* names[7] = {"source.R", "source.G", "source.B", "source.A",
+        static constexpr const char* names[7] = {"source.R",      "source.G",      "source.B",     "source.A",
                                                  "destination.R", "destination.G", "destination.B"};
         for (int c = 0; c < 7; ++c) {
             Image2D<float> channel(req.width, req.height, 0.0f);
@@ -515,7 +518,6 @@ private:
             blit(channel, from, x0 + 3 * step, y0, [c](const glm::vec4& v) { return v[c & 3]; });
             f.aovs.emplace_back(names[c], std::move(channel));
         }
-        f.stats = stats;
         return f;
     }
 
@@ -531,7 +533,12 @@ std::array<FireplacePile, 3> fireplace_piles() {
     return {{
         {"smoke", {-15.0f, 0.0f, 0.0f}, 35.0f, 256, 0, ParticleOutput::smoke_straight, blend_alpha()},
         {"fire", {0.0f, 0.0f, 0.0f}, -8.0f, 0, 1024, ParticleOutput::fire_additive, blend_additive()},
-        {"smoke+fire", {15.0f, 0.0f, 0.0f}, 62.0f, 256, 1024, ParticleOutput::premultiplied_mix,
+        {"smoke+fire",
+         {15.0f, 0.0f, 0.0f},
+         62.0f,
+         256,
+         1024,
+         ParticleOutput::premultiplied_mix,
          blend_premultiplied_alpha()},
     }};
 }
@@ -549,8 +556,8 @@ Camera fireplace_camera() {
 std::vector<Particle> fireplace_particles(const FireplacePile& pile, double t) {
     std::vector<Particle> p;
     const glm::vec3 bed = pile.base + fire_bed_offset;
-    simulate_particles({ParticleKind::smoke, bed, pile.smoke_count, smoke_seed}, t, p);
-    simulate_particles({ParticleKind::fire, bed, pile.fire_count, fire_seed}, t, p);
+    simulate_particles({ParticleKind::smoke, bed, glm::vec3(0.0f, 1.0f, 0.0f), pile.smoke_count, smoke_seed}, t, p);
+    simulate_particles({ParticleKind::fire, bed, glm::vec3(0.0f, 1.0f, 0.0f), pile.fire_count, fire_seed}, t, p);
     return p;
 }
 

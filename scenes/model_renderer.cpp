@@ -19,15 +19,6 @@ namespace {
 using PreparedMesh = ModelRenderer::PreparedMesh;
 using PreparedTexture = ModelRenderer::PreparedTexture;
 
-Wrap to_wrap(TextureImage::Wrap w) {
-    switch (w) {
-        case TextureImage::Wrap::repeat: return Wrap::repeat;
-        case TextureImage::Wrap::clamp_to_edge: return Wrap::clamp_to_edge;
-        case TextureImage::Wrap::mirrored_repeat: return Wrap::mirrored_repeat;
-    }
-    return Wrap::repeat;
-}
-
 // The file's rows are uploaded in order, row 0 = the image's top row = t 0: glTF's texture
 // coordinates have their origin at the top left (model.h), so sampling at (s, t) = texcoord
 // shows the image the right way up without any flip — as OpenGL renders glTF. (Hence not
@@ -44,8 +35,8 @@ PreparedTexture prepare_texture(const TextureImage& image) {
         }
     t.texture.levels.push_back(std::move(level));
     generate_mipmaps(t.texture);
-    t.sampler.wrap_s = to_wrap(image.wrap_s);
-    t.sampler.wrap_t = to_wrap(image.wrap_t);
+    t.sampler.wrap_s = image.wrap_s;
+    t.sampler.wrap_t = image.wrap_t;
     t.sampler.min_filter = Filter::linear_mipmap_linear;  // trilinear
     t.sampler.mag_filter = Filter::linear;
     return t;
@@ -156,8 +147,8 @@ struct FrameDraws {
     }
 
     template <SurfaceOutput Out>
-    void draw(RenderPass& pass, const MeshInstance& inst, std::span<const std::uint32_t> indices,
-              const glm::mat4& vp, bool depth_only_target = false) const {
+    void draw(RenderPass& pass, const MeshInstance& inst, std::span<const std::uint32_t> indices, const glm::mat4& vp,
+              bool depth_only_target = false) const {
         const PreparedMesh& mesh = meshes[static_cast<std::size_t>(inst.mesh)];
         const int m = material_of(inst);
         const Material& material = materials[static_cast<std::size_t>(m)];
@@ -207,9 +198,10 @@ struct FrameDraws {
             const glm::mat4 model_view = view * inst.world;
             tris.clear();
             for (std::uint32_t t = 0; t * 3 + 2 < mesh.indices.size(); ++t) {
-                const glm::vec3 centroid = (mesh.vertices[mesh.indices[3 * t]].position +
-                                            mesh.vertices[mesh.indices[3 * t + 1]].position +
-                                            mesh.vertices[mesh.indices[3 * t + 2]].position) / 3.0f;
+                const glm::vec3 centroid =
+                    (mesh.vertices[mesh.indices[3 * t]].position + mesh.vertices[mesh.indices[3 * t + 1]].position +
+                     mesh.vertices[mesh.indices[3 * t + 2]].position) /
+                    3.0f;
                 tris.emplace_back((model_view * glm::vec4(centroid, 1.0f)).z, t);
             }
             std::stable_sort(tris.begin(), tris.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -222,20 +214,14 @@ struct FrameDraws {
     }
 };
 
-// Splits a vec4 image into named float channels (the first three components).
-void add_channels(RenderedFrame& f, const Image2D<glm::vec4>& image, const char* const (&names)[3]) {
-    for (int c = 0; c < 3; ++c) {
-        Image2D<float> channel(image.width, image.height);
-        for (std::size_t i = 0; i < image.texels.size(); ++i) channel.texels[i] = image.texels[i][c];
-        f.aovs.emplace_back(names[c], std::move(channel));
-    }
-}
-
 }  // namespace
 
 ModelRenderer::ModelRenderer(const Model& model)
-    : instances_(model.instances), materials_(model.materials), bounds_min_(model.bounds_min),
-      bounds_max_(model.bounds_max), sphere_(bounding_sphere(model)) {
+    : instances_(model.instances),
+      materials_(model.materials),
+      bounds_min_(model.bounds_min),
+      bounds_max_(model.bounds_max),
+      sphere_(bounding_sphere(model)) {
     meshes_.reserve(model.meshes.size());
     for (const Mesh& mesh : model.meshes) meshes_.push_back(prepare_mesh(mesh));
     textures_.reserve(model.textures.size());
@@ -245,13 +231,13 @@ ModelRenderer::ModelRenderer(const Model& model)
     fallback.name = "(default)";
     materials_.push_back(fallback);
     // Instances of meshes the loader did not produce cannot be drawn; it never makes them.
-    std::erase_if(instances_, [&](const MeshInstance& i) { return i.mesh < 0 || std::size_t(i.mesh) >= meshes_.size(); });
+    std::erase_if(instances_,
+                  [&](const MeshInstance& i) { return i.mesh < 0 || std::size_t(i.mesh) >= meshes_.size(); });
 }
 
-ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, const ModelRenderOptions& opt) const {
+RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height, const ModelRenderOptions& opt) const {
     check_image_size(width, height);
-    ModelFrame out;
-    RenderedFrame& f = out.frame;
+    RenderedFrame f;
     f.color = Image2D<glm::vec4>(width, height, glm::vec4(0.0f));
     f.depth = Image2D<float>(width, height, 1.0f);
     const glm::mat4 vp = view.projection * view.view;
@@ -281,8 +267,9 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
     const Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
     ShadowMap map;
     if (opt.stage) {
-        map = make_shadow_map(shadow_map_size,
-                              directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage)));
+        map = make_shadow_map(
+            shadow_map_size,
+            directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage)));
         PassStats stats;
         {
             ShadowPass pass(map, {}, CullFace::none, opt.threads);
@@ -307,14 +294,14 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
             pass.finish();
             stats += pass.stats();
         }
-        out.passes.push_back({"shadow map", stats});
+        f.passes.push_back({"shadow map", stats});
         lighting.sun.map = &map;
         lighting.sun.world_to_shadow = map.world_to_texture();
         lighting.sun.to_sun = -stage.sun_direction;
         // Mostly sun, with enough ambient and headlight that the shadowed sides keep their
         // shape; together at most 1, so a white surface facing both is not clipped.
         lighting.sun.irradiance = 0.75f;
-        lighting.sun.normal_offset = shadow_texel_world_size(map, sphere_.centre);
+        lighting.sun.texel_world_size = shadow_texel_world_size(map, sphere_.centre);
         lighting.ambient = 0.15f;
         lighting.headlight = 0.1f;
     }
@@ -325,8 +312,8 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
         s.depth.test = true;
         s.raster.cull = CullFace::back;
         pass.draw(std::span<const GroundVertex>(stage.ground), std::span<const std::uint32_t>(stage.indices),
-                  GroundVertexShader{vp}, GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, opt.background},
-                  s);
+                  GroundVertexShader{vp},
+                  GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, opt.background}, s);
     };
 
     // ---- Colour ----
@@ -338,29 +325,31 @@ ModelFrame ModelRenderer::render(const ModelView& view, int width, int height, c
         draw_ground.operator()<SurfaceOutput::shaded>(pass);
         draws.draw_blended(pass, view.view);
         pass.finish();
-        out.passes.push_back({"colour", pass.stats()});
+        f.passes.push_back({"colour", pass.stats()});
     }
 
     // ---- AOVs: the colour pass's opaque draws replayed in the same order with the same state
-    // into a fresh depth buffer, so the same fragment wins every pixel as in the colour pass.
-    // BLEND surfaces write no depth there, so they are not in the AOVs either.
-    const auto aov_pass = [&]<SurfaceOutput Out>(const char* name, const char* const (&channels)[3]) {
-        Image2D<glm::vec4> target(width, height, glm::vec4(0.0f));
+    // into a fresh depth buffer, so the same fragment wins every pixel as in the colour pass;
+    // one pass writes all three through multiple render targets (normal, position, albedo).
+    // BLEND surfaces write no depth, so they are not in the AOVs: they cannot share the colour
+    // pass, whose blended draws would replace the extra targets (blending is for target 0 only).
+    if (opt.normal_aov || opt.position_aov || opt.albedo_aov) {
+        Image2D<glm::vec4> normal(width, height, glm::vec4(0.0f)), position = normal, albedo = normal;
         Image2D<float> depth(width, height, 1.0f);
-        RenderPass pass(Framebuffer{&target, &depth}, opt.threads);
+        Framebuffer fb{&normal, &depth};
+        fb.extra_color = {&position, &albedo, nullptr};
+        RenderPass pass(fb, opt.threads);
         pass.clear(glm::vec4(0.0f), 1.0f);
-        draws.draw_opaque<Out>(pass);
-        draw_ground.operator()<Out>(pass);
+        draws.draw_opaque<SurfaceOutput::aovs>(pass);
+        draw_ground.operator()<SurfaceOutput::aovs>(pass);
         pass.finish();
-        out.passes.push_back({name, pass.stats()});
-        add_channels(f, target, channels);
-    };
-    if (opt.normal_aov) aov_pass.operator()<SurfaceOutput::normal>("aov normal", {"N.X", "N.Y", "N.Z"});
-    if (opt.position_aov) aov_pass.operator()<SurfaceOutput::position>("aov position", {"P.X", "P.Y", "P.Z"});
-    if (opt.albedo_aov) aov_pass.operator()<SurfaceOutput::albedo>("aov albedo", {"albedo.R", "albedo.G", "albedo.B"});
+        f.passes.push_back({"aovs", pass.stats()});
+        if (opt.normal_aov) add_channel_aovs(f, normal, {"N.X", "N.Y", "N.Z"});
+        if (opt.position_aov) add_channel_aovs(f, position, {"P.X", "P.Y", "P.Z"});
+        if (opt.albedo_aov) add_channel_aovs(f, albedo, {"albedo.R", "albedo.G", "albedo.B"});
+    }
 
-    for (const PassReport& p : out.passes) f.stats += p.stats;
-    return out;
+    return f;
 }
 
 }  // namespace rk

@@ -6,7 +6,8 @@
 //   [shadow map]  with --stage: the model's depth from the sun (pipeline/techniques/shadow_pass.h)
 //   colour        opaque and MASK draws (and the stage's ground), then BLEND draws back to
 //                 front with premultiplied-alpha blending and depth writes off
-//   [aov …]       one pass per requested AOV, replaying the colour pass's opaque draws
+//   [aovs]        normal, position and albedo in one pass of three render targets, replaying
+//                 the colour pass's opaque draws
 //
 // Materials follow glTF 2.0 §3.9: base = baseColorFactor × baseColorTexture (sRGB decoded,
 // trilinear from mipmaps) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below
@@ -39,22 +40,11 @@ inline const glm::vec3 stage_sun_direction = glm::normalize(glm::vec3(0.5f, -1.0
 struct ModelRenderOptions {
     bool stage = false;  // ground plane, sun and shadows
     // Extra AOV passes. The depth AOV needs none: it is the colour pass's depth buffer.
-    bool normal_aov = false;    // channels N.X, N.Y, N.Z
-    bool position_aov = false;  // P.X, P.Y, P.Z
-    bool albedo_aov = false;    // albedo.R, albedo.G, albedo.B
-    int threads = 0;            // 0 = one per hardware thread
+    bool normal_aov = false;                    // channels N.X, N.Y, N.Z
+    bool position_aov = false;                  // P.X, P.Y, P.Z
+    bool albedo_aov = false;                    // albedo.R, albedo.G, albedo.B
+    int threads = 0;                            // 0 = one per hardware thread
     glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear; the frame's clear colour (alpha 1)
-};
-
-// One pass's counters, for --stats.
-struct PassReport {
-    std::string name;
-    PassStats stats;
-};
-
-struct ModelFrame {
-    RenderedFrame frame;              // color, depth (the raw depth buffer), aovs
-    std::vector<PassReport> passes;   // in the order they ran
 };
 
 class ModelRenderer {
@@ -64,7 +54,7 @@ public:
     explicit ModelRenderer(const Model& model);
 
     // width, height: 1..max_image_size (Image2D checks). Throws std::invalid_argument otherwise.
-    ModelFrame render(const ModelView& view, int width, int height, const ModelRenderOptions& options) const;
+    RenderedFrame render(const ModelView& view, int width, int height, const ModelRenderOptions& options) const;
 
     const BoundingSphere& bounds() const { return sphere_; }
     // How far from the model's centre the stage's ground reaches (for the far plane).
@@ -74,8 +64,8 @@ public:
     struct PreparedMesh {
         std::vector<ModelVertex> vertices;
         std::vector<std::uint32_t> indices;
-        int material = -1;        // index into materials_, -1 = default (white, opaque)
-        glm::vec3 centre{0.0f};   // of the object-space bounds, for sorting BLEND draws
+        int material = -1;       // index into materials_, -1 = default (white, opaque)
+        glm::vec3 centre{0.0f};  // of the object-space bounds, for sorting BLEND draws
     };
     struct PreparedTexture {
         Texture2D<glm::vec4> texture;

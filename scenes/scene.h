@@ -8,8 +8,11 @@
 
 #include <glm/glm.hpp>
 
+#include <initializer_list>
 #include <memory>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,19 +20,32 @@
 namespace rk {
 
 struct FrameRequest {
-    std::string frame;             // one of Scene::frames(); empty = the first
-    std::string camera;            // one of Scene::cameras(); empty = the first
+    std::string frame;                    // one of Scene::frames(); empty = the first
+    std::string camera;                   // one of Scene::cameras(); empty = the first
     std::optional<Camera> custom_camera;  // overrides `camera` when set
     int width = 512, height = 512;
-    double time = 0.0;             // seconds, for animated scenes
-    int threads = 0;               // 0 = all hardware threads
+    double time = 0.0;  // seconds, for animated scenes
+    int threads = 0;    // 0 = all hardware threads
+};
+
+// One pass's counters, for --stats.
+struct PassReport {
+    std::string name;
+    PassStats stats;
 };
 
 struct RenderedFrame {
-    Image2D<glm::vec4> color;  // linear, premultiplied
-    Image2D<float> depth;      // the raw depth buffer (window z, cleared to 1)
+    Image2D<glm::vec4> color;                                  // linear, premultiplied
+    Image2D<float> depth;                                      // the raw depth buffer (window z, cleared to 1)
     std::vector<std::pair<std::string, Image2D<float>>> aovs;  // extra named channels
-    PassStats stats;
+    std::vector<PassReport> passes;                            // in the order they ran
+
+    // The sum over the passes.
+    PassStats total() const {
+        PassStats sum;
+        for (const PassReport& p : passes) sum += p.stats;
+        return sum;
+    }
 };
 
 struct NamedItem {
@@ -47,6 +63,24 @@ public:
     // Throws std::invalid_argument for an unknown frame or camera name.
     virtual RenderedFrame render(const FrameRequest& request) const = 0;
 };
+
+// Appends components 0, 1, … of `image` as the float AOVs names[0], names[1], … (at most four).
+inline void add_channel_aovs(RenderedFrame& frame, const Image2D<glm::vec4>& image,
+                             std::initializer_list<const char*> names) {
+    int c = 0;
+    for (const char* name : names) {
+        Image2D<float> channel(image.width, image.height);
+        for (std::size_t i = 0; i < image.texels.size(); ++i) channel.texels[i] = image.texels[i][c];
+        frame.aovs.emplace_back(name, std::move(channel));
+        ++c;
+    }
+}
+
+// The index in `items` of the one called `name`, 0 for an empty name: how every scene looks up
+// its frames and cameras. Throws std::invalid_argument naming the scene and the choices:
+//   "scene 'basic' has no camera 'x' (cameras: default, low)"
+std::size_t find_named(std::span<const NamedItem> items, const std::string& name, const char* kind,
+                       const std::string& scene);
 
 std::vector<std::unique_ptr<Scene>> builtin_scenes();
 // nullptr when there is no scene of that name.
