@@ -1,5 +1,5 @@
 # scenes/: built-in scenes and the model loaders.
-file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/landscape/*.cpp)
 add_library(rasterkit_scenes STATIC ${SCENES_SOURCES})
 target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm)
 

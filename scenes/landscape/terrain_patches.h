@@ -1,0 +1,78 @@
+// The terrain as square patches of the height field, chosen per view: a patch outside the view
+// frustum is not drawn at all (its triangles would all be clipped away after costing a vertex
+// shader run each), and a distant patch is drawn with a coarser grid (every 2nd, 4th, … sample),
+// since its triangles would otherwise be smaller than a pixel. Where a coarse patch meets a finer
+// one their edges do not match (T-junctions leave cracks through which the sky shows); each
+// patch therefore hangs a skirt — a strip of triangles going straight down from its border —
+// which fills any crack with the patch's own colour.
+#pragma once
+
+#include "scenes/landscape/heightfield.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace rk {
+
+// A grid point of the terrain: the vertex shader displaces it (vertex displacement) — its world
+// position is (x_0 + i, h(i, j) − drop, z_0 + j). drop > 0 only for the lower edge of a skirt.
+struct GridVertex {
+    float i, j, drop;
+};
+
+struct TerrainMesh {
+    std::vector<GridVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    int patches = 0;         // patches drawn
+    int patches_culled = 0;  // outside the frustum
+    int patches_under = 0;   // entirely below the clip height (reflection pass)
+};
+
+struct PatchSelection {
+    glm::mat4 view_projection{1.0f};        // frustum to cull against
+    glm::vec3 lod_eye{0.0f};                // distances for the level of detail are measured from here
+    std::optional<float> skip_below;        // skip patches whose highest sample is below this height
+    float lod_distance = 110.0f;            // full resolution within this distance, half up to twice it, …
+    bool cull = true;                       // false: every patch (the shadow map)
+};
+
+class TerrainPatches {
+public:
+    explicit TerrainPatches(const Heightfield& field, int patch_quads = 64);
+
+    // Fills `mesh` with the selected patches (surface, then skirts, patch by patch), CCW seen
+    // from above / from outside.
+    void build(const PatchSelection& selection, TerrainMesh& mesh) const;
+
+    int patch_count() const { return static_cast<int>(patches_.size()); }
+    int patch_quads() const { return quads_; }
+
+    // The grid step of a patch whose nearest point is `distance` from the eye: the largest
+    // power of two ≤ distance / lod_distance, at least 1 and at most the patch size.
+    int lod_step(float distance, float lod_distance) const;
+
+private:
+    struct Patch {
+        int i0, j0;       // first sample; the patch spans [i0, i0 + quads] × [j0, j0 + quads]
+        Bounds bounds;    // world box (heights from the samples)
+    };
+    const Heightfield& field_;
+    int quads_;
+    std::vector<Patch> patches_;
+};
+
+// The six planes of the frustum of a view-projection matrix M, as (n, d) with dot(n, p) + d ≥ 0
+// inside: row 4 ± row k of M (Gribb & Hartmann's extraction, from −w ≤ x, y, z ≤ w of the clip
+// volume, GL 4.5 §13.5).
+struct Frustum {
+    glm::vec4 planes[6];
+    explicit Frustum(const glm::mat4& m);
+    // False when the box lies entirely outside one of the planes (conservative: may keep a box
+    // that is outside near a corner).
+    bool intersects(const Bounds& b) const;
+};
+
+}  // namespace rk
