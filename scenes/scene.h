@@ -37,6 +37,15 @@ struct NamedItem {
     std::string description;
 };
 
+// A matrix or a vector (a plane, a point) a scene uses for a camera, for `rasterkit matrices`.
+struct NamedMatrix {
+    std::string name;
+    std::string description;
+    glm::mat4 matrix{1.0f};
+    bool is_vector = false;  // then only `vector` is meaningful
+    glm::vec4 vector{0.0f};
+};
+
 class Scene {
 public:
     virtual ~Scene() = default;
@@ -46,6 +55,9 @@ public:
     virtual std::vector<NamedItem> cameras() const = 0;
     // Throws std::invalid_argument for an unknown frame or camera name.
     virtual RenderedFrame render(const FrameRequest& request) const = 0;
+    // The matrices the scene's passes use for the request's camera and size; empty for a scene
+    // that has none worth showing. Throws std::invalid_argument like render().
+    virtual std::vector<NamedMatrix> matrices(const FrameRequest&) const { return {}; }
 };
 
 std::vector<std::unique_ptr<Scene>> builtin_scenes();

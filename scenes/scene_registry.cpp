@@ -2,6 +2,7 @@
 
 #include "scenes/basic_scene.h"
 #include "scenes/fireplace_scene.h"
+#include "scenes/landscape/landscape_scene.h"
 #include "scenes/shadow_scene.h"
 
 namespace rk {
@@ -11,6 +12,7 @@ std::vector<std::unique_ptr<Scene>> builtin_scenes() {
     s.push_back(make_basic_scene());
     s.push_back(make_fireplace_scene());
     s.push_back(make_shadow_scene());
+    s.push_back(make_landscape_scene());
     return s;
 }
 

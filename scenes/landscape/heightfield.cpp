@@ -29,10 +29,13 @@ namespace {
 
 // The noise value to height: v ≈ 0.2 .. 2 is spread so that about half of the ground lies under
 // the water at 0.3 · scale and the rest rises in steepening hills (the power > 1 flattens the low
-// ground and sharpens peaks).
-float shape_height(float v) {
+// ground and sharpens peaks). The lowest ground is 0.18 · scale: shallow lakes whose bottom shows
+// through the water, as in the course's figure: below the water line x = 0.3 the ground is
+// lifted linearly, 0.18 + 0.4·x (continuous at 0.3), so lake beds lie 0 .. 12 units deep.
+float shape_height(float v, float lift) {
     const float s = std::max(v - 0.25f, 0.0f) / 1.15f;
-    return s * std::sqrt(s) * 1.25f;
+    const float x = std::max(s * std::sqrt(s) * 1.25f + lift, 0.0f);
+    return x >= 0.3f ? x : 0.18f + 0.4f * x;
 }
 
 }  // namespace
@@ -45,11 +48,20 @@ Heightfield::Heightfield(const HeightfieldParams& params) : params_(params) {
         for (int j = first; j < params_.size_z; j += step)
             for (int i = 0; i < params_.size_x; ++i)
                 heights_[static_cast<std::size_t>(j) * nx + static_cast<std::size_t>(i)] =
-                    params_.height_scale * shape_height(terrain_noise(params_, world_xz(float(i), float(j))));
+                    sample_height(world_xz(float(i), float(j)));
     };
     std::thread other(fill, 1, 2);
     fill(0, 2);
     other.join();
+}
+
+float Heightfield::sample_height(glm::vec2 xz) const {
+    float lift = 0.0f;  // the landmarks, in units of the height scale
+    for (const Landmark& l : params_.landmarks) {
+        const glm::vec2 d = xz - l.centre;
+        lift += l.lift / params_.height_scale * std::exp(-std::sqrt(glm::dot(d, d)) / l.radius);
+    }
+    return params_.height_scale * shape_height(terrain_noise(params_, xz), lift);
 }
 
 float Heightfield::height(float x, float z) const {

@@ -14,6 +14,15 @@
 
 namespace rk {
 
+// A peak added to the noise (negative: a hollow): height += lift · e^(−r/radius), r the
+// horizontal distance from centre. The scene uses two to put the course figure's big rock
+// and the low ground in front of its camera where the figure has them; the noise does the rest.
+struct Landmark {
+    glm::vec2 centre{0.0f};
+    float radius = 100.0f;
+    float lift = 0.0f;
+};
+
 struct HeightfieldParams {
     int size_x = 2560, size_z = 2560;       // samples along x and z (1 world unit apart)
     glm::vec2 origin{-1000.0f, -1500.0f};   // world (x, z) of sample (0, 0)
@@ -22,7 +31,8 @@ struct HeightfieldParams {
     float gain = 0.5f;                      // amplitude ratio of successive octaves
     int octaves = 9;
     float base_period = 420.0f;             // world units per lattice cell of the first octave
-    std::uint32_t seed = 21;
+    std::uint32_t seed = 499;
+    std::vector<Landmark> landmarks;
 };
 
 class Heightfield {
@@ -64,6 +74,7 @@ public:
     Bounds bounds() const;
 
 private:
+    float sample_height(glm::vec2 xz) const;  // noise, shaped, plus the landmarks
     HeightfieldParams params_;
     std::vector<float> heights_;
 };

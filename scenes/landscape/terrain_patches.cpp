@@ -15,12 +15,15 @@ Frustum::Frustum(const glm::mat4& m) {
     }
 }
 
+bool Frustum::reaches(const glm::vec4& p, const Bounds& b) {
+    // The box's corner farthest along the plane's normal (the "positive vertex").
+    const glm::vec3 v(p.x >= 0.0f ? b.hi.x : b.lo.x, p.y >= 0.0f ? b.hi.y : b.lo.y, p.z >= 0.0f ? b.hi.z : b.lo.z);
+    return glm::dot(glm::vec3(p), v) + p.w >= 0.0f;
+}
+
 bool Frustum::intersects(const Bounds& b) const {
-    for (const glm::vec4& p : planes) {
-        // The box's corner farthest along the plane's normal (the "positive vertex").
-        const glm::vec3 v(p.x >= 0.0f ? b.hi.x : b.lo.x, p.y >= 0.0f ? b.hi.y : b.lo.y, p.z >= 0.0f ? b.hi.z : b.lo.z);
-        if (glm::dot(glm::vec3(p), v) + p.w < 0.0f) return false;
-    }
+    for (const glm::vec4& p : planes)
+        if (!reaches(p, b)) return false;
     return true;
 }
 
@@ -47,7 +50,7 @@ void TerrainPatches::build(const PatchSelection& sel, TerrainMesh& mesh) const {
     mesh.patches = mesh.patches_culled = mesh.patches_under = 0;
     const Frustum frustum(sel.view_projection);
     for (const Patch& p : patches_) {
-        if (sel.skip_below && p.bounds.hi.y < *sel.skip_below) {
+        if (sel.keep_side && !Frustum::reaches(*sel.keep_side, p.bounds)) {
             ++mesh.patches_under;
             continue;
         }

@@ -34,7 +34,7 @@ struct TerrainMesh {
 struct PatchSelection {
     glm::mat4 view_projection{1.0f};        // frustum to cull against
     glm::vec3 lod_eye{0.0f};                // distances for the level of detail are measured from here
-    std::optional<float> skip_below;        // skip patches whose highest sample is below this height
+    std::optional<glm::vec4> keep_side;     // skip patches entirely on this plane's negative side
     float lod_distance = 110.0f;            // full resolution within this distance, half up to twice it, …
     bool cull = true;                       // false: every patch (the shadow map)
 };
@@ -73,6 +73,8 @@ struct Frustum {
     // False when the box lies entirely outside one of the planes (conservative: may keep a box
     // that is outside near a corner).
     bool intersects(const Bounds& b) const;
+    // True when some point of the box has dot(plane, (x, 1)) ≥ 0.
+    static bool reaches(const glm::vec4& plane, const Bounds& b);
 };
 
 }  // namespace rk

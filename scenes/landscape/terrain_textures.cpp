@@ -72,9 +72,9 @@ TerrainTextures make_terrain_textures(int size) {
     });
     // Rock: light grey with darker bands (strata: the noise is stretched along one axis).
     t.rock = bake(size, [](glm::vec2 st) {
-        const float bands = tiled_fbm(glm::vec2(st.x, st.y), 2, 6, 21u);
+        const float bands = tiled_fbm(glm::vec2(st.x, st.y), 4, 6, 21u);
         const float grain = tiled_fbm(st, 16, 4, 22u);
-        const float v = 0.25f + 0.45f * smooth01(0.25f, 0.75f, bands) * (0.7f + 0.6f * grain);
+        const float v = 0.08f + 0.42f * smooth01(0.3f, 0.7f, bands) * (0.5f + 1.0f * grain);
         return glm::vec4(v * glm::vec3(1.0f, 0.98f, 0.93f), 1.0f);
     });
     // Sand: warm ochre with fine grain.

@@ -1,0 +1,559 @@
+#include "scenes/landscape/landscape_scene.h"
+
+#include "pipeline/render_pass.h"
+#include "pipeline/techniques/absorption.h"
+#include "pipeline/techniques/oblique_projection.h"
+#include "pipeline/techniques/planar_reflection.h"
+#include "pipeline/techniques/shadow_pass.h"
+#include "pipeline/techniques/texture_space.h"
+#include "scenes/landscape/landscape_shaders.h"
+#include "scenes/landscape/rocket.h"
+#include "scenes/landscape/terrain_patches.h"
+#include "scenes/landscape/terrain_textures.h"
+#include "scenes/particles.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace rk {
+
+LandscapeSetup landscape_setup() {
+    LandscapeSetup s;
+    // The course's camera (docs/landscape.md): position, view direction, near 1, far 2500. The
+    // field of view is not given; 60° puts the horizon and the big rock where the figure has them.
+    s.camera.eye = {432.1f, 92.9f, 969.3f};
+    s.camera.target = s.camera.eye + glm::normalize(glm::vec3(-0.327f, -0.030f, -0.945f));
+    s.camera.fov_y_degrees = 60.0f;
+    s.camera.near_plane = 1.0f;
+    s.camera.far_plane = 2500.0f;
+    // The figure's big rock, 35° left of the view direction about 120 units ahead, and a hollow
+    // ahead and to the right, where the figure looks down onto the lake.
+    s.field.landmarks = {{{335.0f, 899.0f}, 40.0f, 110.0f}, {{450.0f, 800.0f}, 90.0f, -45.0f}};
+    return s;
+}
+
+ReflectionMatrices reflection_matrices(const Camera& camera, float aspect, float water_height) {
+    ReflectionMatrices m;
+    m.view = camera.view();
+    m.projection = camera.projection(aspect);
+    // The water plane y = h as (0, 1, 0, −h), turned so that the camera is on its + side: that is
+    // the half the reflection keeps (above the water for a camera above it, below for one below).
+    m.world_plane = plane_facing(glm::vec4(0.0f, 1.0f, 0.0f, -water_height), camera.eye);
+    m.mirror = reflection_about_height(water_height);
+    m.view_reflected = m.view * m.mirror;
+    // The plane in the mirrored camera's view space (slide "Ebenentransformation"): the mirrored
+    // eye is on its − side, as the oblique projection requires.
+    m.view_plane = transform_plane(m.view_reflected, m.world_plane);
+    m.projection_oblique = m.view_plane.w < 0.0f ? oblique_near_plane(m.projection, m.view_plane) : m.projection;
+    m.rvp_to_tex = reflection_texture_matrix(m.projection_oblique, m.view_reflected);
+    return m;
+}
+
+namespace {
+
+// ---- Frames -----------------------------------------------------------------------------------
+
+enum class FrameKind : std::uint8_t {
+    composite,         // the passes into the camera's view
+    reflection_map,    // the reflection pass's colour
+    reflection_depth,  // the reflection pass's depth, stretched to grey
+    water_buffer,      // one of the water's inputs (R, src0, src1) where the water is
+};
+
+struct FrameSpec {
+    const char* name;
+    const char* description;
+    FrameKind kind;
+    ReflectionClip clip = ReflectionClip::oblique;
+    TerrainOutput terrain = TerrainOutput::absorbed;
+    bool water = true;
+    bool trail = true;
+    WaterOutput water_output = WaterOutput::blended;
+};
+
+std::vector<FrameSpec> frame_specs() {
+    using K = FrameKind;
+    using C = ReflectionClip;
+    using T = TerrainOutput;
+    return {
+        {"final", "the sheet's figure 1c: terrain, absorption, water with reflection and Fresnel, sky, rocket and trail",
+         K::composite},
+        {"terrain", "the terrain without absorption (no water surface): what lies under the water as if it were clear",
+         K::composite, C::oblique, T::unabsorbed, false, false},
+        {"absorption", "the terrain with absorption color *= exp(-sigma_t (d_eye + d_sun)) (the sheet's figure 5b)",
+         K::composite, C::oblique, T::absorbed, false, false},
+        {"path-length", "d_eye + d_sun as false colour: blue 0, cyan 15, green 30, yellow 45, red 60 units and more",
+         K::composite, C::oblique, T::path_length, false, false},
+        {"water", "absorption, reflection, Fresnel and surface transmission without the trail (the sheet's figure 5c)",
+         K::composite, C::oblique, T::absorbed, true, false},
+        {"reflection-unclipped", "the reflection map without clipping: the terrain under the water shows (wrong)",
+         K::reflection_map, C::none},
+        {"reflection-discard", "the reflection map clipped in the fragment shader (discard behind the water plane)",
+         K::reflection_map, C::discard},
+        {"reflection-oblique", "the reflection map clipped by the oblique near plane (nothing behind it is shaded)",
+         K::reflection_map, C::oblique},
+        {"reflection-depth-standard", "the reflection map's depth with the standard projection (discard clipping)",
+         K::reflection_depth, C::discard},
+        {"reflection-depth-oblique", "the reflection map's depth with the oblique projection: the skewed far plane",
+         K::reflection_depth, C::oblique},
+        {"fresnel", "the water's Fresnel reflectance R (Schlick, R0 = 0.02) as grey", K::water_buffer, C::oblique,
+         T::absorbed, true, false, WaterOutput::fresnel},
+        {"water-add", "the water's source colour 0: add_color = R * reflected", K::water_buffer, C::oblique, T::absorbed,
+         true, false, WaterOutput::add_color},
+        {"water-mul", "the water's source colour 1: mul_color = (1 - R) * (0.6, 0.8, 0.8)^1.5", K::water_buffer,
+         C::oblique, T::absorbed, true, false, WaterOutput::mul_color},
+        {"final-unclipped", "the final frame with an unclipped reflection map (wrong on purpose)", K::composite,
+         C::none},
+    };
+}
+
+const char* clip_name(ReflectionClip c) {
+    switch (c) {
+        case ReflectionClip::none: return "none";
+        case ReflectionClip::discard: return "discard";
+        case ReflectionClip::oblique: return "oblique";
+    }
+    return "?";
+}
+
+struct NamedCamera {
+    const char* name;
+    const char* description;
+    Camera camera;
+};
+
+std::vector<NamedCamera> scene_cameras(const LandscapeSetup& setup) {
+    Camera under = setup.camera;
+    under.eye = {300.0f, 22.0f, 560.0f};
+    under.target = under.eye + glm::normalize(glm::vec3(-0.35f, 0.12f, -0.93f));
+    Camera grazing = setup.camera;
+    grazing.eye = {300.0f, 31.5f, 560.0f};
+    grazing.target = grazing.eye + glm::normalize(glm::vec3(-0.35f, -0.005f, -0.93f));
+    return {{"sheet", "the course's view (the exercise's figures)", setup.camera},
+            {"underwater", "below the water line looking up: the clip plane's orientation flips", under},
+            {"grazing", "1.5 units above the water, looking along it", grazing}};
+}
+
+// ---- Per-frame state ----------------------------------------------------------------------------
+
+// The light of the scene: a white sun (a little warm) and a blue sky light.
+SunLight scene_sun(const LandscapeSetup& s) {
+    SunLight l;
+    l.direction = s.sun_direction;
+    l.irradiance = {1.25f, 1.2f, 1.1f};
+    l.ambient = {0.16f, 0.2f, 0.28f};
+    return l;
+}
+
+std::array<SkyVertex, 3> sky_triangle() { return {{{{-1.0f, -1.0f}}, {{3.0f, -1.0f}}, {{-1.0f, 3.0f}}}}; }
+
+// The world height of the fragment (the reflection map's "reflection.height" channel), with the
+// discard variant's clip.
+struct HeightShader {
+    static constexpr bool may_discard = true;
+    bool discard;
+    glm::vec4 plane;
+    void operator()(const TerrainVaryings& in, const FragmentIn&, FragmentOut& out) const {
+        if (discard && glm::dot(glm::vec4(in.world, 1.0f), plane) < 0.0f) out.discard();
+        out.color0 = glm::vec4(in.world.y);
+    }
+};
+
+struct BlackShader {
+    void operator()(const TerrainVaryings&, const FragmentIn&, FragmentOut& out) const {
+        out.color0 = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    }
+};
+
+// What one view (the camera or the mirrored camera) draws with.
+struct ViewSetup {
+    glm::mat4 view, projection;   // projection: the one rasterised with (oblique or standard)
+    glm::mat4 sky_inverse_vp;     // inverse(P_standard · view) for the sky's rays
+    glm::vec3 eye;                // the (mirrored) eye, for the sky
+    glm::vec3 real_eye;           // the camera's own eye (absorption)
+    glm::mat4 cull_vp;            // frustum the patches are culled against
+    std::optional<glm::vec4> keep_side;
+    FrontFace front_face = FrontFace::ccw;
+    bool discard = false;
+    glm::vec4 clip_plane{0.0f};
+};
+
+class LandscapeScene final : public Scene {
+public:
+    LandscapeScene()
+        : setup_(landscape_setup()), field_(setup_.field), patches_(field_), textures_(make_terrain_textures()),
+          puff_(make_puff_texture()), frames_(frame_specs()), cameras_(scene_cameras(setup_)) {
+        flight_ = rocket_flight();
+        rocket_ = make_rocket(flight_);
+    }
+
+    std::string name() const override { return "landscape"; }
+    std::string description() const override {
+        return "terrain, lake with planar reflection (three clipping ways), absorption, sky, rocket and trail "
+               "(the exercise's third task)";
+    }
+    std::vector<NamedItem> frames() const override {
+        std::vector<NamedItem> items;
+        for (const FrameSpec& f : frames_) items.push_back({f.name, f.description});
+        return items;
+    }
+    std::vector<NamedItem> cameras() const override {
+        std::vector<NamedItem> items;
+        for (const NamedCamera& c : cameras_) items.push_back({c.name, c.description});
+        return items;
+    }
+
+    std::vector<NamedMatrix> matrices(const FrameRequest& req) const override {
+        const Camera cam = request_camera(req);
+        const ReflectionMatrices m = reflection_matrices(cam, aspect(req), setup_.water_height);
+        std::vector<NamedMatrix> out;
+        out.push_back({"V", "the camera's view matrix", m.view});
+        out.push_back({"P", "the camera's projection (GL clip volume)", m.projection});
+        out.push_back({"R", "the mirror at the water plane: translate(0, 2h, 0) * scale(1, -1, 1)", m.mirror});
+        out.push_back({"V_reflected", "V * R: the mirrored camera", m.view_reflected});
+        out.push_back({"P_oblique", "P with its near plane replaced by the water plane (Lengyel)",
+                       m.projection_oblique});
+        out.push_back({"RVP_to_tex", "T(0.5) * S(0.5) * P_oblique * V_reflected", m.rvp_to_tex});
+        NamedMatrix wp{"world_plane", "the water plane (n, d), oriented towards the camera", glm::mat4(1.0f), true,
+                       m.world_plane};
+        NamedMatrix vp{"view_plane", "the water plane in the mirrored camera's view space: (V_reflected^-1)^T * plane",
+                       glm::mat4(1.0f), true, m.view_plane};
+        out.push_back(wp);
+        out.push_back(vp);
+        return out;
+    }
+
+    RenderedFrame render(const FrameRequest& req) const override {
+        const FrameSpec& spec = find_frame(req.frame);
+        const Camera cam = request_camera(req);
+        const ReflectionMatrices m = reflection_matrices(cam, aspect(req), setup_.water_height);
+        RenderedFrame f;
+
+        // Pass 1: the shadow map (every patch, the camera's level of detail).
+        const ShadowMap shadow = render_shadow_map(cam, req.threads, f.stats);
+
+        // Pass 2: the reflection map.
+        Image2D<glm::vec4> reflection(req.width, req.height);
+        Image2D<float> reflection_depth(req.width, req.height);
+        PassStats reflection_stats;
+        render_reflection(m, cam, spec.clip, shadow, req, reflection, reflection_depth, reflection_stats);
+        if (spec.kind == FrameKind::reflection_map || spec.kind == FrameKind::reflection_depth) {
+            // The frame is the reflection pass itself: its statistics are the frame's.
+            f.stats = reflection_stats;
+            f.depth = reflection_depth;
+            if (spec.kind == FrameKind::reflection_map) {
+                f.color = reflection;
+            } else {
+                f.color = depth_as_grey(reflection_depth);
+            }
+            f.aovs.emplace_back("reflection.depth", reflection_depth);
+            f.aovs.emplace_back("reflection.height", reflection_height(m, cam, spec.clip, req));
+            return f;
+        }
+        f.stats += reflection_stats;
+
+        // Passes 3–5 into the camera's view.
+        f.color = Image2D<glm::vec4>(req.width, req.height);
+        f.depth = Image2D<float>(req.width, req.height);
+        RenderPass pass(Framebuffer{&f.color, &f.depth}, req.threads);
+        pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
+        const ViewSetup camera_view = direct_view(m, cam);
+        TerrainMesh mesh;
+        select_patches(camera_view, cam, mesh);
+        if (spec.kind == FrameKind::water_buffer) {
+            draw_terrain_black(pass, camera_view, mesh);
+        } else {
+            draw_terrain(pass, camera_view, mesh, shadow, spec.terrain, false);
+        }
+        pass.finish();
+        Image2D<glm::vec4> terrain_colour = f.color;
+        if (spec.water) {
+            const WaterOutput out = spec.water_output;
+            draw_water(pass, camera_view, reflection, m.rvp_to_tex, cam.eye, out);
+        }
+        if (spec.kind == FrameKind::composite) {
+            draw_rocket(pass, camera_view);
+            draw_sky(pass, camera_view);
+            if (spec.trail) draw_trail(pass, camera_view, req.time);
+        }
+        pass.finish();
+        f.stats += pass.stats();
+
+        add_rgb(f, "terrain", terrain_colour);
+        add_rgb(f, "reflection", reflection);
+        return f;
+    }
+
+private:
+    static float aspect(const FrameRequest& req) { return float(req.width) / float(req.height); }
+
+    const FrameSpec& find_frame(const std::string& name) const {
+        if (name.empty()) return frames_.front();
+        for (const FrameSpec& f : frames_)
+            if (name == f.name) return f;
+        std::string list;
+        for (const FrameSpec& f : frames_) list += (list.empty() ? "" : ", ") + std::string(f.name);
+        throw std::invalid_argument("scene 'landscape' has no frame '" + name + "' (frames: " + list + ")");
+    }
+    Camera request_camera(const FrameRequest& req) const {
+        if (req.custom_camera) return *req.custom_camera;
+        if (req.camera.empty()) return cameras_.front().camera;
+        for (const NamedCamera& c : cameras_)
+            if (req.camera == c.name) return c.camera;
+        std::string list;
+        for (const NamedCamera& c : cameras_) list += (list.empty() ? "" : ", ") + std::string(c.name);
+        throw std::invalid_argument("scene 'landscape' has no camera '" + req.camera + "' (cameras: " + list + ")");
+    }
+
+    // Where the rocket flies: placed so that the camera of the sheet sees it where the figure has
+    // it (the nozzle at about (390, 45) of 512², climbing to the upper right, the trail coming up
+    // from behind the far hills left of the middle).
+    RocketFlight rocket_flight() const {
+        const Camera& c = setup_.camera;
+        const glm::mat4 inv = glm::inverse(c.projection(1.0f) * c.view());
+        // A point at pixel (px, py) of 512² (y down, as the figure is read) and distance d.
+        const auto at_pixel = [&](float px, float py, float d) {
+            const glm::vec2 ndc(px / 256.0f - 1.0f, 1.0f - py / 256.0f);
+            const glm::vec3 far = dehomogenize(inv * glm::vec4(ndc, 1.0f, 1.0f));
+            return c.eye + d * glm::normalize(far - c.eye);
+        };
+        RocketFlight f;
+        f.nozzle = at_pixel(388.0f, 46.0f, 650.0f);
+        f.bend = at_pixel(215.0f, 175.0f, 900.0f);
+        f.launch = at_pixel(172.0f, 250.0f, 1150.0f);
+        f.length = 16.0f;
+        return f;
+    }
+
+    ShadowMap render_shadow_map(const Camera& cam, int threads, PassStats& stats) const {
+        ShadowMap map = make_shadow_map(setup_.shadow_map_size, directional_light_matrices(setup_.sun_direction,
+                                                                                           field_.bounds()));
+        TerrainMesh mesh;
+        PatchSelection sel;
+        sel.cull = false;
+        sel.lod_eye = cam.eye;
+        sel.lod_distance = 110.0f;  // as the camera pass: casters and receivers are the same triangles
+        patches_.build(sel, mesh);
+        ShadowPass pass(map, {}, CullFace::none, threads);
+        // The displaced grid as positions (the shadow pass takes any vertex with a position).
+        struct Position {
+            glm::vec3 position;
+        };
+        std::vector<Position> positions(mesh.vertices.size());
+        for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+            const GridVertex& v = mesh.vertices[k];
+            const glm::vec2 xz = field_.world_xz(v.i, v.j);
+            positions[k].position = {xz.x, field_.at(int(v.i), int(v.j)) - v.drop, xz.y};
+        }
+        pass.draw(std::span<const Position>(positions), std::span<const std::uint32_t>(mesh.indices));
+        pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices));
+        pass.finish();
+        stats += pass.stats();
+        return map;
+    }
+
+    ViewSetup direct_view(const ReflectionMatrices& m, const Camera& cam) const {
+        ViewSetup v;
+        v.view = m.view;
+        v.projection = m.projection;
+        v.sky_inverse_vp = glm::inverse(m.projection * m.view);
+        v.eye = cam.eye;
+        v.real_eye = cam.eye;
+        v.cull_vp = m.projection * m.view;
+        return v;
+    }
+
+    ViewSetup mirrored_view(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip) const {
+        ViewSetup v;
+        v.view = m.view_reflected;
+        v.projection = clip == ReflectionClip::oblique ? m.projection_oblique : m.projection;
+        v.sky_inverse_vp = glm::inverse(m.projection * m.view_reflected);
+        v.eye = glm::vec3(m.mirror * glm::vec4(cam.eye, 1.0f));
+        v.real_eye = cam.eye;
+        v.cull_vp = m.projection * m.view_reflected;
+        if (clip != ReflectionClip::none) v.keep_side = m.world_plane;
+        v.front_face = FrontFace::cw;  // det R = −1 turns every triangle's winding
+        v.discard = clip == ReflectionClip::discard;
+        v.clip_plane = m.world_plane;
+        return v;
+    }
+
+    void select_patches(const ViewSetup& v, const Camera& cam, TerrainMesh& mesh) const {
+        PatchSelection sel;
+        sel.view_projection = v.cull_vp;
+        sel.lod_eye = cam.eye;  // the real camera decides the detail, also for its reflection
+        sel.keep_side = v.keep_side;
+        patches_.build(sel, mesh);
+    }
+
+    RenderState opaque_state(const ViewSetup& v) const {
+        RenderState s;
+        s.depth.test = true;
+        s.raster.cull = CullFace::back;
+        s.raster.front_face = v.front_face;
+        return s;
+    }
+
+    template <bool Discard>
+    TerrainShader<Discard> terrain_shader(const ViewSetup& v, const ShadowMap& shadow, TerrainOutput out) const {
+        TerrainShader<Discard> fs{};
+        fs.textures = &textures_;
+        fs.sampler = terrain_sampler();
+        fs.shadow = &shadow;
+        fs.shadow_sampler = ShadowSampler{};
+        fs.shadow_bias = 3.0f / (shadow.light.far_plane - shadow.light.near_plane);  // 3 units
+        fs.sun = scene_sun(setup_);
+        fs.water_height = setup_.water_height;
+        fs.eye = v.real_eye;
+        fs.sigma_t = water_extinction();
+        fs.output = out;
+        fs.clip_plane = v.clip_plane;
+        return fs;
+    }
+
+    void draw_terrain(RenderPass& pass, const ViewSetup& v, const TerrainMesh& mesh, const ShadowMap& shadow,
+                      TerrainOutput out, bool discard) const {
+        const TerrainVertexShader vs{&field_, v.projection * v.view, shadow.world_to_texture()};
+        const auto vertices = std::span<const GridVertex>(mesh.vertices);
+        const auto indices = std::span<const std::uint32_t>(mesh.indices);
+        if (discard)
+            pass.draw(vertices, indices, vs, terrain_shader<true>(v, shadow, out), opaque_state(v));
+        else
+            pass.draw(vertices, indices, vs, terrain_shader<false>(v, shadow, out), opaque_state(v));
+    }
+
+    void draw_terrain_black(RenderPass& pass, const ViewSetup& v, const TerrainMesh& mesh) const {
+        const TerrainVertexShader vs{&field_, v.projection * v.view, glm::mat4(1.0f)};
+        pass.draw(std::span<const GridVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices), vs,
+                  BlackShader{}, opaque_state(v));
+    }
+
+    void draw_rocket(RenderPass& pass, const ViewSetup& v) const {
+        const LitShader fs{glm::vec3(0.03f), scene_sun(setup_), glm::vec3(0.0f)};
+        pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices),
+                  LitVertexShader{v.projection * v.view}, fs, opaque_state(v));
+    }
+
+    void draw_sky(RenderPass& pass, const ViewSetup& v) const {
+        RenderState s;
+        s.depth.test = true;
+        s.depth.func = CompareFunc::lequal;
+        s.depth.write = false;
+        const auto tri = sky_triangle();
+        pass.draw(std::span<const SkyVertex>(tri), {}, SkyVertexShader{},
+                  SkyShader{v.sky_inverse_vp, v.eye, -setup_.sun_direction, SkyColors{}}, s);
+    }
+
+    void draw_trail(RenderPass& pass, const ViewSetup& v, double time) const {
+        std::vector<Particle> particles = rocket_trail(flight_, 700, time, 5u);
+        sort_back_to_front(particles, v.view);
+        ParticleBuffers buffers;
+        const ParticleFragmentShader fs{&puff_, puff_sampler(), rocket_smoke_color, ParticleOutput::premultiplied_mix};
+        draw_particles(pass, particles, v.view, v.projection * v.view, fs, blend_premultiplied_alpha(), buffers);
+    }
+
+    // The water plane: one quad over the whole terrain at y = h.
+    void draw_water(RenderPass& pass, const ViewSetup& v, const Image2D<glm::vec4>& reflection,
+                    const glm::mat4& rvp_to_tex, const glm::vec3& eye, WaterOutput out) const {
+        const Bounds b = field_.bounds();
+        const float h = setup_.water_height;
+        const WaterVertex quad[4] = {{{b.lo.x, h, b.lo.z}}, {{b.lo.x, h, b.hi.z}}, {{b.hi.x, h, b.hi.z}},
+                                     {{b.hi.x, h, b.lo.z}}};
+        const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+        Sampler clamp;
+        clamp.wrap_s = clamp.wrap_t = Wrap::clamp_to_edge;
+        clamp.min_filter = Filter::linear;
+        clamp.mag_filter = Filter::linear;
+        const glm::vec3 surface = glm::pow(glm::vec3(0.6f, 0.8f, 0.8f), glm::vec3(1.5f));
+        const WaterShader fs{&reflection, clamp,    &textures_, rvp_to_tex,  eye, h, 0.06f, surface,
+                             ReflectionLookup::point, out};
+        RenderState s;
+        s.depth.test = true;
+        s.raster.cull = CullFace::none;  // seen from above and from below
+        if (out == WaterOutput::blended) s.blend = blend_dual_source_water();
+        pass.draw(std::span<const WaterVertex>(quad), std::span<const std::uint32_t>(idx),
+                  WaterVertexShader{v.projection * v.view}, fs, s);
+    }
+
+    void render_reflection(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip,
+                           const ShadowMap& shadow, const FrameRequest& req, Image2D<glm::vec4>& color,
+                           Image2D<float>& depth, PassStats& stats) const {
+        const ViewSetup v = mirrored_view(m, cam, clip);
+        RenderPass pass(Framebuffer{&color, &depth}, req.threads);
+        pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
+        TerrainMesh mesh;
+        select_patches(v, cam, mesh);
+        draw_terrain(pass, v, mesh, shadow, TerrainOutput::absorbed, v.discard);
+        draw_rocket(pass, v);
+        draw_sky(pass, v);
+        draw_trail(pass, v, req.time);
+        pass.finish();
+        stats = pass.stats();
+    }
+
+    // The world height of what each pixel of the reflection map shows (+∞ for the sky): the
+    // tests' check that nothing behind the plane survives clipping.
+    Image2D<float> reflection_height(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip,
+                                     const FrameRequest& req) const {
+        const ViewSetup v = mirrored_view(m, cam, clip);
+        Image2D<glm::vec4> color(req.width, req.height);
+        Image2D<float> depth(req.width, req.height);
+        RenderPass pass(Framebuffer{&color, &depth}, req.threads);
+        pass.clear(glm::vec4(std::numeric_limits<float>::infinity()), 1.0f);
+        TerrainMesh mesh;
+        select_patches(v, cam, mesh);
+        const TerrainVertexShader vs{&field_, v.projection * v.view, glm::mat4(1.0f)};
+        pass.draw(std::span<const GridVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices), vs,
+                  HeightShader{v.discard, v.clip_plane}, opaque_state(v));
+        pass.finish();
+        Image2D<float> out(req.width, req.height);
+        for (std::size_t k = 0; k < out.texels.size(); ++k) out.texels[k] = color.texels[k].r;
+        return out;
+    }
+
+    // Window depth stretched to [0, 1] over the range the image uses (the sky at 1 stays white):
+    // a perspective depth buffer is nearly 1 everywhere, so the raw values would show nothing.
+    static Image2D<glm::vec4> depth_as_grey(const Image2D<float>& depth) {
+        float lo = 1.0f, hi = 0.0f;
+        for (float z : depth.texels)
+            if (z < 1.0f) {
+                lo = std::min(lo, z);
+                hi = std::max(hi, z);
+            }
+        Image2D<glm::vec4> img(depth.width, depth.height);
+        for (std::size_t k = 0; k < img.texels.size(); ++k) {
+            const float z = depth.texels[k];
+            const float g = z >= 1.0f || hi <= lo ? 1.0f : (z - lo) / (hi - lo);
+            img.texels[k] = glm::vec4(glm::vec3(g), 1.0f);
+        }
+        return img;
+    }
+
+    static void add_rgb(RenderedFrame& f, const std::string& name, const Image2D<glm::vec4>& img) {
+        for (int c = 0; c < 3; ++c) {
+            Image2D<float> ch(img.width, img.height);
+            for (std::size_t k = 0; k < ch.texels.size(); ++k) ch.texels[k] = img.texels[k][c];
+            f.aovs.emplace_back(name + "." + "RGB"[c], std::move(ch));
+        }
+    }
+
+    LandscapeSetup setup_;
+    Heightfield field_;
+    TerrainPatches patches_;
+    TerrainTextures textures_;
+    Texture2D<glm::vec4> puff_;
+    std::vector<FrameSpec> frames_;
+    std::vector<NamedCamera> cameras_;
+    RocketFlight flight_;
+    TriangleMesh rocket_;
+};
+
+}  // namespace
+
+std::unique_ptr<Scene> make_landscape_scene() { return std::make_unique<LandscapeScene>(); }
+
+}  // namespace rk
