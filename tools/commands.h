@@ -56,4 +56,13 @@ struct InfoArgs {
 CLI::App* add_info_command(CLI::App& app, InfoArgs& args);
 void run_info(const InfoArgs& args);
 
+// rasterkit matrices --scene NAME — the matrices a scene's passes use for one camera.
+struct MatricesArgs {
+    std::string scene;
+    std::string camera;
+    std::string size = "512x512";
+};
+CLI::App* add_matrices_command(CLI::App& app, MatricesArgs& args);
+void run_matrices(const MatricesArgs& args);
+
 }  // namespace rk::cli

@@ -3,6 +3,7 @@
 //   rasterkit scenes                                                          the built-in scenes
 //   rasterkit figures  --out DIR                                              every named frame
 //   rasterkit info     FILE                                                   what a model holds
+//   rasterkit matrices --scene NAME [--camera NAME]                           a scene's matrices
 // Exit status: 0 success, 1 input/output error, 2 usage error (tools/cli_errors.h). Errors are
 // one line on stderr; success prints nothing but what a command is asked to show.
 #include "scenes/model.h"
@@ -47,6 +48,8 @@ int main(int argc, char** argv) {
     CLI::App* scenes = add_scenes_command(app);
     CLI::App* figures = add_figures_command(app, figures_args);
     CLI::App* info = add_info_command(app, info_args);
+    MatricesArgs matrices_args;
+    CLI::App* matrices = add_matrices_command(app, matrices_args);
 
     try {
         app.parse(argc, argv);
@@ -60,9 +63,9 @@ int main(int argc, char** argv) {
         const std::string where = command_name(app);
         const std::string first = argc > 1 ? argv[1] : "";
         if (argc == 1)
-            std::cerr << "rasterkit: a command is needed: render, scenes, figures or info (see rasterkit --help)\n";
+            std::cerr << "rasterkit: a command is needed: render, scenes, figures, info or matrices (see rasterkit --help)\n";
         else if (app.get_subcommands().empty() && !first.starts_with("-"))
-            std::cerr << "rasterkit: unknown command '" << first << "' (commands: render, scenes, figures, info)\n";
+            std::cerr << "rasterkit: unknown command '" << first << "' (commands: render, scenes, figures, info, matrices)\n";
         else
             std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
         return exit_usage_error;
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
         if (*scenes) run_scenes();
         if (*figures) run_figures(figures_args);
         if (*info) run_info(info_args);
+        if (*matrices) run_matrices(matrices_args);
         return exit_success;
     } catch (const UsageError& e) {
         std::cerr << "rasterkit: " << e.what() << "\n";
