@@ -178,6 +178,7 @@ struct ViewSetup {
     glm::mat4 cull_vp;            // frustum the patches are culled against
     std::optional<glm::vec4> keep_side;
     FrontFace front_face = FrontFace::ccw;
+    bool mirrored = false;
     bool discard = false;
     glm::vec4 clip_plane{0.0f};
 };
@@ -234,7 +235,7 @@ public:
         RenderedFrame f;
 
         // Pass 1: the shadow map (every patch, the camera's level of detail).
-        const ShadowMap shadow = render_shadow_map(cam, req.threads, f.stats);
+        const ShadowMap shadow = render_shadow_map(cam, shadow_map_size(req), req.threads, f.stats);
 
         // Pass 2: the reflection map.
         Image2D<glm::vec4> reflection(req.width, req.height);
@@ -278,7 +279,7 @@ public:
         if (spec.kind == FrameKind::composite) {
             draw_rocket(pass, camera_view);
             draw_sky(pass, camera_view);
-            if (spec.trail) draw_trail(pass, camera_view, req.time);
+            if (spec.trail) draw_trail(pass, camera_view, req.time, glm::vec2(req.width, req.height));
         }
         pass.finish();
         f.stats += pass.stats();
@@ -329,9 +330,14 @@ private:
         return f;
     }
 
-    ShadowMap render_shadow_map(const Camera& cam, int threads, PassStats& stats) const {
-        ShadowMap map = make_shadow_map(setup_.shadow_map_size, directional_light_matrices(setup_.sun_direction,
-                                                                                           field_.bounds()));
+    // The map's texels follow the image's: 4 per image pixel along the larger side (2048 at 512²),
+    // at least 256 and at most the setup's size.
+    int shadow_map_size(const FrameRequest& req) const {
+        return std::clamp(4 * std::max(req.width, req.height), 256, setup_.shadow_map_size);
+    }
+
+    ShadowMap render_shadow_map(const Camera& cam, int size, int threads, PassStats& stats) const {
+        ShadowMap map = make_shadow_map(size, directional_light_matrices(setup_.sun_direction, field_.bounds()));
         TerrainMesh mesh;
         PatchSelection sel;
         sel.cull = false;
@@ -377,6 +383,7 @@ private:
         v.cull_vp = m.projection * m.view_reflected;
         if (clip != ReflectionClip::none) v.keep_side = m.world_plane;
         v.front_face = FrontFace::cw;  // det R = −1 turns every triangle's winding
+        v.mirrored = true;
         v.discard = clip == ReflectionClip::discard;
         v.clip_plane = m.world_plane;
         return v;
@@ -387,6 +394,7 @@ private:
         sel.view_projection = v.cull_vp;
         sel.lod_eye = cam.eye;  // the real camera decides the detail, also for its reflection
         sel.keep_side = v.keep_side;
+        sel.skirts = !v.mirrored;
         patches_.build(sel, mesh);
     }
 
@@ -448,12 +456,18 @@ private:
                   SkyShader{v.sky_inverse_vp, v.eye, -setup_.sun_direction, SkyColors{}}, s);
     }
 
-    void draw_trail(RenderPass& pass, const ViewSetup& v, double time) const {
+    void draw_trail(RenderPass& pass, const ViewSetup& v, double time, glm::vec2 viewport) const {
         std::vector<Particle> particles = rocket_trail(flight_, 700, time, 5u);
         sort_back_to_front(particles, v.view);
         ParticleBuffers buffers;
         const ParticleFragmentShader fs{&puff_, puff_sampler(), rocket_smoke_color, ParticleOutput::premultiplied_mix};
-        draw_particles(pass, particles, v.view, v.projection * v.view, fs, blend_premultiplied_alpha(), buffers);
+        const glm::mat4 vp = v.projection * v.view;
+        if (v.discard)  // the discard variant clips the trail too, as the oblique plane does
+            draw_particles(pass, particles, v.view, vp,
+                           PlaneDiscard<ParticleFragmentShader>{fs, glm::inverse(vp), viewport, v.clip_plane},
+                           blend_premultiplied_alpha(), buffers);
+        else
+            draw_particles(pass, particles, v.view, vp, fs, blend_premultiplied_alpha(), buffers);
     }
 
     // The water plane: one quad over the whole terrain at y = h.
@@ -490,7 +504,7 @@ private:
         draw_terrain(pass, v, mesh, shadow, TerrainOutput::absorbed, v.discard);
         draw_rocket(pass, v);
         draw_sky(pass, v);
-        draw_trail(pass, v, req.time);
+        draw_trail(pass, v, req.time, glm::vec2(req.width, req.height));
         pass.finish();
         stats = pass.stats();
     }

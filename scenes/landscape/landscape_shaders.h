@@ -283,6 +283,31 @@ struct WaterShader {
     static Sampler sampler_waves() { return terrain_sampler(); }
 };
 
+// ---- Clipping a shader in the fragment stage --------------------------------------------------------
+
+// Wraps a quad shader whose varyings carry no world position (the particles' billboards) and
+// discards its fragments behind `plane`, as TerrainShader<true> does: the fragment's world
+// position is recovered from gl_FragCoord — window (x, y, z) back to NDC, then through
+// inverse(P·V) and the division by w.
+template <class Inner>
+struct PlaneDiscard {
+    static constexpr bool may_discard = true;
+    Inner inner;
+    glm::mat4 inverse_view_projection;
+    glm::vec2 viewport_size;
+    glm::vec4 plane;
+    template <class V>
+    void operator()(const FragmentQuad<V>& q, FragmentQuadOut& out) const {
+        inner(q, out);
+        for (int k = 0; k < 4; ++k) {
+            const glm::vec4 fc = q.frag_coord[k];
+            const glm::vec4 ndc(2.0f * glm::vec2(fc) / viewport_size - 1.0f, 2.0f * fc.z - 1.0f, 1.0f);
+            const glm::vec3 world = dehomogenize(inverse_view_projection * ndc);
+            if (glm::dot(glm::vec4(world, 1.0f), plane) < 0.0f) out.lane[k].discard();
+        }
+    }
+};
+
 // ---- Rocket ---------------------------------------------------------------------------------------
 
 struct LitVaryings {

@@ -89,6 +89,7 @@ void TerrainPatches::build(const PatchSelection& sel, TerrainMesh& mesh) const {
                 mesh.indices.insert(mesh.indices.end(), t, t + 6);
             }
         };
+        if (!sel.skirts) continue;
         skirt(0, 0, 1, 0);  // j = j0, outward −z
         skirt(n, 0, 0, 1);  // i = i1, outward +x
         skirt(n, n, -1, 0); // j = j1, outward +z

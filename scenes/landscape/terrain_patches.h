@@ -37,6 +37,11 @@ struct PatchSelection {
     std::optional<glm::vec4> keep_side;     // skip patches entirely on this plane's negative side
     float lod_distance = 110.0f;            // full resolution within this distance, half up to twice it, …
     bool cull = true;                       // false: every patch (the shadow map)
+    // Skirts hang down from the patch borders inside the ground, where only a camera above the
+    // ground never sees them. The mirrored camera of the reflection pass is under the ground
+    // (its eye is the real one mirrored at the water): it would see them as walls, so that pass
+    // goes without (and risks a crack's width of sky in the reflection instead).
+    bool skirts = true;
 };
 
 class TerrainPatches {

@@ -1,0 +1,237 @@
+// The landscape scene (scenes/landscape/*): the height field and its patches, the three ways of
+// clipping the reflection map, the camera below the water, and whole frames.
+//   - grid normals are perpendicular to the vectors joining the four neighbours;
+//   - every patch triangle (surface and skirt) faces up or outwards (CCW seen from outside);
+//   - frustum culling keeps a box that a frustum sees and drops one behind the camera;
+//   - discard-clipped and oblique-clipped reflection maps agree in colour away from the water
+//     line, the oblique one shades fewer fragments, and nothing behind the plane survives the
+//     oblique clip farther than one pixel from the water line (the unclipped map shows that the
+//     check can fail);
+//   - below the water the kept side of the plane flips and the oblique near plane still has the
+//     mirrored eye on its negative side;
+//   - every frame renders for every camera; frames are bit-identical for 1 and 2 threads.
+#include "scenes/landscape/heightfield.h"
+#include "scenes/landscape/landscape_scene.h"
+#include "scenes/landscape/terrain_patches.h"
+#include "scenes/scene.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+using namespace rk;
+
+namespace {
+
+const Scene& landscape() {
+    static const std::unique_ptr<Scene> scene = make_landscape_scene();
+    return *scene;
+}
+
+RenderedFrame render(const std::string& frame, int size, const std::string& camera = "", int threads = 0) {
+    FrameRequest r;
+    r.frame = frame;
+    r.camera = camera;
+    r.width = r.height = size;
+    r.threads = threads;
+    return landscape().render(r);
+}
+
+const Image2D<float>& aov(const RenderedFrame& f, const std::string& name) {
+    for (const auto& [n, img] : f.aovs)
+        if (n == name) return img;
+    FAIL("no AOV " << name);
+    return f.aovs.front().second;
+}
+
+HeightfieldParams small_field() {
+    HeightfieldParams p;
+    p.size_x = p.size_z = 129;
+    p.origin = {0.0f, 0.0f};
+    p.base_period = 40.0f;
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("grid normals are perpendicular to the neighbour vectors p and q") {
+    const Heightfield f(small_field());
+    for (int j = 1; j < 128; j += 7)
+        for (int i = 1; i < 128; i += 5) {
+            const glm::vec3 p(2.0f, f.at(i + 1, j) - f.at(i - 1, j), 0.0f);
+            const glm::vec3 q(0.0f, f.at(i, j + 1) - f.at(i, j - 1), 2.0f);
+            const glm::vec3 n = f.normal(i, j);
+            CHECK(std::abs(glm::dot(n, p)) < 1e-4f * glm::length(p));
+            CHECK(std::abs(glm::dot(n, q)) < 1e-4f * glm::length(q));
+            CHECK(n.y > 0.0f);
+        }
+}
+
+TEST_CASE("patch triangles face up (surface) or out of their patch (skirts), at every level of detail") {
+    HeightfieldParams one = small_field();
+    one.size_x = one.size_z = 33;  // one patch of 32 × 32 quads, centred at (16, 16)
+    const Heightfield f(one);
+    const TerrainPatches patches(f, 32);
+    for (float lod : {1000.0f, 30.0f, 4.0f}) {
+        PatchSelection sel;
+        sel.cull = false;
+        sel.lod_eye = {0.0f, 0.0f, 0.0f};
+        sel.lod_distance = lod;
+        TerrainMesh mesh;
+        patches.build(sel, mesh);
+        REQUIRE(mesh.patches == 1);
+        int surface = 0, skirt = 0;
+        for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+            const GridVertex* v[3] = {&mesh.vertices[mesh.indices[t]], &mesh.vertices[mesh.indices[t + 1]],
+                                      &mesh.vertices[mesh.indices[t + 2]]};
+            glm::vec3 p[3];
+            for (int k = 0; k < 3; ++k) p[k] = glm::vec3(v[k]->i, f.at(int(v[k]->i), int(v[k]->j)) - v[k]->drop, v[k]->j);
+            const glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+            if (v[0]->drop == 0.0f && v[1]->drop == 0.0f && v[2]->drop == 0.0f) {
+                ++surface;
+                CHECK(n.y > 0.0f);
+                continue;
+            }
+            ++skirt;
+            const glm::vec3 mid = (p[0] + p[1] + p[2]) / 3.0f;
+            CHECK(std::abs(n.y) < 1e-3f * glm::length(n));  // vertical
+            CHECK(glm::dot(glm::vec2(n.x, n.z), glm::vec2(mid.x, mid.z) - glm::vec2(16.0f)) > 0.0f);  // outwards
+        }
+        CHECK(surface > 0);
+        CHECK(skirt > 0);
+    }
+}
+
+TEST_CASE("frustum culling: a box in view is kept, one behind the camera is dropped") {
+    Camera c;
+    c.eye = {0, 0, 0};
+    c.target = {0, 0, -1};
+    c.near_plane = 1.0f;
+    c.far_plane = 100.0f;
+    const Frustum fr(c.projection(1.0f) * c.view());
+    CHECK(fr.intersects({{-1, -1, -20}, {1, 1, -10}}));
+    CHECK_FALSE(fr.intersects({{-1, -1, 10}, {1, 1, 20}}));     // behind
+    CHECK_FALSE(fr.intersects({{-1, -1, -300}, {1, 1, -200}})); // beyond far
+    CHECK(fr.intersects({{-500, -1, -50}, {500, 1, -40}}));      // straddles the sides
+}
+
+TEST_CASE("reflection maps: discard and oblique agree away from the water line; oblique shades fewer fragments") {
+    // The grazing camera: its mirror image is just under the water, above the lake beds, so the
+    // unclipped map shows the ground under the water (from the sheet's camera, higher up, the
+    // mirrored eye is under the ground, which back-face culling then hides).
+    const int size = 160;
+    const RenderedFrame discard = render("reflection-discard", size, "grazing");
+    const RenderedFrame oblique = render("reflection-oblique", size, "grazing");
+    const RenderedFrame unclipped = render("reflection-unclipped", size, "grazing");
+    const float h = landscape_setup().water_height;
+
+    // Fewer fragments: the oblique near plane clips before shading, discard shades and throws away.
+    MESSAGE("fragments shaded: unclipped " << unclipped.stats.fragments_shaded << ", discard "
+                                           << discard.stats.fragments_shaded << ", oblique "
+                                           << oblique.stats.fragments_shaded);
+    CHECK(oblique.stats.fragments_shaded < discard.stats.fragments_shaded);
+
+    // Away from the water line: pixels whose 3×3 neighbourhood shows only ground at least one
+    // unit above the water (or sky) in both maps.
+    const Image2D<float>& hd = aov(discard, "reflection.height");
+    const Image2D<float>& ho = aov(oblique, "reflection.height");
+    const auto clear_of_line = [&](const Image2D<float>& img, int x, int y) {
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int u = std::clamp(x + dx, 0, size - 1), v = std::clamp(y + dy, 0, size - 1);
+                if (!(img.at(u, v) >= h + 1.0f)) return false;
+            }
+        return true;
+    };
+    int compared = 0, differing = 0;
+    float worst = 0.0f;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            if (!clear_of_line(hd, x, y) || !clear_of_line(ho, x, y)) continue;
+            ++compared;
+            const glm::vec4 d = glm::abs(discard.color.at(x, y) - oblique.color.at(x, y));
+            const float m = std::max({d.r, d.g, d.b, d.a});
+            worst = std::max(worst, m);
+            if (m > 1e-5f) ++differing;
+        }
+    MESSAGE("compared " << compared << " pixels, " << differing << " differ, worst " << worst);
+    CHECK(compared > size * size / 2);
+    // Observed at 160²: 1 of 25429 pixels differs (by 0.0014): the same fragments are shaded with
+    // the same inputs, only the depth values differ between the two projections, which can
+    // change a depth-test tie. Allowed: 0.2 % of the compared pixels (about 50), a margin of 50×.
+    CHECK(differing <= compared / 500);
+
+    // Nothing behind the plane farther than one pixel from the water line.
+    const auto stray = [&](const Image2D<float>& img) {
+        int n = 0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                if (!(img.at(x, y) < h)) continue;
+                bool near_line = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int u = std::clamp(x + dx, 0, size - 1), v = std::clamp(y + dy, 0, size - 1);
+                        if (img.at(u, v) >= h) near_line = true;
+                    }
+                if (!near_line) ++n;
+            }
+        return n;
+    };
+    CHECK(stray(ho) == 0);
+    CHECK(stray(hd) == 0);
+    CHECK(stray(aov(unclipped, "reflection.height")) > 0);  // the check can fail
+}
+
+TEST_CASE("the camera below the water flips the plane; the mirrored eye stays on the negative side") {
+    const LandscapeSetup s = landscape_setup();
+    FrameRequest above, below;
+    above.camera = "sheet";
+    below.camera = "underwater";
+    const auto plane = [&](const FrameRequest& r, const std::string& name) {
+        for (const NamedMatrix& m : landscape().matrices(r))
+            if (m.name == name) return m.vector;
+        FAIL("no " << name);
+        return glm::vec4(0.0f);
+    };
+    const glm::vec4 wa = plane(above, "world_plane"), wb = plane(below, "world_plane");
+    CHECK(wa == glm::vec4(0.0f, 1.0f, 0.0f, -s.water_height));
+    CHECK(wb == glm::vec4(0.0f, -1.0f, 0.0f, s.water_height));
+    CHECK(plane(above, "view_plane").w < 0.0f);
+    CHECK(plane(below, "view_plane").w < 0.0f);
+    // Oblique clipping below the water keeps the under-water side: no fragment above the water
+    // farther than a pixel from the water line.
+    const RenderedFrame f = render("reflection-oblique", 128, "underwater");
+    const Image2D<float>& ht = aov(f, "reflection.height");
+    int above_water = 0, terrain = 0;
+    for (float v : ht.texels) {
+        if (std::isinf(v)) continue;
+        ++terrain;
+        above_water += v > s.water_height + 1.0f;
+    }
+    CHECK(terrain > 0);
+    CHECK(above_water == 0);
+}
+
+TEST_CASE("every frame renders for every camera") {
+    for (const NamedItem& frame : landscape().frames())
+        for (const NamedItem& camera : landscape().cameras()) {
+            CAPTURE(frame.name);
+            CAPTURE(camera.name);
+            const RenderedFrame f = render(frame.name, 48, camera.name);
+            CHECK(f.color.width == 48);
+            bool finite = true;
+            for (const glm::vec4& c : f.color.texels) finite = finite && std::isfinite(c.r + c.g + c.b + c.a);
+            CHECK(finite);
+        }
+    CHECK_THROWS_AS(render("no-such-frame", 16), std::invalid_argument);
+    CHECK_THROWS_AS(render("final", 16, "no-such-camera"), std::invalid_argument);
+}
+
+TEST_CASE("the final frame is bit-identical for 1 and 2 threads") {
+    const RenderedFrame a = render("final", 96, "", 1);
+    const RenderedFrame b = render("final", 96, "", 2);
+    CHECK(a.color.texels == b.color.texels);
+    CHECK(a.depth.texels == b.depth.texels);
+}
