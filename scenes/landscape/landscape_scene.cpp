@@ -73,6 +73,7 @@ struct FrameSpec {
     bool water = true;
     bool trail = true;
     WaterOutput water_output = WaterOutput::blended;
+    const char* camera = "sheet";  // the frame's default camera
 };
 
 std::vector<FrameSpec> frame_specs() {
@@ -91,15 +92,20 @@ std::vector<FrameSpec> frame_specs() {
         {"water", "absorption, reflection, Fresnel and surface transmission without the trail (the sheet's figure 5c)",
          K::composite, C::oblique, T::absorbed, true, false},
         {"reflection-unclipped", "the reflection map without clipping: the terrain under the water shows (wrong)",
-         K::reflection_map, C::none},
+         K::reflection_map, C::none,
+         T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-discard", "the reflection map clipped in the fragment shader (discard behind the water plane)",
-         K::reflection_map, C::discard},
+         K::reflection_map, C::discard,
+         T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-oblique", "the reflection map clipped by the oblique near plane (nothing behind it is shaded)",
-         K::reflection_map, C::oblique},
+         K::reflection_map, C::oblique,
+         T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-depth-standard", "the reflection map's depth with the standard projection (discard clipping)",
-         K::reflection_depth, C::discard},
+         K::reflection_depth, C::discard,
+         T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-depth-oblique", "the reflection map's depth with the oblique projection: the skewed far plane",
-         K::reflection_depth, C::oblique},
+         K::reflection_depth, C::oblique,
+         T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"fresnel", "the water's Fresnel reflectance R (Schlick, R0 = 0.02) as grey", K::water_buffer, C::oblique,
          T::absorbed, true, false, WaterOutput::fresnel},
         {"water-add", "the water's source colour 0: add_color = R * reflected", K::water_buffer, C::oblique, T::absorbed,
@@ -199,7 +205,8 @@ public:
     }
     std::vector<NamedItem> frames() const override {
         std::vector<NamedItem> items;
-        for (const FrameSpec& f : frames_) items.push_back({f.name, f.description});
+        for (const FrameSpec& f : frames_)
+            items.push_back({f.name, std::string(f.description) + " [camera " + f.camera + "]"});
         return items;
     }
     std::vector<NamedItem> cameras() const override {
@@ -302,7 +309,11 @@ private:
     }
     Camera request_camera(const FrameRequest& req) const {
         if (req.custom_camera) return *req.custom_camera;
-        if (req.camera.empty()) return cameras_.front().camera;
+        if (req.camera.empty()) {
+            const std::string frame_camera = req.frame.empty() ? "sheet" : find_frame(req.frame).camera;
+            for (const NamedCamera& c : cameras_)
+                if (frame_camera == c.name) return c.camera;
+        }
         for (const NamedCamera& c : cameras_)
             if (req.camera == c.name) return c.camera;
         std::string list;
