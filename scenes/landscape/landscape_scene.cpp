@@ -113,7 +113,7 @@ std::vector<FrameSpec> frame_specs() {
         {"water-mul", "the water's source colour 1: mul_color = (1 - R) * (0.6, 0.8, 0.8)^1.5", K::water_buffer,
          C::oblique, T::absorbed, true, false, WaterOutput::mul_color},
         {"final-unclipped", "the final frame with an unclipped reflection map (wrong on purpose)", K::composite,
-         C::none},
+         C::none, T::absorbed, true, true, WaterOutput::blended, "grazing"},
     };
 }
 
