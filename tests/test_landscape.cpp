@@ -87,7 +87,8 @@ TEST_CASE("patch triangles face up (surface) or out of their patch (skirts), at 
             const GridVertex* v[3] = {&mesh.vertices[mesh.indices[t]], &mesh.vertices[mesh.indices[t + 1]],
                                       &mesh.vertices[mesh.indices[t + 2]]};
             glm::vec3 p[3];
-            for (int k = 0; k < 3; ++k) p[k] = glm::vec3(v[k]->i, f.at(int(v[k]->i), int(v[k]->j)) - v[k]->drop, v[k]->j);
+            for (int k = 0; k < 3; ++k)
+                p[k] = glm::vec3(v[k]->i, f.at(int(v[k]->i), int(v[k]->j)) - v[k]->drop, v[k]->j);
             const glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
             if (v[0]->drop == 0.0f && v[1]->drop == 0.0f && v[2]->drop == 0.0f) {
                 ++surface;
@@ -96,7 +97,7 @@ TEST_CASE("patch triangles face up (surface) or out of their patch (skirts), at 
             }
             ++skirt;
             const glm::vec3 mid = (p[0] + p[1] + p[2]) / 3.0f;
-            CHECK(std::abs(n.y) < 1e-3f * glm::length(n));  // vertical
+            CHECK(std::abs(n.y) < 1e-3f * glm::length(n));                                            // vertical
             CHECK(glm::dot(glm::vec2(n.x, n.z), glm::vec2(mid.x, mid.z) - glm::vec2(16.0f)) > 0.0f);  // outwards
         }
         CHECK(surface > 0);
@@ -112,8 +113,8 @@ TEST_CASE("frustum culling: a box in view is kept, one behind the camera is drop
     c.far_plane = 100.0f;
     const Frustum fr(c.projection(1.0f) * c.view());
     CHECK(fr.intersects({{-1, -1, -20}, {1, 1, -10}}));
-    CHECK_FALSE(fr.intersects({{-1, -1, 10}, {1, 1, 20}}));     // behind
-    CHECK_FALSE(fr.intersects({{-1, -1, -300}, {1, 1, -200}})); // beyond far
+    CHECK_FALSE(fr.intersects({{-1, -1, 10}, {1, 1, 20}}));      // behind
+    CHECK_FALSE(fr.intersects({{-1, -1, -300}, {1, 1, -200}}));  // beyond far
     CHECK(fr.intersects({{-500, -1, -50}, {500, 1, -40}}));      // straddles the sides
 }
 

@@ -24,13 +24,13 @@ struct Landmark {
 };
 
 struct HeightfieldParams {
-    int size_x = 2560, size_z = 2560;       // samples along x and z (1 world unit apart)
-    glm::vec2 origin{-1000.0f, -1500.0f};   // world (x, z) of sample (0, 0)
-    float height_scale = 100.0f;            // world height of a noise value of 1
-    float lacunarity = 2.01f;               // frequency ratio of successive octaves
-    float gain = 0.5f;                      // amplitude ratio of successive octaves
+    int size_x = 2560, size_z = 2560;      // samples along x and z (1 world unit apart)
+    glm::vec2 origin{-1000.0f, -1500.0f};  // world (x, z) of sample (0, 0)
+    float height_scale = 100.0f;           // world height of a noise value of 1
+    float lacunarity = 2.01f;              // frequency ratio of successive octaves
+    float gain = 0.5f;                     // amplitude ratio of successive octaves
     int octaves = 9;
-    float base_period = 420.0f;             // world units per lattice cell of the first octave
+    float base_period = 420.0f;  // world units per lattice cell of the first octave
     std::uint32_t seed = 499;
     std::vector<Landmark> landmarks;
 };

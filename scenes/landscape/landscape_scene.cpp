@@ -81,7 +81,8 @@ std::vector<FrameSpec> frame_specs() {
     using C = ReflectionClip;
     using T = TerrainOutput;
     return {
-        {"final", "the sheet's figure 1c: terrain, absorption, water with reflection and Fresnel, sky, rocket and trail",
+        {"final",
+         "the sheet's figure 1c: terrain, absorption, water with reflection and Fresnel, sky, rocket and trail",
          K::composite},
         {"terrain", "the terrain without absorption (no water surface): what lies under the water as if it were clear",
          K::composite, C::oblique, T::unabsorbed, false, false},
@@ -92,38 +93,24 @@ std::vector<FrameSpec> frame_specs() {
         {"water", "absorption, reflection, Fresnel and surface transmission without the trail (the sheet's figure 5c)",
          K::composite, C::oblique, T::absorbed, true, false},
         {"reflection-unclipped", "the reflection map without clipping: the terrain under the water shows (wrong)",
-         K::reflection_map, C::none,
-         T::absorbed, true, true, WaterOutput::blended, "grazing"},
+         K::reflection_map, C::none, T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-discard", "the reflection map clipped in the fragment shader (discard behind the water plane)",
-         K::reflection_map, C::discard,
-         T::absorbed, true, true, WaterOutput::blended, "grazing"},
+         K::reflection_map, C::discard, T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-oblique", "the reflection map clipped by the oblique near plane (nothing behind it is shaded)",
-         K::reflection_map, C::oblique,
-         T::absorbed, true, true, WaterOutput::blended, "grazing"},
+         K::reflection_map, C::oblique, T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-depth-standard", "the reflection map's depth with the standard projection (discard clipping)",
-         K::reflection_depth, C::discard,
-         T::absorbed, true, true, WaterOutput::blended, "grazing"},
+         K::reflection_depth, C::discard, T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-depth-oblique", "the reflection map's depth with the oblique projection: the skewed far plane",
-         K::reflection_depth, C::oblique,
-         T::absorbed, true, true, WaterOutput::blended, "grazing"},
+         K::reflection_depth, C::oblique, T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"fresnel", "the water's Fresnel reflectance R (Schlick, R0 = 0.02) as grey", K::water_buffer, C::oblique,
          T::absorbed, true, false, WaterOutput::fresnel},
-        {"water-add", "the water's source colour 0: add_color = R * reflected", K::water_buffer, C::oblique, T::absorbed,
-         true, false, WaterOutput::add_color},
+        {"water-add", "the water's source colour 0: add_color = R * reflected", K::water_buffer, C::oblique,
+         T::absorbed, true, false, WaterOutput::add_color},
         {"water-mul", "the water's source colour 1: mul_color = (1 - R) * (0.6, 0.8, 0.8)^1.5", K::water_buffer,
          C::oblique, T::absorbed, true, false, WaterOutput::mul_color},
         {"final-unclipped", "the final frame with an unclipped reflection map (wrong on purpose)", K::composite,
          C::none, T::absorbed, true, true, WaterOutput::blended, "grazing"},
     };
-}
-
-const char* clip_name(ReflectionClip c) {
-    switch (c) {
-        case ReflectionClip::none: return "none";
-        case ReflectionClip::discard: return "discard";
-        case ReflectionClip::oblique: return "oblique";
-    }
-    return "?";
 }
 
 struct NamedCamera {
@@ -177,11 +164,11 @@ struct BlackShader {
 
 // What one view (the camera or the mirrored camera) draws with.
 struct ViewSetup {
-    glm::mat4 view, projection;   // projection: the one rasterised with (oblique or standard)
-    glm::mat4 sky_inverse_vp;     // inverse(P_standard · view) for the sky's rays
-    glm::vec3 eye;                // the (mirrored) eye, for the sky
-    glm::vec3 real_eye;           // the camera's own eye (absorption)
-    glm::mat4 cull_vp;            // frustum the patches are culled against
+    glm::mat4 view, projection;  // projection: the one rasterised with (oblique or standard)
+    glm::mat4 sky_inverse_vp;    // inverse(P_standard · view) for the sky's rays
+    glm::vec3 eye;               // the (mirrored) eye, for the sky
+    glm::vec3 real_eye;          // the camera's own eye (absorption)
+    glm::mat4 cull_vp;           // frustum the patches are culled against
     std::optional<glm::vec4> keep_side;
     FrontFace front_face = FrontFace::ccw;
     bool mirrored = false;
@@ -192,8 +179,13 @@ struct ViewSetup {
 class LandscapeScene final : public Scene {
 public:
     LandscapeScene()
-        : setup_(landscape_setup()), field_(setup_.field), patches_(field_), textures_(make_terrain_textures()),
-          puff_(make_puff_texture()), frames_(frame_specs()), cameras_(scene_cameras(setup_)) {
+        : setup_(landscape_setup()),
+          field_(setup_.field),
+          patches_(field_),
+          textures_(make_terrain_textures()),
+          puff_(make_puff_texture()),
+          frames_(frame_specs()),
+          cameras_(scene_cameras(setup_)) {
         flight_ = rocket_flight();
         rocket_ = make_rocket(flight_);
     }
@@ -223,8 +215,8 @@ public:
         out.push_back({"P", "the camera's projection (GL clip volume)", m.projection});
         out.push_back({"R", "the mirror at the water plane: translate(0, 2h, 0) * scale(1, -1, 1)", m.mirror});
         out.push_back({"V_reflected", "V * R: the mirrored camera", m.view_reflected});
-        out.push_back({"P_oblique", "P with its near plane replaced by the water plane (Lengyel)",
-                       m.projection_oblique});
+        out.push_back(
+            {"P_oblique", "P with its near plane replaced by the water plane (Lengyel)", m.projection_oblique});
         out.push_back({"RVP_to_tex", "T(0.5) * S(0.5) * P_oblique * V_reflected", m.rvp_to_tex});
         NamedMatrix wp{"world_plane", "the water plane (n, d), oriented towards the camera", glm::mat4(1.0f), true,
                        m.world_plane};
@@ -486,16 +478,16 @@ private:
                     const glm::mat4& rvp_to_tex, const glm::vec3& eye, WaterOutput out) const {
         const Bounds b = field_.bounds();
         const float h = setup_.water_height;
-        const WaterVertex quad[4] = {{{b.lo.x, h, b.lo.z}}, {{b.lo.x, h, b.hi.z}}, {{b.hi.x, h, b.hi.z}},
-                                     {{b.hi.x, h, b.lo.z}}};
+        const WaterVertex quad[4] = {
+            {{b.lo.x, h, b.lo.z}}, {{b.lo.x, h, b.hi.z}}, {{b.hi.x, h, b.hi.z}}, {{b.hi.x, h, b.lo.z}}};
         const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
         Sampler clamp;
         clamp.wrap_s = clamp.wrap_t = Wrap::clamp_to_edge;
         clamp.min_filter = Filter::linear;
         clamp.mag_filter = Filter::linear;
         const glm::vec3 surface = glm::pow(glm::vec3(0.6f, 0.8f, 0.8f), glm::vec3(1.5f));
-        const WaterShader fs{&reflection, clamp,    &textures_, rvp_to_tex,  eye, h, 0.06f, surface,
-                             ReflectionLookup::point, out};
+        const WaterShader fs{
+            &reflection, clamp, &textures_, rvp_to_tex, eye, h, 0.06f, surface, ReflectionLookup::point, out};
         RenderState s;
         s.depth.test = true;
         s.raster.cull = CullFace::none;  // seen from above and from below
@@ -504,9 +496,9 @@ private:
                   WaterVertexShader{v.projection * v.view}, fs, s);
     }
 
-    void render_reflection(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip,
-                           const ShadowMap& shadow, const FrameRequest& req, Image2D<glm::vec4>& color,
-                           Image2D<float>& depth, PassStats& stats) const {
+    void render_reflection(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip, const ShadowMap& shadow,
+                           const FrameRequest& req, Image2D<glm::vec4>& color, Image2D<float>& depth,
+                           PassStats& stats) const {
         const ViewSetup v = mirrored_view(m, cam, clip);
         RenderPass pass(Framebuffer{&color, &depth}, req.threads);
         pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);

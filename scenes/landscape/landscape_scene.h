@@ -23,9 +23,9 @@ namespace rk {
 
 // How the reflection pass keeps what lies behind the mirror out of the reflection map.
 enum class ReflectionClip : std::uint8_t {
-    none,      // not at all: the terrain under the water shows in the reflection (wrong, for the figure)
-    discard,   // fragment shader: discard when dot((world, 1), water_plane) < 0
-    oblique,   // the projection's near plane is the water plane (Lengyel): clipped before shading
+    none,     // not at all: the terrain under the water shows in the reflection (wrong, for the figure)
+    discard,  // fragment shader: discard when dot((world, 1), water_plane) < 0
+    oblique,  // the projection's near plane is the water plane (Lengyel): clipped before shading
 };
 
 // The scene's numbers (docs/landscape.md lists where each comes from).
@@ -33,7 +33,7 @@ struct LandscapeSetup {
     HeightfieldParams field;
     float water_height = 30.0f;
     glm::vec3 sun_direction = glm::normalize(glm::vec3(-0.5f, -0.8f, 0.9f));  // propagation
-    Camera camera;  // the sheet's
+    Camera camera;                                                            // the sheet's
     int shadow_map_size = 2048;
 };
 LandscapeSetup landscape_setup();

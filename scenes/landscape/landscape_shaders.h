@@ -28,16 +28,16 @@ namespace rk {
 // The sun and the sky's light, shared by terrain and rocket.
 struct SunLight {
     glm::vec3 direction{0.0f, -1.0f, 0.0f};  // propagation direction (unit)
-    glm::vec3 irradiance{1.0f};               // on a surface facing the sun
-    glm::vec3 ambient{0.0f};                  // sky light on an upward surface
+    glm::vec3 irradiance{1.0f};              // on a surface facing the sun
+    glm::vec3 ambient{0.0f};                 // sky light on an upward surface
 };
 
 // What a terrain fragment writes (one per frame of the scene, and per AOV).
 enum class TerrainOutput : std::uint8_t {
-    absorbed,      // lit colour × T(d_eye + d_sun): the final terrain
-    unabsorbed,    // lit colour, as if the water were clear
-    path_length,   // d_eye + d_sun as false colour (blue 0 → green → yellow → red 60 units)
-    path_value,    // (d_eye, d_sun, d_eye + d_sun, 1) for the EXR channels
+    absorbed,     // lit colour × T(d_eye + d_sun): the final terrain
+    unabsorbed,   // lit colour, as if the water were clear
+    path_length,  // d_eye + d_sun as false colour (blue 0 → green → yellow → red 60 units)
+    path_value,   // (d_eye, d_sun, d_eye + d_sun, 1) for the EXR channels
 };
 
 // The false-colour ramp of the path-length frame: s/60 through blue, cyan, green, yellow, red.
@@ -135,8 +135,8 @@ struct TerrainShader {
             // Slope-scaled: the bias grows where the sun grazes the surface (shadow_bias.h).
             const float bias = shadow_bias * (1.0f + 3.0f * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)));
             const float visibility = shadow_visibility(shadow->depth, shadow_sampler, 2, in.shadow_coord, bias);
-            const glm::vec3 light = sun.irradiance * (std::max(n_dot_l, 0.0f) * visibility) +
-                                    sun.ambient * (0.5f + 0.5f * n.y);
+            const glm::vec3 light =
+                sun.irradiance * (std::max(n_dot_l, 0.0f) * visibility) + sun.ambient * (0.5f + 0.5f * n.y);
             const glm::vec3 lit = albedo * light;
             // Absorption: the camera ray's and the sun ray's submerged lengths.
             const float d_eye = underwater_length_to_eye(in.world, eye, water_height);
@@ -145,9 +145,15 @@ struct TerrainShader {
                 case TerrainOutput::absorbed:
                     o.color0 = glm::vec4(lit * transmittance(sigma_t, d_eye + d_sun), 1.0f);
                     break;
-                case TerrainOutput::unabsorbed: o.color0 = glm::vec4(lit, 1.0f); break;
-                case TerrainOutput::path_length: o.color0 = glm::vec4(false_colour(d_eye + d_sun), 1.0f); break;
-                case TerrainOutput::path_value: o.color0 = glm::vec4(d_eye, d_sun, d_eye + d_sun, 1.0f); break;
+                case TerrainOutput::unabsorbed:
+                    o.color0 = glm::vec4(lit, 1.0f);
+                    break;
+                case TerrainOutput::path_length:
+                    o.color0 = glm::vec4(false_colour(d_eye + d_sun), 1.0f);
+                    break;
+                case TerrainOutput::path_value:
+                    o.color0 = glm::vec4(d_eye, d_sun, d_eye + d_sun, 1.0f);
+                    break;
             }
         }
     }
@@ -177,7 +183,7 @@ struct SkyColors {
     glm::vec3 zenith{0.10f, 0.19f, 0.50f};   // linear; the figure's sky is about sRGB (95, 125, 190) high up
     glm::vec3 horizon{0.38f, 0.50f, 0.75f};  // and (165, 185, 225) at the horizon
     glm::vec3 sun{30.0f, 28.0f, 24.0f};
-    float sun_cos_radius = 0.99996f;         // cos 0.5°
+    float sun_cos_radius = 0.99996f;  // cos 0.5°
 };
 
 // The view ray through the pixel: the point at NDC (x, y, 1) taken back to world space by
@@ -239,17 +245,17 @@ struct WaterShader {
     glm::mat4 rvp_to_tex;                  // T(½)·S(½)·P_oblique·V_reflected
     glm::vec3 eye;
     float water_height;
-    float wave_strength;                   // 0 = flat mirror
-    glm::vec3 surface_transmission;        // (0.6, 0.8, 0.8)^1.5
+    float wave_strength;             // 0 = flat mirror
+    glm::vec3 surface_transmission;  // (0.6, 0.8, 0.8)^1.5
     ReflectionLookup lookup;
     WaterOutput output;
 
     void operator()(const FragmentQuad<WaterVaryings>& q, FragmentQuadOut& out) const {
         glm::vec2 w[4];
         for (int k = 0; k < 4; ++k) w[k] = glm::vec2(q.in[k].world.x, q.in[k].world.z) / textures->wave_period;
-        const float lw = texture_lambda(sampler_waves(), lod_from_derivatives({textures->waves.width(),
-                                                                                textures->waves.height()},
-                                                                               dFdx(w), dFdy(w)));
+        const float lw =
+            texture_lambda(sampler_waves(),
+                           lod_from_derivatives({textures->waves.width(), textures->waves.height()}, dFdx(w), dFdy(w)));
         for (int k = 0; k < 4; ++k) {
             if (q.is_helper(k)) continue;
             const glm::vec3 p = q.in[k].world;
@@ -262,8 +268,8 @@ struct WaterShader {
             const float cos_theta = std::clamp(glm::dot(nv, v), 0.0f, 1.0f);
             const float r = schlick_fresnel(cos_theta, water_fresnel_r0);
             const glm::vec3 dir = glm::reflect(-v, nv);
-            const glm::vec4 h = lookup == ReflectionLookup::point ? rvp_to_tex * glm::vec4(p, 1.0f)
-                                                                  : rvp_to_tex * glm::vec4(dir, 0.0f);
+            const glm::vec4 h =
+                lookup == ReflectionLookup::point ? rvp_to_tex * glm::vec4(p, 1.0f) : rvp_to_tex * glm::vec4(dir, 0.0f);
             const glm::vec2 st = glm::vec2(h) / h.w;
             const glm::vec3 reflected(sample_bilinear(*reflection, sampler, st));
             const glm::vec3 add = r * reflected;
@@ -274,9 +280,15 @@ struct WaterShader {
                     o.color0 = glm::vec4(add, 0.0f);
                     o.color1 = glm::vec4(mul, 1.0f);
                     break;
-                case WaterOutput::fresnel: o.color0 = glm::vec4(glm::vec3(r), 1.0f); break;
-                case WaterOutput::add_color: o.color0 = glm::vec4(add, 1.0f); break;
-                case WaterOutput::mul_color: o.color0 = glm::vec4(mul, 1.0f); break;
+                case WaterOutput::fresnel:
+                    o.color0 = glm::vec4(glm::vec3(r), 1.0f);
+                    break;
+                case WaterOutput::add_color:
+                    o.color0 = glm::vec4(add, 1.0f);
+                    break;
+                case WaterOutput::mul_color:
+                    o.color0 = glm::vec4(mul, 1.0f);
+                    break;
             }
         }
     }

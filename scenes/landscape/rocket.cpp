@@ -19,8 +19,8 @@ TriangleMesh make_rocket(const RocketFlight& flight) {
     const float l = flight.length, r = 0.09f * l;
     TriangleMesh m = make_cylinder(r, 0.62f * l, 24);
     // Nose: a sphere stretched along +y into an ogive-like ellipsoid on top of the body.
-    m.append(transformed(make_sphere(1.0f, 24, 12), glm::scale(glm::translate(glm::mat4(1.0f), {0, 0.62f * l, 0}),
-                                                               {r, 0.38f * l, r})));
+    m.append(transformed(make_sphere(1.0f, 24, 12),
+                         glm::scale(glm::translate(glm::mat4(1.0f), {0, 0.62f * l, 0}), {r, 0.38f * l, r})));
     // Three fins at the tail, 120° apart.
     for (int k = 0; k < 3; ++k) {
         const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::two_pi<float>() * float(k) / 3.0f, {0, 1, 0});

@@ -69,8 +69,8 @@ void TerrainPatches::build(const PatchSelection& sel, TerrainMesh& mesh) const {
         // (i, j) → (i, j+1) → (i+1, j) is counter-clockwise seen from +y: (0,0,1) × (1,0,0) = (0,1,0).
         for (int b = 0; b < n; ++b)
             for (int a = 0; a < n; ++a) {
-                const std::uint32_t q[6] = {id(a, b), id(a, b + 1), id(a + 1, b), id(a + 1, b), id(a, b + 1),
-                                            id(a + 1, b + 1)};
+                const std::uint32_t q[6] = {id(a, b),     id(a, b + 1), id(a + 1, b),
+                                            id(a + 1, b), id(a, b + 1), id(a + 1, b + 1)};
                 mesh.indices.insert(mesh.indices.end(), q, q + 6);
             }
         // Skirts: for a border edge A → B with its dropped copies A', B', the triangles
@@ -90,10 +90,10 @@ void TerrainPatches::build(const PatchSelection& sel, TerrainMesh& mesh) const {
             }
         };
         if (!sel.skirts) continue;
-        skirt(0, 0, 1, 0);  // j = j0, outward −z
-        skirt(n, 0, 0, 1);  // i = i1, outward +x
-        skirt(n, n, -1, 0); // j = j1, outward +z
-        skirt(0, n, 0, -1); // i = i0, outward −x
+        skirt(0, 0, 1, 0);   // j = j0, outward −z
+        skirt(n, 0, 0, 1);   // i = i1, outward +x
+        skirt(n, n, -1, 0);  // j = j1, outward +z
+        skirt(0, n, 0, -1);  // i = i0, outward −x
     }
 }
 

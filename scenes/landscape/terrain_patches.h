@@ -32,11 +32,11 @@ struct TerrainMesh {
 };
 
 struct PatchSelection {
-    glm::mat4 view_projection{1.0f};        // frustum to cull against
-    glm::vec3 lod_eye{0.0f};                // distances for the level of detail are measured from here
-    std::optional<glm::vec4> keep_side;     // skip patches entirely on this plane's negative side
-    float lod_distance = 110.0f;            // full resolution within this distance, half up to twice it, …
-    bool cull = true;                       // false: every patch (the shadow map)
+    glm::mat4 view_projection{1.0f};     // frustum to cull against
+    glm::vec3 lod_eye{0.0f};             // distances for the level of detail are measured from here
+    std::optional<glm::vec4> keep_side;  // skip patches entirely on this plane's negative side
+    float lod_distance = 110.0f;         // full resolution within this distance, half up to twice it, …
+    bool cull = true;                    // false: every patch (the shadow map)
     // Skirts hang down from the patch borders inside the ground, where only a camera above the
     // ground never sees them. The mirrored camera of the reflection pass is under the ground
     // (its eye is the real one mirrored at the water): it would see them as walls, so that pass
@@ -61,8 +61,8 @@ public:
 
 private:
     struct Patch {
-        int i0, j0;       // first sample; the patch spans [i0, i0 + quads] × [j0, j0 + quads]
-        Bounds bounds;    // world box (heights from the samples)
+        int i0, j0;     // first sample; the patch spans [i0, i0 + quads] × [j0, j0 + quads]
+        Bounds bounds;  // world box (heights from the samples)
     };
     const Heightfield& field_;
     int quads_;
