@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 namespace rk {
@@ -178,14 +180,7 @@ struct ViewSetup {
 
 class LandscapeScene final : public Scene {
 public:
-    LandscapeScene()
-        : setup_(landscape_setup()),
-          field_(setup_.field),
-          patches_(field_),
-          textures_(make_terrain_textures()),
-          puff_(make_puff_texture()),
-          frames_(frame_specs()),
-          cameras_(scene_cameras(setup_)) {
+    LandscapeScene() : setup_(landscape_setup()), frames_(frame_specs()), cameras_(scene_cameras(setup_)) {
         flight_ = rocket_flight();
         rocket_ = make_rocket(flight_);
     }
@@ -340,13 +335,13 @@ private:
     }
 
     ShadowMap render_shadow_map(const Camera& cam, int size, int threads, PassStats& stats) const {
-        ShadowMap map = make_shadow_map(size, directional_light_matrices(setup_.sun_direction, field_.bounds()));
+        ShadowMap map = make_shadow_map(size, directional_light_matrices(setup_.sun_direction, assets().bounds));
         TerrainMesh mesh;
         PatchSelection sel;
         sel.cull = false;
         sel.lod_eye = cam.eye;
         sel.lod_distance = 110.0f;  // as the camera pass: casters and receivers are the same triangles
-        patches_.build(sel, mesh);
+        assets().patches.build(sel, mesh);
         ShadowPass pass(map, {}, CullFace::none, threads);
         // The displaced grid as positions (the shadow pass takes any vertex with a position).
         struct Position {
@@ -355,8 +350,8 @@ private:
         std::vector<Position> positions(mesh.vertices.size());
         for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
             const GridVertex& v = mesh.vertices[k];
-            const glm::vec2 xz = field_.world_xz(v.i, v.j);
-            positions[k].position = {xz.x, field_.at(int(v.i), int(v.j)) - v.drop, xz.y};
+            const glm::vec2 xz = assets().field.world_xz(v.i, v.j);
+            positions[k].position = {xz.x, assets().field.at(int(v.i), int(v.j)) - v.drop, xz.y};
         }
         pass.draw(std::span<const Position>(positions), std::span<const std::uint32_t>(mesh.indices));
         pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices));
@@ -398,7 +393,7 @@ private:
         sel.lod_eye = cam.eye;  // the real camera decides the detail, also for its reflection
         sel.keep_side = v.keep_side;
         sel.skirts = !v.mirrored;
-        patches_.build(sel, mesh);
+        assets().patches.build(sel, mesh);
     }
 
     RenderState opaque_state(const ViewSetup& v) const {
@@ -412,7 +407,7 @@ private:
     template <bool Discard>
     TerrainShader<Discard> terrain_shader(const ViewSetup& v, const ShadowMap& shadow, TerrainOutput out) const {
         TerrainShader<Discard> fs{};
-        fs.textures = &textures_;
+        fs.textures = &assets().textures;
         fs.sampler = terrain_sampler();
         fs.shadow = &shadow;
         fs.shadow_sampler = ShadowSampler{};
@@ -428,7 +423,7 @@ private:
 
     void draw_terrain(RenderPass& pass, const ViewSetup& v, const TerrainMesh& mesh, const ShadowMap& shadow,
                       TerrainOutput out, bool discard) const {
-        const TerrainVertexShader vs{&field_, v.projection * v.view, shadow.world_to_texture()};
+        const TerrainVertexShader vs{&assets().field, v.projection * v.view, shadow.world_to_texture()};
         const auto vertices = std::span<const GridVertex>(mesh.vertices);
         const auto indices = std::span<const std::uint32_t>(mesh.indices);
         if (discard)
@@ -438,7 +433,7 @@ private:
     }
 
     void draw_terrain_black(RenderPass& pass, const ViewSetup& v, const TerrainMesh& mesh) const {
-        const TerrainVertexShader vs{&field_, v.projection * v.view, glm::mat4(1.0f)};
+        const TerrainVertexShader vs{&assets().field, v.projection * v.view, glm::mat4(1.0f)};
         pass.draw(std::span<const GridVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices), vs,
                   BlackShader{}, opaque_state(v));
     }
@@ -463,7 +458,8 @@ private:
         std::vector<Particle> particles = rocket_trail(flight_, 700, time, 5u);
         sort_back_to_front(particles, v.view);
         ParticleBuffers buffers;
-        const ParticleFragmentShader fs{&puff_, puff_sampler(), rocket_smoke_color, ParticleOutput::premultiplied_mix};
+        const ParticleFragmentShader fs{&assets().puff, puff_sampler(), rocket_smoke_color,
+                                        ParticleOutput::premultiplied_mix};
         const glm::mat4 vp = v.projection * v.view;
         if (v.discard)  // the discard variant clips the trail too, as the oblique plane does
             draw_particles(pass, particles, v.view, vp,
@@ -476,7 +472,7 @@ private:
     // The water plane: one quad over the whole terrain at y = h.
     void draw_water(RenderPass& pass, const ViewSetup& v, const Image2D<glm::vec4>& reflection,
                     const glm::mat4& rvp_to_tex, const glm::vec3& eye, WaterOutput out) const {
-        const Bounds b = field_.bounds();
+        const Bounds b = assets().bounds;
         const float h = setup_.water_height;
         const WaterVertex quad[4] = {
             {{b.lo.x, h, b.lo.z}}, {{b.lo.x, h, b.hi.z}}, {{b.hi.x, h, b.hi.z}}, {{b.hi.x, h, b.lo.z}}};
@@ -486,8 +482,8 @@ private:
         clamp.min_filter = Filter::linear;
         clamp.mag_filter = Filter::linear;
         const glm::vec3 surface = glm::pow(glm::vec3(0.6f, 0.8f, 0.8f), glm::vec3(1.5f));
-        const WaterShader fs{
-            &reflection, clamp, &textures_, rvp_to_tex, eye, h, 0.06f, surface, ReflectionLookup::point, out};
+        const WaterShader fs{&reflection, clamp,   &assets().textures,      rvp_to_tex, eye, h,
+                             0.06f,       surface, ReflectionLookup::point, out};
         RenderState s;
         s.depth.test = true;
         s.raster.cull = CullFace::none;  // seen from above and from below
@@ -523,7 +519,7 @@ private:
         pass.clear(glm::vec4(std::numeric_limits<float>::infinity()), 1.0f);
         TerrainMesh mesh;
         select_patches(v, cam, mesh);
-        const TerrainVertexShader vs{&field_, v.projection * v.view, glm::mat4(1.0f)};
+        const TerrainVertexShader vs{&assets().field, v.projection * v.view, glm::mat4(1.0f)};
         pass.draw(std::span<const GridVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices), vs,
                   HeightShader{v.discard, v.clip_plane}, opaque_state(v));
         pass.finish();
@@ -558,11 +554,29 @@ private:
         }
     }
 
+    // The height field, its patches and the textures take seconds to build: they are made on
+    // the first render, not when the scene is listed (every command builds the scene list).
+    struct Assets {
+        explicit Assets(const HeightfieldParams& p)
+            : field(p),
+              bounds(field.bounds()),
+              patches(field),
+              textures(make_terrain_textures()),
+              puff(make_puff_texture()) {}
+        Heightfield field;
+        Bounds bounds;  // of the whole terrain
+        TerrainPatches patches;
+        TerrainTextures textures;
+        Texture2D<glm::vec4> puff;
+    };
+    const Assets& assets() const {
+        std::call_once(assets_once_, [&] { assets_ = std::make_unique<const Assets>(setup_.field); });
+        return *assets_;
+    }
+
     LandscapeSetup setup_;
-    Heightfield field_;
-    TerrainPatches patches_;
-    TerrainTextures textures_;
-    Texture2D<glm::vec4> puff_;
+    mutable std::once_flag assets_once_;
+    mutable std::unique_ptr<const Assets> assets_;
     std::vector<FrameSpec> frames_;
     std::vector<NamedCamera> cameras_;
     RocketFlight flight_;
