@@ -1,6 +1,7 @@
 # scenes/: built-in scenes, and model input (scenes/model_input/: glTF and OBJ to rk::Model).
 file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/model_input/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/model_input/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/landscape/*.cpp)
 add_library(rasterkit_scenes STATIC ${SCENES_SOURCES})
 add_subdirectory(image_files)
 target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm PRIVATE rasterkit_image_files)

@@ -37,12 +37,13 @@ CommandLine::CommandLine() {
     figures = add_figures_command(app, figures_args);
     info = add_info_command(app, info_args);
     bench = add_bench_command(app, bench_args);
+    matrices = add_matrices_command(app, matrices_args);
 }
 
 std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* const* argv, std::ostream& out,
                                       std::ostream& err) {
     if (argc <= 1) {
-        err << "rasterkit: a command is needed: render, scenes, figures, info or bench (see rasterkit --help)\n";
+        err << "rasterkit: a command is needed: render, scenes, figures, info, matrices or bench (see rasterkit --help)\n";
         return exit_usage_error;
     }
     try {
@@ -74,6 +75,7 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
         if (*cl.figures) run_figures(cl.figures_args);
         if (*cl.info) run_info(cl.info_args);
         if (*cl.bench) run_bench(cl.bench_args);
+        if (*cl.matrices) run_matrices(cl.matrices_args);
         return exit_success;
     } catch (const UsageError& e) {
         err << "rasterkit: " << e.what() << "\n";

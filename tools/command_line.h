@@ -17,11 +17,13 @@ struct CommandLine {
     FiguresArgs figures_args;
     InfoArgs info_args;
     BenchArgs bench_args;
+    MatricesArgs matrices_args;
     CLI::App* render = nullptr;
     CLI::App* scenes = nullptr;
     CLI::App* figures = nullptr;
     CLI::App* info = nullptr;
     CLI::App* bench = nullptr;
+    CLI::App* matrices = nullptr;
 
     CommandLine();
     CommandLine(const CommandLine&) = delete;

@@ -65,5 +65,13 @@ struct BenchArgs {
 };
 CLI::App* add_bench_command(CLI::App& app, BenchArgs& args);
 void run_bench(const BenchArgs& args);
+// rasterkit matrices --scene NAME — the matrices a scene's passes use for one camera.
+struct MatricesArgs {
+    std::string scene;
+    std::string camera;
+    std::string size = "512x512";
+};
+CLI::App* add_matrices_command(CLI::App& app, MatricesArgs& args);
+void run_matrices(const MatricesArgs& args);
 
 }  // namespace rk::cli

@@ -3,6 +3,7 @@
 //   rasterkit scenes                                                          the built-in scenes
 //   rasterkit figures  --out DIR                                              every named frame
 //   rasterkit info     FILE                                                   what a model holds
+//   rasterkit matrices --scene NAME [--camera NAME]                           a scene's matrices
 // Exit status: 0 success, 1 input/output error, 2 usage error (tools/cli_errors.h), 128 + N when
 // stopped by signal N (SIGINT, SIGTERM, SIGHUP) — without leaving a partial or temporary file.
 // Errors are one line on stderr; success prints nothing but what a command is asked to show.
