@@ -1,6 +1,6 @@
 #include "scenes/landscape/heightfield.h"
 
-#include "scenes/particles.h"  // noise::value_noise
+#include "scenes/noise.h"
 
 #include <cmath>
 #include <thread>

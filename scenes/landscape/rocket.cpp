@@ -1,5 +1,7 @@
 #include "scenes/landscape/rocket.h"
 
+#include "scenes/noise.h"
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 

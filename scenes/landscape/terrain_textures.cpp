@@ -1,6 +1,6 @@
 #include "scenes/landscape/terrain_textures.h"
 
-#include "scenes/particles.h"  // noise::value_noise, hash01
+#include "scenes/noise.h"
 
 #include <cmath>
 
