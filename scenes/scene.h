@@ -62,6 +62,23 @@ struct NamedItem {
     std::string description;
 };
 
+// A scene's camera in its table of cameras.
+struct NamedCamera {
+    const char* name;
+    const char* description;
+    Camera camera;
+};
+std::vector<NamedItem> camera_items(std::span<const NamedCamera> cameras);
+
+// The items of a scene's frame table whose rows name their default camera (name, description,
+// camera): "description [camera NAME]".
+template <class FrameRow>
+std::vector<NamedItem> frame_items(std::span<const FrameRow> rows) {
+    std::vector<NamedItem> items;
+    for (const FrameRow& f : rows) items.push_back({f.name, std::string(f.description) + " [camera " + f.camera + "]"});
+    return items;
+}
+
 // A matrix or a vector (a plane, a point) a scene uses for a camera, for `rasterkit matrices`.
 struct NamedMatrix {
     std::string name;

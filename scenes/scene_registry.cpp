@@ -35,4 +35,10 @@ std::unique_ptr<Scene> find_scene(const std::string& name) {
     return nullptr;
 }
 
+std::vector<NamedItem> camera_items(std::span<const NamedCamera> cameras) {
+    std::vector<NamedItem> items;
+    for (const NamedCamera& c : cameras) items.push_back({c.name, c.description});
+    return items;
+}
+
 }  // namespace rk

@@ -370,12 +370,6 @@ std::vector<FrameSpec> frame_specs(const ShadowSceneSetup& setup) {
     };
 }
 
-struct NamedCamera {
-    const char* name;
-    const char* description;
-    Camera camera;
-};
-
 std::vector<NamedCamera> scene_cameras(const ShadowSceneSetup& setup) {
     Camera closeup;
     closeup.eye = {0.0f, 9.0f, 16.0f};
@@ -409,17 +403,8 @@ public:
     std::string description() const override {
         return "the course's shadow-mapping scene: spot light, shadow map, bias, PCF (the exercise's first task)";
     }
-    std::vector<NamedItem> frames() const override {
-        std::vector<NamedItem> items;
-        for (const FrameSpec& f : frames_)
-            items.push_back({f.name, std::string(f.description) + " [camera " + f.camera + "]"});
-        return items;
-    }
-    std::vector<NamedItem> cameras() const override {
-        std::vector<NamedItem> items;
-        for (const NamedCamera& c : cameras_) items.push_back({c.name, c.description});
-        return items;
-    }
+    std::vector<NamedItem> frames() const override { return frame_items(std::span<const FrameSpec>(frames_)); }
+    std::vector<NamedItem> cameras() const override { return camera_items(cameras_); }
 
     RenderedFrame render(const FrameRequest& req) const override {
         const FrameSpec& spec = find_frame(req.frame);

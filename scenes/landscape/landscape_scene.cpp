@@ -115,12 +115,6 @@ std::vector<FrameSpec> frame_specs() {
     };
 }
 
-struct NamedCamera {
-    const char* name;
-    const char* description;
-    Camera camera;
-};
-
 std::vector<NamedCamera> scene_cameras(const LandscapeSetup& setup) {
     Camera under = setup.camera;
     under.eye = {300.0f, 22.0f, 560.0f};
@@ -190,17 +184,8 @@ public:
         return "terrain, lake with planar reflection (three clipping ways), absorption, sky, rocket and trail "
                "(the exercise's third task)";
     }
-    std::vector<NamedItem> frames() const override {
-        std::vector<NamedItem> items;
-        for (const FrameSpec& f : frames_)
-            items.push_back({f.name, std::string(f.description) + " [camera " + f.camera + "]"});
-        return items;
-    }
-    std::vector<NamedItem> cameras() const override {
-        std::vector<NamedItem> items;
-        for (const NamedCamera& c : cameras_) items.push_back({c.name, c.description});
-        return items;
-    }
+    std::vector<NamedItem> frames() const override { return frame_items(std::span<const FrameSpec>(frames_)); }
+    std::vector<NamedItem> cameras() const override { return camera_items(cameras_); }
 
     std::vector<NamedMatrix> matrices(const FrameRequest& req) const override {
         const Camera cam = request_camera(req);
@@ -288,26 +273,14 @@ public:
 private:
     static float aspect(const FrameRequest& req) { return float(req.width) / float(req.height); }
 
-    const FrameSpec& find_frame(const std::string& name) const {
-        if (name.empty()) return frames_.front();
-        for (const FrameSpec& f : frames_)
-            if (name == f.name) return f;
-        std::string list;
-        for (const FrameSpec& f : frames_) list += (list.empty() ? "" : ", ") + std::string(f.name);
-        throw std::invalid_argument("scene 'landscape' has no frame '" + name + "' (frames: " + list + ")");
+    const FrameSpec& find_frame(const std::string& frame) const {
+        return frames_[find_named(frames(), frame, "frame", name())];
     }
+    // The frame's own camera unless another is asked for by name or given.
     Camera request_camera(const FrameRequest& req) const {
         if (req.custom_camera) return *req.custom_camera;
-        if (req.camera.empty()) {
-            const std::string frame_camera = req.frame.empty() ? "sheet" : find_frame(req.frame).camera;
-            for (const NamedCamera& c : cameras_)
-                if (frame_camera == c.name) return c.camera;
-        }
-        for (const NamedCamera& c : cameras_)
-            if (req.camera == c.name) return c.camera;
-        std::string list;
-        for (const NamedCamera& c : cameras_) list += (list.empty() ? "" : ", ") + std::string(c.name);
-        throw std::invalid_argument("scene 'landscape' has no camera '" + req.camera + "' (cameras: " + list + ")");
+        const std::string camera = req.camera.empty() ? std::string(find_frame(req.frame).camera) : req.camera;
+        return cameras_[find_named(cameras(), camera, "camera", name())].camera;
     }
 
     // Where the rocket flies: placed so that the camera of the sheet sees it where the figure has

@@ -10,6 +10,8 @@
 #include "oracle/gl_oracle.h"
 #include "oracle/gl_oracle_shaders.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -202,9 +204,24 @@ private:
     bool made_current_ = false;
 };
 
+// Keeps Mesa's GL driver mapped until the process ends. libEGL_mesa dlopens it for the display
+// and dlcloses it again at exit; the driver leaves two 56-byte blocks behind, and once it is
+// unmapped LeakSanitizer can no longer name the module they came from ("<unknown module>"), so
+// tests/sanitizers/lsan.supp could not suppress exactly them. dlopen with RTLD_NODELETE on the
+// same file marks it never to be unloaded; nothing else changes (the driver is loaded anyway).
+void keep_gl_driver_loaded() {
+    static const bool done = [] {
+        for (const char* path : {"/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", "/usr/lib/dri/swrast_dri.so"})
+            if (dlopen(path, RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE)) return true;
+        return false;
+    }();
+    (void)done;
+}
+
 }  // namespace
 
 void GlOracle::Impl::create_context() {
+    keep_gl_driver_loaded();
     const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!has_extension(client_extensions, "EGL_MESA_platform_surfaceless"))
         throw std::runtime_error(
