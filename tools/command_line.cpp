@@ -26,6 +26,14 @@ std::string command_name(const CLI::App& app) {
     return "rasterkit";
 }
 
+// CLI11's messages quote the arguments as given, and an argument may hold a newline or another
+// control character: the message stays one line (found by tests/fuzz/fuzz_cli).
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    return s;
+}
+
 }  // namespace
 
 CommandLine::CommandLine() {
@@ -61,7 +69,7 @@ std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* con
             err << *unknown << "\n";
         } else {
             const std::string where = command_name(cl.app);
-            err << where << ": " << e.what() << " (see " << where << " --help)\n";
+            err << where << ": " << one_line(e.what()) << " (see " << where << " --help)\n";
         }
         return exit_usage_error;
     }

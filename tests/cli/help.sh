@@ -31,5 +31,6 @@ expect_error 2 "a command is needed" "no command"
 expect_error 2 "unknown command 'paint'" "unknown command" paint
 expect_error 2 "--bogus" "unknown flag" render --bogus --out "$SCRATCH/out/x.png"
 expect_error 2 "--out is required" "render without --out" render
+expect_error 2 "were not expected" "an unexpected argument holding a newline stays one line" figures - "" $'\n' -o ""
 
 finish
