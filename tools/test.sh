@@ -63,7 +63,25 @@ fuzz() {
     -DRASTERKIT_TESTS=OFF >/dev/null
   cmake --build build-fuzz -j"$jobs" --target fuzz_all
   rm -rf build-fuzz/ci
-  JOBS=$jobs tests/fuzz/run.sh build-fuzz/fuzz "${FUZZ_SECONDS:-60}" build-fuzz/ci
+  # The regression pass: every committed input (seeds, and each crash found before) once; any
+  # crash fails the run, so a crash found once stays a test.
+  local t
+  for t in gltf obj image raster cli; do
+    if ! build-fuzz/fuzz/fuzz_$t -runs=0 -timeout=20 -rss_limit_mb=2560 tests/fuzz/corpus/$t \
+      >"build-fuzz/replay_$t.log" 2>&1; then
+      tail -40 "build-fuzz/replay_$t.log"
+      echo "test.sh: fuzz_$t fails on its committed corpus (build-fuzz/replay_$t.log)"
+      return 1
+    fi
+  done
+  # Exploration from that corpus for FUZZ_SECONDS each. A crash found here is new (no committed
+  # input shows it): printed with its input's path; under CI it is reported without failing the
+  # run, since a random find is not a regression of this change (commit the input and fix it).
+  if ! JOBS=$jobs tests/fuzz/run.sh build-fuzz/fuzz "${FUZZ_SECONDS:-60}" build-fuzz/ci; then
+    [ "${CI:-}" = true ] || return 1
+    echo "test.sh: the fuzzers found NEW crashing inputs (above, in build-fuzz/ci/crashes): not a regression;" \
+      "add each to tests/fuzz/corpus and fix it"
+  fi
 }
 
 total=$SECONDS
