@@ -6,9 +6,15 @@ add_library(rasterkit_scenes STATIC ${SCENES_SOURCES})
 add_subdirectory(image_files)
 target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm PRIVATE rasterkit_image_files)
 
-# Model input: glTF JSON is parsed once with nlohmann::json and converted by our own code
-# (scenes/model_input/gltf_*.cpp); OBJ is triangulated by tinyobjloader, a compiled library.
+# Model input: tinygltf parses a glTF file once (header-only: scenes/model_input/gltf_parse.cpp
+# compiles its implementation with the switches below; the TinyGLTF package's prebuilt library is
+# not linked, so that only this configuration exists; its JSON is nlohmann::json). Our code checks
+# and converts the result (scenes/model_input/gltf_*.cpp). OBJ is read by tinyobjloader.
+find_package(TinyGLTF CONFIG REQUIRED)  # for its header: TinyGLTF::TinyGLTF is not linked
+get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_compile_definitions(rasterkit_scenes PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader)

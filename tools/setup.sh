@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   g++ cmake make pkg-config
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
-  nlohmann-json3-dev libtinyobjloader-dev
+  libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang-14 libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of the fuzz targets (tests/fuzz)

@@ -14,49 +14,23 @@ namespace {
 // Accessors with no bufferView are all zeros (plus sparse substitutions); this caps them.
 constexpr std::size_t max_zero_accessor_elements = std::size_t(1) << 24;
 
-const char* component_type_name(int type) {
-    switch (type) {
-        case component_byte:
-            return "BYTE";
-        case component_unsigned_byte:
-            return "UNSIGNED_BYTE";
-        case component_short:
-            return "SHORT";
-        case component_unsigned_short:
-            return "UNSIGNED_SHORT";
-        case component_unsigned_int:
-            return "UNSIGNED_INT";
-        case component_float:
-            return "FLOAT";
-        default:
-            return "unknown";
-    }
-}
-
 std::size_t component_size(int type) {
     switch (type) {
-        case component_byte:
-        case component_unsigned_byte:
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
             return 1;
-        case component_short:
-        case component_unsigned_short:
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
             return 2;
         default:
             return 4;
     }
 }
 
-// Components per element of an accessor type (glTF 2.0 §3.6.2.2); the schema allows no others.
-int component_count(const std::string& type) {
-    if (type == "SCALAR") return 1;
-    if (type == "VEC2") return 2;
-    if (type == "VEC3") return 3;
-    if (type == "VEC4" || type == "MAT2") return 4;
-    if (type == "MAT3") return 9;
-    return 16;  // MAT4
-}
+// Components per element of an accessor type (glTF 2.0 §3.6.2.2); the check allows no others.
+int component_count(int type) { return tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(type)); }
 
-// One little-endian component, as stored (the host is little-endian: gltf_container.cpp).
+// One little-endian component, as stored (the host is little-endian: gltf_parse.cpp).
 template <class T>
 T load(const std::uint8_t* p) {
     T v;
@@ -66,15 +40,15 @@ T load(const std::uint8_t* p) {
 
 double raw_component(const std::uint8_t* p, int type) {
     switch (type) {
-        case component_byte:
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
             return load<std::int8_t>(p);
-        case component_unsigned_byte:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
             return *p;
-        case component_short:
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
             return load<std::int16_t>(p);
-        case component_unsigned_short:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
             return load<std::uint16_t>(p);
-        case component_unsigned_int:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
             return load<std::uint32_t>(p);
         default:
             return load<float>(p);
@@ -86,13 +60,13 @@ double raw_component(const std::uint8_t* p, int type) {
 float to_float(double c, int type, bool normalized) {
     if (!normalized) return static_cast<float>(c);
     switch (type) {
-        case component_unsigned_byte:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
             return static_cast<float>(c) / 255.0f;
-        case component_unsigned_short:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
             return static_cast<float>(c) / 65535.0f;
-        case component_byte:
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
             return std::max(static_cast<float>(c) / 127.0f, -1.0f);
-        case component_short:
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
             return std::max(static_cast<float>(c) / 32767.0f, -1.0f);
         default:
             return static_cast<float>(c);
@@ -105,11 +79,11 @@ float to_float(double c, int type, bool normalized) {
 // view (glTF 2.0 §3.6.2.4).
 const std::uint8_t* AccessorReader::view_range(int v, std::size_t offset, std::size_t stride, std::size_t count,
                                                std::size_t element, const std::string& label, const char* what) const {
-    const json& view = doc_["bufferViews"][std::size_t(v)];
-    const std::size_t buffer_index = view["buffer"].get<std::size_t>();
-    const std::size_t view_offset = view.value("byteOffset", std::size_t(0));
-    const std::size_t length = view["byteLength"].get<std::size_t>();
-    const std::vector<std::uint8_t>& buffer = buffers_[buffer_index];
+    const tinygltf::BufferView& view = model_.bufferViews[std::size_t(v)];
+    const std::size_t buffer_index = std::size_t(view.buffer);
+    const std::size_t view_offset = view.byteOffset;
+    const std::size_t length = view.byteLength;
+    const std::vector<unsigned char>& buffer = model_.buffers[buffer_index].data;
     // 128-bit arithmetic so that no count or stride from the file can overflow; count >= 1 is
     // guaranteed by the schema check.
     using u128 = unsigned __int128;
@@ -128,31 +102,31 @@ const std::uint8_t* AccessorReader::view_range(int v, std::size_t offset, std::s
 }
 
 AccessorView AccessorReader::view(int a, const std::string& role) {
-    const json& accessor = doc_["accessors"][std::size_t(a)];
+    const tinygltf::Accessor& accessor = model_.accessors[std::size_t(a)];
     AccessorView view;
     view.label = "accessor " + std::to_string(a) + " (" + role + ")";
-    view.type = accessor["type"].get<std::string>();
-    view.component_type = accessor["componentType"].get<int>();
+    view.type = accessor.type;
+    view.component_type = accessor.componentType;
     view.components = component_count(view.type);
-    view.normalized = accessor.value("normalized", false);
-    view.count = accessor["count"].get<std::size_t>();
-    const std::size_t byte_offset = accessor.value("byteOffset", std::size_t(0));
+    view.normalized = accessor.normalized;
+    view.count = accessor.count;
+    const std::size_t byte_offset = accessor.byteOffset;
     const std::size_t component = component_size(view.component_type);
     const std::size_t element = component * std::size_t(view.components);
-    if (view.normalized && (view.component_type == component_float || view.component_type == component_unsigned_int))
+    if (view.normalized && (view.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT || view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         diagnostics_.fail(view.label +
                           " is normalized, which FLOAT and UNSIGNED_INT accessors must not be (glTF 2.0 §5.1)");
 
-    if (accessor.contains("bufferView")) {
-        const int buffer_view = accessor["bufferView"].get<int>();
-        const json& bv = doc_["bufferViews"][std::size_t(buffer_view)];
-        const std::size_t byte_stride = bv.value("byteStride", std::size_t(0));
+    if (accessor.bufferView >= 0) {
+        const int buffer_view = accessor.bufferView;
+        const tinygltf::BufferView& bv = model_.bufferViews[std::size_t(buffer_view)];
+        const std::size_t byte_stride = bv.byteStride;
         view.stride = byte_stride != 0 ? byte_stride : element;
         if (view.stride < element)
             diagnostics_.fail(view.label + ": buffer view " + std::to_string(buffer_view) + " has byteStride " +
                               std::to_string(view.stride) + ", less than the " + std::to_string(element) +
                               "-byte element (glTF 2.0 §3.6.2.4)");
-        if (byte_offset % component != 0 || (bv.value("byteOffset", std::size_t(0)) + byte_offset) % component != 0 ||
+        if (byte_offset % component != 0 || (bv.byteOffset + byte_offset) % component != 0 ||
             view.stride % component != 0)
             diagnostics_.warn(view.label + " is not aligned to its " + std::to_string(component) +
                               "-byte components (glTF 2.0 §3.6.2.4); reading it anyway");
@@ -165,27 +139,24 @@ AccessorView AccessorReader::view(int a, const std::string& role) {
                           " implicit zero elements");
     }
 
-    if (accessor.contains("sparse")) {
-        const json& sparse = accessor["sparse"];
-        const std::size_t sparse_count = sparse["count"].get<std::size_t>();
+    if (accessor.sparse.isSparse) {
+        const auto& sparse = accessor.sparse;
+        const std::size_t sparse_count = std::size_t(sparse.count);
         if (sparse_count > view.count)
             diagnostics_.fail(view.label + " has " + std::to_string(sparse_count) + " sparse elements but only " +
                               std::to_string(view.count) + " elements (glTF 2.0 §3.6.2.3)");
-        const json& sparse_indices = sparse["indices"];
-        const json& sparse_values = sparse["values"];
-        const std::size_t index_size = component_size(sparse_indices["componentType"].get<int>());
+        const std::size_t index_size = component_size(sparse.indices.componentType);
         const std::uint8_t* indices =
-            view_range(sparse_indices["bufferView"].get<int>(), sparse_indices.value("byteOffset", std::size_t(0)),
-                       index_size, sparse_count, index_size, view.label, "sparse indices read");
-        view.sparse_values =
-            view_range(sparse_values["bufferView"].get<int>(), sparse_values.value("byteOffset", std::size_t(0)),
-                       element, sparse_count, element, view.label, "sparse values read");
+            view_range(sparse.indices.bufferView, std::size_t(sparse.indices.byteOffset), index_size, sparse_count,
+                       index_size, view.label, "sparse indices read");
+        view.sparse_values = view_range(sparse.values.bufferView, std::size_t(sparse.values.byteOffset), element,
+                                        sparse_count, element, view.label, "sparse values read");
         view.sparse_indices.resize(sparse_count);
         for (std::size_t k = 0; k < sparse_count; ++k) {
             const auto value = static_cast<std::uint32_t>(
-                raw_component(indices + index_size * k, index_size == 1   ? component_unsigned_byte
-                                                        : index_size == 2 ? component_unsigned_short
-                                                                          : component_unsigned_int));
+                raw_component(indices + index_size * k, index_size == 1   ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE
+                                                        : index_size == 2 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                                                                          : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT));
             if (value >= view.count || (k > 0 && value <= view.sparse_indices[k - 1]))
                 diagnostics_.fail(view.label + " sparse index " + std::to_string(k) + " is " + std::to_string(value) +
                                   "; sparse indices must increase strictly and stay below " +
@@ -196,12 +167,12 @@ AccessorView AccessorReader::view(int a, const std::string& role) {
     return view;
 }
 
-void AccessorReader::expect_format(const AccessorView& view, std::initializer_list<const char*> types,
+void AccessorReader::expect_format(const AccessorView& view, std::initializer_list<int> types,
                                    std::initializer_list<int> component_types, bool integers_normalized) const {
     if (std::find(types.begin(), types.end(), view.type) == types.end()) {
         std::string list;
-        for (const char* t : types) list += (list.empty() ? "" : " or ") + std::string(t);
-        diagnostics_.fail(view.label + " has type " + view.type + "; it must be " + list + " (glTF 2.0 §3.7.2.1)");
+        for (int t : types) list += (list.empty() ? "" : " or ") + std::string(type_name(t));
+        diagnostics_.fail(view.label + " has type " + type_name(view.type) + "; it must be " + list + " (glTF 2.0 §3.7.2.1)");
     }
     if (std::find(component_types.begin(), component_types.end(), view.component_type) == component_types.end()) {
         std::string list;
@@ -209,7 +180,7 @@ void AccessorReader::expect_format(const AccessorView& view, std::initializer_li
         diagnostics_.fail(view.label + " has componentType " + component_type_name(view.component_type) +
                           "; it must be " + list + " (glTF 2.0 §3.7.2.1)");
     }
-    if (integers_normalized && view.component_type != component_float && !view.normalized)
+    if (integers_normalized && view.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT && !view.normalized)
         diagnostics_.fail(view.label + " stores " + component_type_name(view.component_type) +
                           " components without \"normalized\": true (glTF 2.0 §3.7.2.1)");
 }
@@ -247,7 +218,7 @@ std::vector<float> AccessorReader::finite_floats(const AccessorView& view) const
 
 std::vector<std::uint32_t> AccessorReader::indices(int a, const std::string& role, std::size_t vertex_count) {
     const AccessorView v = view(a, role);
-    expect_format(v, {"SCALAR"}, {component_unsigned_byte, component_unsigned_short, component_unsigned_int}, false);
+    expect_format(v, {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}, false);
     // Read as integers, not as floats: a float cannot hold every 32-bit index.
     std::vector<std::uint32_t> out(v.count);
     const std::size_t component = component_size(v.component_type);
@@ -256,8 +227,8 @@ std::vector<std::uint32_t> AccessorReader::indices(int a, const std::string& rol
     for (std::size_t k = 0; k < v.sparse_indices.size(); ++k)
         out[v.sparse_indices[k]] =
             static_cast<std::uint32_t>(raw_component(v.sparse_values + k * component, v.component_type));
-    const std::uint32_t restart = v.component_type == component_unsigned_byte    ? 0xFFu
-                                  : v.component_type == component_unsigned_short ? 0xFFFFu
+    const std::uint32_t restart = v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 0xFFu
+                                  : v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 0xFFFFu
                                                                                  : 0xFFFFFFFFu;
     bool warned_restart = false;
     for (std::size_t i = 0; i < out.size(); ++i) {

@@ -1,4 +1,4 @@
-// The checked glTF document as an rk::Model: base colour materials and their textures
+// The parsed and checked glTF file as an rk::Model: base colour materials and their textures
 // (glTF 2.0 §3.8, §3.9), triangle primitives (§3.7.2), and the node hierarchy walked from the
 // scene's roots (§3.5), which places the instances, cameras (§3.10) and KHR_lights_punctual lights.
 #include "scenes/model_input/gltf_document.h"
@@ -44,7 +44,10 @@ const char* mode_name(int mode) {
 }
 
 // The name of an object of the file, "" when it has none.
-std::string name_of(const json& object) { return object.value("name", std::string()); }
+template <class T>
+const std::string& name_of(const T& object) {
+    return object.name;
+}
 
 class ModelBuilder {
 public:
@@ -54,20 +57,9 @@ public:
     }
 
     Model load() {
-        try {
-            return load_checked();
-        } catch (const json::exception& e) {
-            // Every JSON access is preceded by a check; this is the net under a missed one.
-            fail(std::string("unexpected JSON structure: ") + e.what());
-        }
-    }
-
-private:
-    Model load_checked() {
-        const Container container = split_container(bytes_, binary_, diagnostics_);
-        doc_ = parse_json(container.json_text, diagnostics_);
-        counts_ = check_document(doc_, diagnostics_);
-        buffers_ = load_buffers(doc_, container, diagnostics_);
+        doc_ = parse(bytes_, binary_, diagnostics_);
+        bytes_ = {};
+        check_model(doc_, diagnostics_);
         convert_materials();
         convert_meshes();
         check_node_hierarchy();
@@ -78,12 +70,11 @@ private:
     [[noreturn]] void fail(const std::string& what) const { diagnostics_.fail(what); }
     void warn(const std::string& what) { diagnostics_.warn(what); }
 
-    const json& array(const char* key) const { return doc_.contains(key) ? doc_[key] : empty_; }
-    const json& node(int n) const { return doc_["nodes"][std::size_t(n)]; }
-    std::vector<int> children(int n) const { return node(n).value("children", std::vector<int>()); }
+    const tinygltf::Node& node(int n) const { return doc_.nodes[std::size_t(n)]; }
+    const std::vector<int>& children(int n) const { return node(n).children; }
 
     std::string mesh_label(int m) const {
-        const std::string name = name_of(doc_["meshes"][std::size_t(m)]);
+        const std::string name = name_of(doc_.meshes[std::size_t(m)]);
         return name.empty() ? "mesh " + std::to_string(m) : "mesh " + quoted_name(name);
     }
     std::string node_label(int n) const {
@@ -110,48 +101,36 @@ private:
         if (auto it = texture_map_.find(t); it != texture_map_.end()) return it->second;
         int& slot = texture_map_[t];
         slot = -1;
-        const json& texture = doc_["textures"][std::size_t(t)];
-        if (!texture.contains("source")) {
+        const tinygltf::Texture& texture = doc_.textures[std::size_t(t)];
+        if (texture.source < 0) {
             warn("texture " + std::to_string(t) + " has no source image (glTF 2.0 §3.8.2); " + user +
                  " is drawn without it");
             return -1;
         }
-        const int source = texture["source"].get<int>();
-        const json& image = doc_["images"][std::size_t(source)];
+        const int source = texture.source;
+        const tinygltf::Image& image = doc_.images[std::size_t(source)];
         const std::string image_label = "image " + std::to_string(source);
         TextureImage result;
-        std::vector<std::uint8_t> encoded;
         std::string error;
-        bool ok = true;
-        if (image.contains("uri")) {
-            const std::string uri = image["uri"];
-            if (starts_with(uri, "data:")) {
-                std::string media_type;
-                ok = decode_data_uri(uri, encoded, media_type, error);
-                result.source = diagnostics_.path() + " (" + image_label + ", data: URI)";
-            } else {
-                std::string resolved;
-                ok = read_uri_file(diagnostics_.path(), uri, encoded, resolved, error);
-                result.source = ok ? resolved : uri;
-            }
-        } else {
-            const int v = image["bufferView"];
-            const json& view = doc_["bufferViews"][std::size_t(v)];
-            const std::vector<std::uint8_t>& buffer = buffers_[view["buffer"].get<std::size_t>()];
-            const std::size_t offset = view.value("byteOffset", std::size_t(0));
-            const std::size_t length = view["byteLength"].get<std::size_t>();
-            encoded.assign(buffer.begin() + std::ptrdiff_t(offset), buffer.begin() + std::ptrdiff_t(offset + length));
-            result.source = diagnostics_.path() + " (" + image_label + ", bufferView " + std::to_string(v) + ")";
-        }
+        bool ok = image.as_is;  // parse() kept the encoded bytes, or warned why it could not
+        if (!ok) error = "its bytes could not be read (see the warning before)";
+        if (image.bufferView >= 0)
+            result.source = diagnostics_.path() + " (" + image_label + ", bufferView " +
+                            std::to_string(image.bufferView) + ")";
+        else if (starts_with(image.uri, "data:") || image.uri.empty())
+            result.source = diagnostics_.path() + " (" + image_label + ", data: URI)";
+        else
+            result.source = directory_of(diagnostics_.path()) + image.uri;
+        const std::vector<std::uint8_t>& encoded = image.image;
         if (ok) ok = decode_image(encoded, result, error);
         if (!ok) {
             warn(image_label + " cannot be used: " + error + "; " + user + " is drawn without its base colour texture");
             return -1;
         }
-        if (texture.contains("sampler")) {
-            const json& sampler = doc_["samplers"][texture["sampler"].get<std::size_t>()];
-            result.wrap_s = wrap_mode(sampler.value("wrapS", 10497));
-            result.wrap_t = wrap_mode(sampler.value("wrapT", 10497));
+        if (texture.sampler >= 0) {
+            const tinygltf::Sampler& sampler = doc_.samplers[std::size_t(texture.sampler)];
+            result.wrap_s = wrap_mode(sampler.wrapS);
+            result.wrap_t = wrap_mode(sampler.wrapT);
         }
         result.srgb = true;  // only base colour textures are loaded (glTF 2.0 §3.9.2)
         model_.textures.push_back(std::move(result));
@@ -160,43 +139,41 @@ private:
     }
 
     void convert_materials() {
-        const json& materials = array("materials");
+        const std::vector<tinygltf::Material>& materials = doc_.materials;
         for (std::size_t i = 0; i < materials.size(); ++i) {
-            const json& source = materials[i];
+            const tinygltf::Material& source = materials[i];
             Material material;
             const std::string name = name_of(source);
             material.name = name.empty() ? "material " + std::to_string(i) : name;
-            const json& pbr = source.contains("pbrMetallicRoughness") ? source["pbrMetallicRoughness"] : empty_object_;
-            if (pbr.contains("baseColorFactor")) {
-                const json& factor = pbr["baseColorFactor"];
-                material.base_color_factor = glm::vec4(float(factor[0].get<double>()), float(factor[1].get<double>()),
-                                                       float(factor[2].get<double>()), float(factor[3].get<double>()));
-            }
+            const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
+            const std::vector<double>& factor = pbr.baseColorFactor;  // 4 elements: checked
+            material.base_color_factor =
+                glm::vec4(float(factor[0]), float(factor[1]), float(factor[2]), float(factor[3]));
             const std::string user = "material " + quoted_name(material.name);
-            if (pbr.contains("baseColorTexture")) {
-                const json& base = pbr["baseColorTexture"];
-                if (const int texcoord = base.value("texCoord", 0); texcoord != 0)
+            if (pbr.baseColorTexture.index >= 0) {
+                const tinygltf::TextureInfo& base = pbr.baseColorTexture;
+                if (const int texcoord = base.texCoord; texcoord != 0)
                     warn(user + " samples its base colour with TEXCOORD_" + std::to_string(texcoord) +
                          "; only TEXCOORD_0 is loaded, so it uses TEXCOORD_0");
-                material.base_color_texture = texture_for(base["index"].get<int>(), user);
+                material.base_color_texture = texture_for(base.index, user);
             }
-            const std::string alpha_mode = source.value("alphaMode", std::string("OPAQUE"));
+            const std::string& alpha_mode = source.alphaMode;
             material.alpha_mode = alpha_mode == "MASK"    ? Material::AlphaMode::mask
                                   : alpha_mode == "BLEND" ? Material::AlphaMode::blend
                                                           : Material::AlphaMode::opaque;
-            material.alpha_cutoff = float(source.value("alphaCutoff", 0.5));
-            material.double_sided = source.value("doubleSided", false);
+            material.alpha_cutoff = float(source.alphaCutoff);
+            material.double_sided = source.doubleSided;
 
             // KHR_materials_volume: light travelling a distance d through the medium keeps the
             // fraction attenuationColor of itself at d = attenuationDistance, so by Beer's law
             //   T(d) = exp(-sigma_t d)  with  sigma_t = -ln(attenuationColor) / attenuationDistance.
-            const json& material_json = source;
-            if (material_json.contains("extensions") && material_json["extensions"].contains("KHR_materials_volume")) {
-                const json& volume = material_json["extensions"]["KHR_materials_volume"];
+            if (const auto ext = source.extensions.find("KHR_materials_volume"); ext != source.extensions.end()) {
+                const tinygltf::Value& volume = ext->second;  // an object, its members checked
                 glm::vec3 color(1.0f);
-                if (volume.contains("attenuationColor"))
-                    for (int c = 0; c < 3; ++c) color[c] = volume["attenuationColor"][std::size_t(c)].get<float>();
-                const double distance = volume.value("attenuationDistance", std::numeric_limits<double>::infinity());
+                if (const tinygltf::Value& c = volume.Get("attenuationColor"); c.IsArray())
+                    for (int k = 0; k < 3; ++k) color[k] = float(c.Get(k).GetNumberAsDouble());
+                const tinygltf::Value& d = volume.Get("attenuationDistance");
+                const double distance = d.IsNumber() ? d.GetNumberAsDouble() : std::numeric_limits<double>::infinity();
                 glm::vec3 sigma(0.0f);
                 for (int c = 0; c < 3; ++c) {
                     // A channel of 0 absorbs everything; the smallest normal float keeps sigma_t finite
@@ -246,11 +223,11 @@ private:
     }
 
     void convert_meshes() {
-        const json& meshes = array("meshes");
+        const std::vector<tinygltf::Mesh>& meshes = doc_.meshes;
         mesh_map_.resize(meshes.size());
         for (std::size_t m = 0; m < meshes.size(); ++m) {
-            const json& source = meshes[m];
-            for (std::size_t p = 0; p < source["primitives"].size(); ++p) {
+            const tinygltf::Mesh& source = meshes[m];
+            for (std::size_t p = 0; p < source.primitives.size(); ++p) {
                 const std::string label = mesh_label(int(m)) + " primitive " + std::to_string(p);
                 if (auto mesh = convert_primitive(source, int(m), p, label)) {
                     mesh_map_[m].push_back(int(model_.meshes.size()));
@@ -260,37 +237,38 @@ private:
         }
     }
 
-    std::optional<Mesh> convert_primitive(const json& source, int m, std::size_t p, const std::string& label) {
-        const json& primitives = source["primitives"];
-        const json& primitive = primitives[p];
-        const int mode = primitive.value("mode", mode_triangles);
+    std::optional<Mesh> convert_primitive(const tinygltf::Mesh& source, int m, std::size_t p,
+                                          const std::string& label) {
+        const std::vector<tinygltf::Primitive>& primitives = source.primitives;
+        const tinygltf::Primitive& primitive = primitives[p];
+        const int mode = primitive.mode;  // tinygltf's default is TRIANGLES, as glTF's
         if (mode != mode_triangles && mode != mode_triangle_strip && mode != mode_triangle_fan) {
             warn(label + ": mode " + mode_name(mode) + " is skipped (only triangle modes are drawn)");
             return std::nullopt;
         }
         const auto attribute = [&](const char* semantic) {
-            const json& attributes = primitive["attributes"];
-            return attributes.contains(semantic) ? attributes[semantic].get<int>() : -1;
+            const auto it = primitive.attributes.find(semantic);
+            return it != primitive.attributes.end() ? it->second : -1;
         };
         const int position = attribute("POSITION");
         if (position < 0) {
             warn(label + " has no POSITION attribute and is skipped (glTF 2.0 §3.7.2.1)");
             return std::nullopt;
         }
-        if (primitive.contains("targets") && !primitive["targets"].empty())
+        if (!primitive.targets.empty())
             warn(label + ": morph targets are ignored; the base shape is drawn");
         const std::string of = " of " + label;
 
         Mesh mesh;
         const std::string name = name_of(source).empty() ? "mesh " + std::to_string(m) : name_of(source);
         mesh.name = primitives.size() > 1 ? name + "#" + std::to_string(p) : name;
-        mesh.material = primitive.value("material", -1);
+        mesh.material = primitive.material;
 
         // POSITION and NORMAL: VEC3 float; TEXCOORD_0: VEC2, COLOR_0: VEC3/VEC4, float or
         // normalized unsigned byte/short (glTF 2.0 §3.7.2.1).
-        AccessorReader accessors(doc_, buffers_, diagnostics_);
+        AccessorReader accessors(doc_, diagnostics_);
         const AccessorView position_view = accessors.view(position, "POSITION" + of);
-        accessors.expect_format(position_view, {"VEC3"}, {component_float}, false);
+        accessors.expect_format(position_view, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
         const std::vector<float> positions = accessors.finite_floats(position_view);
         const std::size_t vertex_count = position_view.count;
         mesh.positions.resize(vertex_count);
@@ -305,7 +283,7 @@ private:
         };
         if (const int normal = attribute("NORMAL"); normal >= 0) {
             const AccessorView view = accessors.view(normal, "NORMAL" + of);
-            accessors.expect_format(view, {"VEC3"}, {component_float}, false);
+            accessors.expect_format(view, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
             same_count(view);
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.normals.resize(vertex_count);
@@ -313,8 +291,9 @@ private:
         }
         if (const int texcoord = attribute("TEXCOORD_0"); texcoord >= 0) {
             const AccessorView view = accessors.view(texcoord, "TEXCOORD_0" + of);
-            accessors.expect_format(view, {"VEC2"},
-                                    {component_float, component_unsigned_byte, component_unsigned_short}, true);
+            accessors.expect_format(view, {TINYGLTF_TYPE_VEC2},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, true);
             same_count(view);
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.texcoords.resize(vertex_count);
@@ -322,8 +301,9 @@ private:
         }
         if (const int color = attribute("COLOR_0"); color >= 0) {
             const AccessorView view = accessors.view(color, "COLOR_0" + of);
-            accessors.expect_format(view, {"VEC3", "VEC4"},
-                                    {component_float, component_unsigned_byte, component_unsigned_short}, true);
+            accessors.expect_format(view, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, true);
             same_count(view);
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.colors.resize(vertex_count);
@@ -334,8 +314,8 @@ private:
         }
 
         std::vector<std::uint32_t> vertices;
-        if (primitive.contains("indices")) {
-            vertices = accessors.indices(primitive["indices"].get<int>(), "indices" + of, vertex_count);
+        if (primitive.indices >= 0) {
+            vertices = accessors.indices(primitive.indices, "indices" + of, vertex_count);
         } else {
             vertices.resize(vertex_count);
             for (std::size_t i = 0; i < vertex_count; ++i) vertices[i] = std::uint32_t(i);
@@ -354,7 +334,7 @@ private:
     // no cycles. Checked with parent links and an iterative walk, so a hostile file can neither
     // hang the loader nor overflow its stack.
     void check_node_hierarchy() {
-        const std::size_t count = counts_.nodes;
+        const std::size_t count = doc_.nodes.size();
         parent_.assign(count, -1);
         for (std::size_t n = 0; n < count; ++n)
             for (int child : children(int(n))) {
@@ -395,10 +375,9 @@ private:
 
     // The local matrix of a node: `matrix`, or T * R * S (glTF 2.0 §3.5.3).
     glm::dmat4 local_transform(int n) {
-        const json& source = node(n);
-        const auto numbers = [&](const char* key) { return source.value(key, std::vector<double>()); };
-        const std::vector<double> matrix = numbers("matrix"), translation = numbers("translation"),
-                                  rotation = numbers("rotation"), scale = numbers("scale");
+        const tinygltf::Node& source = node(n);
+        const std::vector<double>&matrix = source.matrix, &translation = source.translation,
+                              &rotation = source.rotation, &scale = source.scale;  // sizes checked
         if (matrix.size() == 16) {
             if (!translation.empty() || !rotation.empty() || !scale.empty())
                 warn(node_label(n) + " has both matrix and TRS properties; the matrix is used");
@@ -430,8 +409,8 @@ private:
     }
 
     int choose_scene() {
-        if (counts_.scenes == 0) return -1;
-        return doc_.value("scene", 0);  // §3.5.1: `scene` may be undefined
+        if (doc_.scenes.empty()) return -1;
+        return std::max(doc_.defaultScene, 0);  // §3.5.1: `scene` may be undefined
     }
 
     void instantiate_scene() {
@@ -439,7 +418,7 @@ private:
         const int scene = choose_scene();
         if (scene >= 0) {
             std::set<int> seen;
-            for (int root : doc_["scenes"][std::size_t(scene)].value("nodes", std::vector<int>())) {
+            for (int root : doc_.scenes[std::size_t(scene)].nodes) {
                 if (parent_[std::size_t(root)] >= 0)
                     fail("scene " + std::to_string(scene) + " lists " + node_label(root) +
                          " as a root, but it is a child of node " + std::to_string(parent_[std::size_t(root)]) +
@@ -448,9 +427,9 @@ private:
                     fail("scene " + std::to_string(scene) + " lists " + node_label(root) + " twice");
                 roots.push_back(root);
             }
-        } else if (counts_.nodes != 0) {
+        } else if (!doc_.nodes.empty()) {
             warn("the file has no scenes; drawing every root node");
-            for (std::size_t n = 0; n < counts_.nodes; ++n)
+            for (std::size_t n = 0; n < doc_.nodes.size(); ++n)
                 if (parent_[n] < 0) roots.push_back(int(n));
         } else {
             if (!model_.meshes.empty()) warn("the file has no nodes; drawing every mesh untransformed");
@@ -476,66 +455,65 @@ private:
                     if (!std::isfinite(world_f[c][r]))
                         fail(node_label(item.node) + " has a world transform that is not finite");
             visit_node(item.node, world_f);
-            const std::vector<int> below = children(item.node);
+            const std::vector<int>& below = children(item.node);
             for (auto it = below.rbegin(); it != below.rend(); ++it) stack.push_back({*it, world});
         }
     }
 
     void visit_node(int n, const glm::mat4& world) {
-        const json& node_json = node(n);
-        if (node_json.contains("mesh")) {
-            if (node_json.contains("skin"))
+        const tinygltf::Node& node_json = node(n);
+        if (node_json.mesh >= 0) {
+            if (node_json.skin >= 0)
                 warn(node_label(n) + ": skinning is ignored; the mesh is drawn in its bind pose");
-            for (int mesh : mesh_map_[node_json["mesh"].get<std::size_t>()]) model_.instances.push_back({mesh, world});
+            for (int mesh : mesh_map_[std::size_t(node_json.mesh)]) model_.instances.push_back({mesh, world});
         }
-        if (node_json.contains("camera")) add_camera(n, world);
-        if (node_json.contains("extensions") && node_json["extensions"].contains("KHR_lights_punctual"))
-            add_light(node_json["extensions"]["KHR_lights_punctual"]["light"].get<int>(), n, world);
+        if (node_json.camera >= 0) add_camera(n, world);
+        if (const auto ext = node_json.extensions.find("KHR_lights_punctual"); ext != node_json.extensions.end())
+            add_light(ext->second.Get("light").Get<int>(), n, world);
     }
 
     void add_camera(int n, const glm::mat4& world) {
-        const int index = node(n)["camera"].get<int>();
-        const json& source = doc_["cameras"][std::size_t(index)];
+        const int index = node(n).camera;
+        const tinygltf::Camera& source = doc_.cameras[std::size_t(index)];
         ModelCamera camera;
         const std::string camera_name = name_of(source), node_name = name_of(node(n));
         camera.name = !camera_name.empty() ? camera_name
                       : !node_name.empty() ? node_name
                                            : "camera " + std::to_string(index);
         camera.world = world;
-        camera.perspective = source["type"] == "perspective";
+        camera.perspective = source.type == "perspective";
         if (camera.perspective) {
-            const json& p = source["perspective"];
-            camera.yfov_radians = float(p["yfov"].get<double>());
-            camera.aspect = float(p.value("aspectRatio", 0.0));  // 0 when absent
-            camera.znear = float(p["znear"].get<double>());
-            camera.zfar = float(p.value("zfar", 0.0));  // 0 when absent = infinite (§3.10.3)
+            const tinygltf::PerspectiveCamera& p = source.perspective;
+            camera.yfov_radians = float(p.yfov);
+            camera.aspect = float(p.aspectRatio);  // 0 when absent
+            camera.znear = float(p.znear);
+            camera.zfar = float(p.zfar);  // 0 when absent = infinite (§3.10.3)
         } else {
-            const json& o = source["orthographic"];
-            camera.xmag = float(o["xmag"].get<double>());
-            camera.ymag = float(o["ymag"].get<double>());
-            camera.znear = float(o["znear"].get<double>());
-            camera.zfar = float(o["zfar"].get<double>());
+            const tinygltf::OrthographicCamera& o = source.orthographic;
+            camera.xmag = float(o.xmag);
+            camera.ymag = float(o.ymag);
+            camera.znear = float(o.znear);
+            camera.zfar = float(o.zfar);
         }
         model_.cameras.push_back(std::move(camera));
     }
 
     void add_light(int l, int n, const glm::mat4& world) {
-        const json& source = doc_["extensions"]["KHR_lights_punctual"]["lights"][std::size_t(l)];
+        const tinygltf::Light& source = doc_.lights[std::size_t(l)];
         ModelLight light;
         const std::string node_name = name_of(node(n));
-        light.name = source.value("name", node_name.empty() ? "light " + std::to_string(l) : node_name);
-        const std::string type = source["type"];
+        light.name = !source.name.empty() ? source.name : node_name.empty() ? "light " + std::to_string(l) : node_name;
+        const std::string& type = source.type;
         light.type = type == "directional" ? ModelLight::Type::directional
                      : type == "spot"      ? ModelLight::Type::spot
                                            : ModelLight::Type::point;
-        if (source.contains("color"))
-            for (int c = 0; c < 3; ++c) light.color[c] = source["color"][std::size_t(c)].get<float>();
-        light.intensity = source.value("intensity", 1.0f);
-        light.range = source.value("range", 0.0f);
+        if (source.color.size() == 3)
+            for (int c = 0; c < 3; ++c) light.color[c] = float(source.color[std::size_t(c)]);
+        light.intensity = float(source.intensity);
+        light.range = float(source.range);
         if (light.type == ModelLight::Type::spot) {
-            const json& spot = source["spot"];
-            light.inner_cone = spot.value("innerConeAngle", 0.0f);
-            light.outer_cone = spot.value("outerConeAngle", float(std::numbers::pi / 4.0));
+            light.inner_cone = float(source.spot.innerConeAngle);
+            light.outer_cone = float(source.spot.outerConeAngle);
         }
         // The light sits at the node's origin and shines along its local -Z.
         light.position = glm::vec3(world[3]);
@@ -550,11 +528,7 @@ private:
     bool binary_;
     Model model_;
     Diagnostics diagnostics_;
-    json doc_;
-    const json empty_ = json::array();
-    const json empty_object_ = json::object();
-    Counts counts_;
-    std::vector<std::vector<std::uint8_t>> buffers_;
+    tinygltf::Model doc_;
     std::vector<std::vector<int>> mesh_map_;  // glTF mesh → indices into model_.meshes
     std::map<int, int> texture_map_;          // glTF texture → index into model_.textures
     std::vector<int> parent_;
