@@ -341,6 +341,28 @@ TEST_CASE("a missing texture is a warning, not an error") {
     CHECK(has_warning(model, "file not found"));
 }
 
+TEST_CASE("OBJ: every library of every mtllib line is read once, in order") {
+    // tinyobjloader alone stops at the first library of a line that it can read; the loader
+    // reads them all (glTF-like: every material the file names is there).
+    const std::string dir = scratch_dir();
+    write_file(dir + "one.mtl", "newmtl A\nKd 1 0 0\n");
+    write_file(dir + "two.mtl", "newmtl B\nKd 0 1 0\n");
+    write_file(dir + "three.mtl", "newmtl C\nKd 0 0 1\n");
+    write_file(dir + "libraries.obj",
+               "mtllib one.mtl two.mtl\n"
+               "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+               "mtllib three.mtl one.mtl\n"
+               "usemtl C\nf 1 2 3\n");
+    const rk::Model model = rk::load_model(dir + "libraries.obj");
+    REQUIRE(model.materials.size() == 3);
+    CHECK(model.materials[0].name == "A");
+    CHECK(model.materials[1].name == "B");
+    CHECK(model.materials[2].name == "C");
+    REQUIRE(model.meshes.size() == 1);
+    CHECK(model.meshes[0].material == 2);
+    CHECK(model.warnings.empty());
+}
+
 TEST_CASE("OBJ: a missing MTL and a mix of corners with and without normals are warnings") {
     const std::string dir = scratch_dir();
     write_file(dir + "partial.obj",

@@ -1,9 +1,11 @@
 // Wavefront OBJ loader (with MTL materials), on top of tinyobjloader.
 //
 // tinyobjloader is lenient: a number it cannot parse becomes 0 (so "nan" and "abc" silently
-// turn into 0), and a face index out of range is only a warning. The file is therefore scanned
-// here first, line by line, so that malformed numbers, non-finite values and bad face indices
-// are errors that name the line. tinyobjloader then parses the checked text and triangulates.
+// turn into 0), and a face index out of range is only a warning. The file is read once:
+// tinyobjloader pulls its lines through a stream buffer that checks each line as it hands it
+// over, so that malformed numbers, non-finite values and bad face indices are errors that name
+// the line; tinyobjloader parses and triangulates the lines that pass. Its callback interface
+// would not do: the callbacks receive numbers already parsed (and "abc" already 0).
 //
 // OBJ is right-handed and y-up like glTF, with counter-clockwise front faces, so positions and
 // winding are kept. Its texture coordinates start at the bottom-left of the image, glTF's (and
@@ -19,6 +21,8 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -96,10 +100,47 @@ std::string read_text_file(const std::string& path, bool& ok) {
     return text.str();
 }
 
-// What the pre-scan learned about the file.
+// What the line check has counted so far.
 struct ObjScan {
     std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0, lines_and_points = 0;
-    std::vector<std::string> mtllibs;  // in order of appearance, without duplicates
+};
+
+// The OBJ text as tinyobjloader's input stream, one line per refill of the get area: `check`
+// sees each line (without its line ending) before tinyobjloader does. A line that fails ends
+// the stream, and the failure is kept for the caller to throw once tinyobjloader has returned.
+class CheckedLines : public std::streambuf {
+public:
+    using Check = void (*)(void* user, std::string_view line, std::size_t number);
+    CheckedLines(std::string& text, Check check, void* user) : text_(text), check_(check), user_(user) {}
+    const std::optional<ModelError>& failure() const { return failure_; }
+    std::string_view current_line() const { return current_; }
+
+protected:
+    int_type underflow() override {
+        if (failure_ || next_ >= text_.size()) return traits_type::eof();
+        const std::size_t begin = next_;
+        const std::size_t newline = text_.find('\n', begin);
+        const std::size_t end = newline == std::string::npos ? text_.size() : newline;
+        current_ = std::string_view(text_.data() + begin, end - begin);
+        if (!current_.empty() && current_.back() == '\r') current_.remove_suffix(1);
+        try {
+            check_(user_, current_, ++line_number_);
+        } catch (const ModelError& e) {
+            failure_ = e;
+            return traits_type::eof();
+        }
+        next_ = newline == std::string::npos ? end : end + 1;
+        setg(text_.data() + begin, text_.data() + begin, text_.data() + next_);
+        return traits_type::to_int_type(*gptr());
+    }
+
+private:
+    std::string& text_;
+    Check check_;
+    void* user_;
+    std::size_t next_ = 0, line_number_ = 0;
+    std::string_view current_;
+    std::optional<ModelError> failure_;
 };
 
 class ObjLoader {
@@ -110,9 +151,7 @@ public:
     }
 
     Model load() {
-        scan();
-        const std::string mtl_text = read_materials();
-        parse_with_tinyobj(mtl_text);
+        parse_checked();
         convert_materials();
         convert_shapes();
         return std::move(model_);
@@ -122,27 +161,33 @@ private:
     [[noreturn]] void fail(const std::string& what) const { throw ModelError(path_, what); }
     void warn(const std::string& what) { model_.warnings.push_back(one_line(what)); }
 
-    // ---- 1. the line-by-line check
+    // ---- 1. the line-by-line check, as tinyobjloader reads the lines
 
-    void scan() {
-        if (text_.find('\0') != std::string::npos) fail("not a text OBJ file (it contains NUL bytes)");
-        std::size_t line_number = 0;
-        std::size_t begin = 0;
-        while (begin <= text_.size()) {
-            std::size_t end = text_.find('\n', begin);
-            if (end == std::string::npos) end = text_.size();
-            ++line_number;
-            std::string_view line(text_.data() + begin, end - begin);
-            if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-            scan_line(line, line_number);
-            begin = end + 1;
-        }
+    void parse_checked() {
+        CheckedLines lines(
+            text_, [](void* self, std::string_view line, std::size_t number) {
+                static_cast<ObjLoader*>(self)->scan_line(line, number);
+            },
+            this);
+        std::istream in(&lines);
+        MaterialLibraries libraries(*this, lines);
+        std::string warning, error;
+        const bool ok = tinyobj::LoadObj(&attrib_, &shapes_, &materials_, &warning, &error, &in, &libraries,
+                                         /*triangulate=*/true, /*default_vcols_fallback=*/false);
+        if (lines.failure()) throw *lines.failure();
+        if (!ok) fail("tinyobjloader rejected the file: " + one_line(error));
+        if (!error.empty()) warn("tinyobjloader: " + error);
+        if (!warning.empty()) warn("tinyobjloader: " + warning);
+        if (attrib_.vertices.size() != scan_.positions * 3 || attrib_.texcoords.size() != scan_.texcoords * 2 ||
+            attrib_.normals.size() != scan_.normals * 3)
+            fail("tinyobjloader read a different number of vertices than the file has");
         if (scan_.lines_and_points > 0)
             warn("skipped " + std::to_string(scan_.lines_and_points) +
                  " line and point elements (only faces are drawn)");
     }
 
     void scan_line(std::string_view line, std::size_t number) {
+        if (line.find('\0') != std::string_view::npos) fail("not a text OBJ file (it contains NUL bytes)");
         const std::vector<std::string_view> tokens = split_whitespace(line);
         if (tokens.empty() || tokens[0].front() == '#') return;
         const std::string_view keyword = tokens[0];
@@ -177,21 +222,8 @@ private:
             ++scan_.faces;
         } else if (keyword == "l" || keyword == "p") {
             ++scan_.lines_and_points;
-        } else if (keyword == "mtllib") {
-            if (first_mtllib_ == std::string::npos) {
-                first_mtllib_ = std::size_t(keyword.data() - text_.data());
-            } else {
-                // All libraries are handed to tinyobjloader as one text on the first mtllib line;
-                // later mtllib lines would make it warn about an exhausted stream, so they become
-                // comments (same length, so tinyobjloader's line numbers stay right).
-                text_[std::size_t(keyword.data() - text_.data())] = '#';
-            }
-            const std::size_t rest = std::size_t(keyword.data() - line.data()) + keyword.size();
-            for (std::string& name : split_mtllib(line.substr(rest)))
-                if (std::find(scan_.mtllibs.begin(), scan_.mtllibs.end(), name) == scan_.mtllibs.end())
-                    scan_.mtllibs.push_back(std::move(name));
         }
-        // Everything else (o, g, s, usemtl, and statements we do not draw) is tinyobjloader's.
+        // Everything else (o, g, s, usemtl, mtllib, and statements we do not draw) is tinyobjloader's.
     }
 
     // v, v/t, v//n or v/t/n; 1-based, negative = relative to the end so far.
@@ -229,57 +261,48 @@ private:
 
     // ---- 2. materials
 
-    // Concatenates every mtllib library (relative to the OBJ), remembering which directory each
-    // material's texture paths are relative to.
-    std::string read_materials() {
-        std::string all;
-        for (const std::string& name : scan_.mtllibs) {
-            const std::string mtl_path = (!name.empty() && name.front() == '/') ? name : directory_of(path_) + name;
-            bool ok = false;
-            const std::string text = read_text_file(mtl_path, ok);
-            if (!ok) {
-                warn("material library '" + one_line(name, 80) + "' not found (looked for " + mtl_path +
-                     "); its materials are drawn with the default material");
-                continue;
-            }
-            const std::string directory = directory_of(mtl_path);
-            std::istringstream lines(text);
-            for (std::string line; std::getline(lines, line);) {
-                const auto tokens = split_whitespace(line);
-                if (tokens.size() >= 2 && tokens[0] == "newmtl") {
-                    const std::size_t rest = std::size_t(tokens[1].data() - line.data());
-                    std::string material = line.substr(rest);
-                    while (!material.empty() && (material.back() == '\r' || material.back() == ' '))
-                        material.pop_back();
-                    material_directory_[material] = directory;
+    // tinyobjloader asks for the libraries of an mtllib line one name at a time and stops at the
+    // first it can read; every library of the line is read here on that first request (the line
+    // is the one the stream has just handed over), each relative to the OBJ, remembering which
+    // directory each material's texture paths are relative to.
+    class MaterialLibraries : public tinyobj::MaterialReader {
+    public:
+        MaterialLibraries(ObjLoader& loader, const CheckedLines& lines) : loader_(loader), lines_(lines) {}
+        bool operator()(const std::string&, std::vector<tinyobj::material_t>* materials,
+                        std::map<std::string, int>* material_map, std::string* warn, std::string* err) override {
+            const std::string_view line = lines_.current_line();
+            const std::size_t keyword = line.find("mtllib");
+            for (const std::string& name : split_mtllib(line.substr(keyword + 6))) {
+                if (!loaded_.insert(name).second) continue;
+                const std::string& obj_path = loader_.path_;
+                const std::string mtl_path = (!name.empty() && name.front() == '/') ? name : directory_of(obj_path) + name;
+                bool ok = false;
+                const std::string text = read_text_file(mtl_path, ok);
+                if (!ok) {
+                    loader_.warn("material library '" + one_line(name, 80) + "' not found (looked for " + mtl_path +
+                                 "); its materials are drawn with the default material");
+                    continue;
                 }
+                // A library without a material would make tinyobjloader invent a nameless one.
+                if (text.find("newmtl") == std::string::npos) continue;
+                const std::size_t first = materials->size();
+                std::istringstream in(text);
+                tinyobj::LoadMtl(material_map, materials, &in, warn, err);
+                for (std::size_t m = first; m < materials->size(); ++m)
+                    loader_.material_directory_[(*materials)[m].name] = directory_of(mtl_path);
             }
-            all += text;
-            all += '\n';
+            return true;  // what could not be read has been said above
         }
-        // Given no material at all, tinyobjloader would still invent a nameless black one when it
-        // reaches mtllib; without an mtllib line it leaves faces at the default material (-1).
-        if (material_directory_.empty() && first_mtllib_ != std::string::npos) text_[first_mtllib_] = '#';
-        return all;
-    }
 
-    void parse_with_tinyobj(const std::string& mtl_text) {
-        tinyobj::ObjReaderConfig config;
-        config.triangulate = true;
-        config.vertex_color = false;
-        if (!reader_.ParseFromString(text_, mtl_text, config))
-            fail("tinyobjloader rejected the file: " + one_line(reader_.Error()));
-        if (!reader_.Error().empty()) warn("tinyobjloader: " + reader_.Error());
-        if (!reader_.Warning().empty()) warn("tinyobjloader: " + reader_.Warning());
-        const tinyobj::attrib_t& attrib = reader_.GetAttrib();
-        if (attrib.vertices.size() != scan_.positions * 3 || attrib.texcoords.size() != scan_.texcoords * 2 ||
-            attrib.normals.size() != scan_.normals * 3)
-            fail("tinyobjloader read a different number of vertices than the file has");
-    }
+    private:
+        ObjLoader& loader_;
+        const CheckedLines& lines_;
+        std::set<std::string> loaded_;
+    };
 
     void convert_materials() {
         std::map<std::string, int> texture_by_path;
-        for (const tinyobj::material_t& source : reader_.GetMaterials()) {
+        for (const tinyobj::material_t& source : materials_) {
             Material material;
             material.name = source.name;
             // MTL Kd is the diffuse colour, d the dissolve (1 = opaque); tinyobjloader maps Tr to d.
@@ -339,8 +362,8 @@ private:
     };
 
     void convert_shapes() {
-        const tinyobj::attrib_t& attrib = reader_.GetAttrib();
-        const auto& shapes = reader_.GetShapes();
+        const tinyobj::attrib_t& attrib = attrib_;
+        const auto& shapes = shapes_;
         const int material_count = int(model_.materials.size());
         for (std::size_t s = 0; s < shapes.size(); ++s) {
             const tinyobj::mesh_t& source = shapes[s].mesh;
@@ -430,9 +453,10 @@ private:
     std::string path_;
     std::string text_;
     ObjScan scan_;
-    std::size_t first_mtllib_ = std::string::npos;  // offset of the first "mtllib" in text_
     std::map<std::string, std::string> material_directory_;
-    tinyobj::ObjReader reader_;
+    tinyobj::attrib_t attrib_;
+    std::vector<tinyobj::shape_t> shapes_;
+    std::vector<tinyobj::material_t> materials_;
     Model model_;
 };
 
