@@ -52,15 +52,18 @@ struct FragmentContext {
 template <class FS>
 FragmentContext make_context(const Framebuffer& fb, const RenderState& st) {
     const bool depth_test = st.depth.test && fb.depth != nullptr;
-    const glm::bvec4 m = st.blend.write_mask;
-    const bool any_color = fb.color || fb.color8 || fb.extra_color_count() > 0;
+    // Colour is written at all when some present draw buffer has some channel enabled.
+    const bool color0 = (fb.color || fb.color8) && glm::any(st.blend.write_mask);
+    bool extra = false;
+    for (int i = 0; i < fb.extra_color_count(); ++i)
+        extra = extra || (fb.extra_color[std::size_t(i)] && glm::any(st.blend.extra_write_mask[std::size_t(i)]));
     return FragmentContext{fb,
                            st,
                            depth_test,
                            depth_test && st.depth.write,
                            std::min(st.raster.viewport.depth_near, st.raster.viewport.depth_far),
                            std::max(st.raster.viewport.depth_near, st.raster.viewport.depth_far),
-                           any_color && !std::is_same_v<FS, DepthOnly> && (m.r || m.g || m.b || m.a),
+                           (color0 || extra) && !std::is_same_v<FS, DepthOnly>,
                            fb.extra_color_count()};
 }
 
@@ -101,8 +104,11 @@ inline void early_depth(const FragmentContext& c, QuadLanes& q, PassStats& stats
     }
 }
 
+static_assert(std::tuple_size_v<decltype(BlendState::extra_write_mask)> == Framebuffer::max_extra_color,
+              "one write mask per extra draw buffer");
+
 // Stage: colour output of one fragment — blending into attachment 0, then the extra draw
-// buffers replaced (with the colour write mask).
+// buffers replaced, each through its own write mask (glColorMaski, GL 4.5 §17.4.2).
 template <BlendPath P>
 [[gnu::always_inline]] inline void write_color(const FragmentContext& c, int px, int py, const FragmentOut& out) {
     const BlendState& b = c.state.blend;
@@ -116,7 +122,7 @@ template <BlendPath P>
     for (int i = 0; i < c.extra_color; ++i)
         if (Image2D<glm::vec4>* image = c.fb.extra_color[static_cast<std::size_t>(i)]) {
             glm::vec4& dst = image->at(px, py);
-            dst = apply_write_mask(b.write_mask, out.extra_color[i], dst);
+            dst = apply_write_mask(b.extra_write_mask[static_cast<std::size_t>(i)], out.extra_color[i], dst);
         }
 }
 

@@ -12,8 +12,8 @@
 //     [0, 1] before blending, the result is clamped and rounded to 8 bits (§2.3.5.2); an sRGB
 //     destination is decoded to linear before blending and the result encoded back (§17.3.6,
 //     §17.3.7), alpha staying linear: blend_unorm8.
-// The write mask (glColorMask, §17.4.2) is not part of blending; apply it with
-// apply_write_mask after blending.
+// The write masks (glColorMask / glColorMaski, §17.4.2) are not part of blending; apply each
+// draw buffer's with apply_write_mask after blending.
 //
 // Everything per fragment is inline, allocation-free and switches on small enums, so a caller
 // that knows the state can let the compiler fold the switches away (later specialisation).
@@ -23,6 +23,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 
 namespace rk {
@@ -60,7 +61,15 @@ struct BlendState {
     BlendFactor src_factor_alpha = BlendFactor::one;
     BlendFactor dst_factor_alpha = BlendFactor::zero;
     glm::vec4 constant_color{0.0f};            // glBlendColor
-    glm::bvec4 write_mask{true, true, true, true};  // glColorMask
+    // The colour write masks (GL 4.5 §17.4.2), one per draw buffer as glColorMaski(buf, r, g, b, a)
+    // sets them: write_mask is draw buffer 0's, extra_write_mask[i] draw buffer i + 1's (the
+    // framebuffer's extra_color[i]). glColorMask(r, g, b, a) is set_color_mask: all of them.
+    glm::bvec4 write_mask{true, true, true, true};
+    std::array<glm::bvec4, 3> extra_write_mask{glm::bvec4(true), glm::bvec4(true), glm::bvec4(true)};
+    void set_color_mask(glm::bvec4 mask) {
+        write_mask = mask;
+        extra_write_mask.fill(mask);
+    }
 };
 
 // ---- The reference implementation, one piece per spec table ----------------------------------

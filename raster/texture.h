@@ -56,6 +56,17 @@ struct Sampler {
     bool half_switch_over = false;
 };
 
+// LINEAR_MIPMAP_LINEAR minification and LINEAR magnification ("trilinear", GL 4.5 §8.14.2,
+// §8.15) with the given wrap modes: how a mipmapped texture is read without aliasing.
+inline Sampler trilinear_sampler(Wrap wrap_s, Wrap wrap_t) {
+    Sampler s;
+    s.wrap_s = wrap_s;
+    s.wrap_t = wrap_t;
+    s.min_filter = Filter::linear_mipmap_linear;
+    s.mag_filter = Filter::linear;
+    return s;
+}
+
 // A 2D texture: levels[0] is the base level (TEXTURE_BASE_LEVEL = 0), levels[d] level d, each
 // an Image2D with row 0 = t = 0. The levels are taken as given (no completeness check): q, the
 // last level mipmapping may select, is levels.size() − 1, so a mipmapped filter on a

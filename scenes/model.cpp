@@ -19,30 +19,19 @@ namespace {
 std::string without_newlines(std::string_view text) { return detail::one_line(text, 1000); }
 
 std::string lowercase_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
 }
 
-// Reads the whole file after the checks that give a clearer message than "cannot open".
+// The model file itself: read_file's reasons, and an empty file refused.
 std::vector<std::uint8_t> read_model_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) throw ModelError(path, "no such file");
-  if (ec) throw ModelError(path, "cannot access the file: " + ec.message());
-  if (status.type() == fs::file_type::directory)
-    throw ModelError(path, "is a directory, not a model file");
-  if (status.type() != fs::file_type::regular) throw ModelError(path, "is not a regular file");
-
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path, std::string("cannot open the file: ") + std::strerror(errno));
-  std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
-                                  std::istreambuf_iterator<char>()};
-  if (in.bad()) throw ModelError(path, "read error");
-  if (bytes.empty()) throw ModelError(path, "the file is empty (0 bytes)");
-  return bytes;
+    std::vector<std::uint8_t> bytes;
+    if (const auto why = detail::read_file(path, bytes))
+        throw ModelError(path, *why == "is a directory" ? "is a directory, not a model file" : *why);
+    if (bytes.empty()) throw ModelError(path, "the file is empty (0 bytes)");
+    return bytes;
 }
 
 }  // namespace
@@ -51,134 +40,149 @@ ModelError::ModelError(const std::string& path, const std::string& detail)
     : std::runtime_error(without_newlines(path + ": " + detail)), path_(path), detail_(detail) {}
 
 glm::mat4 ModelCamera::view_matrix() const {
-  // Strip the scale from the rotation columns, keep the origin.
-  glm::mat4 rigid = world;
-  for (int c = 0; c < 3; ++c) {
-    const float length = glm::length(glm::vec3(world[c]));
-    if (length > 0.0f) rigid[c] = glm::vec4(glm::vec3(world[c]) / length, 0.0f);
-  }
-  return glm::inverse(rigid);
+    // Strip the scale from the rotation columns, keep the origin.
+    glm::mat4 rigid = world;
+    for (int c = 0; c < 3; ++c) {
+        const float length = glm::length(glm::vec3(world[c]));
+        if (length > 0.0f) rigid[c] = glm::vec4(glm::vec3(world[c]) / length, 0.0f);
+    }
+    return glm::inverse(rigid);
 }
 
 std::size_t Model::triangle_count() const {
-  std::size_t count = 0;
-  for (const MeshInstance& instance : instances)
-    if (instance.mesh >= 0 && std::size_t(instance.mesh) < meshes.size())
-      count += meshes[std::size_t(instance.mesh)].triangle_count();
-  return count;
+    std::size_t count = 0;
+    for (const MeshInstance& instance : instances)
+        if (instance.mesh >= 0 && std::size_t(instance.mesh) < meshes.size())
+            count += meshes[std::size_t(instance.mesh)].triangle_count();
+    return count;
 }
 
 void Model::update_bounds() {
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  glm::vec3 lo(inf), hi(-inf);
-  std::vector<bool> used;
-  for (const MeshInstance& instance : instances) {
-    if (instance.mesh < 0 || std::size_t(instance.mesh) >= meshes.size()) continue;
-    const Mesh& mesh = meshes[std::size_t(instance.mesh)];
-    // Only vertices a triangle uses: glTF accessors may carry vertices no index refers to.
-    used.assign(mesh.positions.size(), false);
-    for (std::uint32_t index : mesh.indices)
-      if (index < used.size()) used[index] = true;
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-      if (!used[v]) continue;
-      const glm::vec3 p = glm::vec3(instance.world * glm::vec4(mesh.positions[v], 1.0f));
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    glm::vec3 lo(inf), hi(-inf);
+    std::vector<bool> used;
+    for (const MeshInstance& instance : instances) {
+        if (instance.mesh < 0 || std::size_t(instance.mesh) >= meshes.size()) continue;
+        const Mesh& mesh = meshes[std::size_t(instance.mesh)];
+        // Only vertices a triangle uses: glTF accessors may carry vertices no index refers to.
+        used.assign(mesh.positions.size(), false);
+        for (std::uint32_t index : mesh.indices)
+            if (index < used.size()) used[index] = true;
+        for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+            if (!used[v]) continue;
+            const glm::vec3 p = glm::vec3(instance.world * glm::vec4(mesh.positions[v], 1.0f));
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
     }
-  }
-  if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);  // nothing drawn
-  bounds_min = lo;
-  bounds_max = hi;
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);  // nothing drawn
+    bounds_min = lo;
+    bounds_max = hi;
 }
 
 Model load_model(const std::string& path) {
-  // The file's existence and size are checked first: "no such file" is the more useful message.
-  const std::string ext = lowercase_extension(path);
-  std::vector<std::uint8_t> bytes = read_model_file(path);
-  if (ext != ".gltf" && ext != ".glb" && ext != ".obj")
-    throw ModelError(path, (ext.empty() ? std::string("has no file extension")
-                                        : "unsupported file extension '" + ext + "'") +
-                               " (supported: .gltf, .glb, .obj)");
-  Model model;
-  try {
-    model = ext == ".obj" ? detail::load_obj(path, bytes)
-                          : detail::load_gltf(path, std::move(bytes), ext == ".glb");
-  } catch (const std::bad_alloc&) {
-    throw ModelError(path, "out of memory while loading");
-  }
-  detail::finish_model(model);
-  return model;
+    // The file's existence and size are checked first: "no such file" is the more useful message.
+    const std::string ext = lowercase_extension(path);
+    std::vector<std::uint8_t> bytes = read_model_file(path);
+    if (ext != ".gltf" && ext != ".glb" && ext != ".obj")
+        throw ModelError(
+            path, (ext.empty() ? std::string("has no file extension") : "unsupported file extension '" + ext + "'") +
+                      " (supported: .gltf, .glb, .obj)");
+    Model model;
+    try {
+        model =
+            ext == ".obj" ? detail::load_obj(path, bytes) : detail::load_gltf(path, std::move(bytes), ext == ".glb");
+    } catch (const std::bad_alloc&) {
+        throw ModelError(path, "out of memory while loading");
+    }
+    detail::finish_model(model);
+    return model;
 }
 
 namespace detail {
 
 void finish_model(Model& model) {
-  if (model.triangle_count() == 0) {
-    std::string why;
-    if (model.meshes.empty())
-      why = "no mesh has a triangle primitive";
-    else if (model.instances.empty())
-      why = "no node of the scene instantiates a mesh";
-    else
-      why = "every instantiated mesh is empty";
-    if (!model.warnings.empty()) why += "; " + model.warnings.front();
-    throw ModelError(model.path, "contains no triangles (" + why + ")");
-  }
-  model.update_bounds();
+    if (model.triangle_count() == 0) {
+        std::string why;
+        if (model.meshes.empty())
+            why = "no mesh has a triangle primitive";
+        else if (model.instances.empty())
+            why = "no node of the scene instantiates a mesh";
+        else
+            why = "every instantiated mesh is empty";
+        if (!model.warnings.empty()) why += "; " + model.warnings.front();
+        throw ModelError(model.path, "contains no triangles (" + why + ")");
+    }
+    model.update_bounds();
 }
 
 namespace {
 
 void take_pixels(DecodedImage& decoded, TextureImage& out) {
-  out.width = decoded.width;
-  out.height = decoded.height;
-  out.rgba8 = std::move(decoded.rgba8);
+    out.width = decoded.width;
+    out.height = decoded.height;
+    out.rgba8 = std::move(decoded.rgba8);
 }
 
 }  // namespace
 
 bool decode_image(std::span<const std::uint8_t> encoded, TextureImage& out, std::string& error) {
-  DecodedImage decoded;
-  if (!decode_image_rgba8(encoded, decoded, error)) return false;
-  take_pixels(decoded, out);
-  return true;
+    DecodedImage decoded;
+    if (!decode_image_rgba8(encoded, decoded, error)) return false;
+    take_pixels(decoded, out);
+    return true;
 }
 
 bool read_image_file(const std::string& path, TextureImage& out, std::string& error) {
-  DecodedImage decoded;
-  if (!read_image_file_rgba8(path, decoded, error)) return false;
-  take_pixels(decoded, out);
-  return true;
+    DecodedImage decoded;
+    if (!read_image_file_rgba8(path, decoded, error)) return false;
+    take_pixels(decoded, out);
+    return true;
 }
 
 std::string one_line(std::string_view text, std::size_t max_length) {
-  std::string line;
-  line.reserve(std::min(text.size(), max_length + 3));
-  bool pending_separator = false;
-  for (char c : text) {
-    if (c == '\n' || c == '\r') {
-      pending_separator = !line.empty();
-      continue;
+    std::string line;
+    line.reserve(std::min(text.size(), max_length + 3));
+    bool pending_separator = false;
+    for (char c : text) {
+        if (c == '\n' || c == '\r') {
+            pending_separator = !line.empty();
+            continue;
+        }
+        if (pending_separator) {
+            // Lines that already end in punctuation need only a space.
+            const char last = line.back();
+            line += (last == '.' || last == ';' || last == ':' || last == ',') ? " " : "; ";
+            pending_separator = false;
+        }
+        line += (static_cast<unsigned char>(c) < 0x20 && c != '\t') ? '?' : c;
+        if (line.size() >= max_length) {
+            line += "...";
+            break;
+        }
     }
-    if (pending_separator) {
-      // Lines that already end in punctuation need only a space.
-      const char last = line.back();
-      line += (last == '.' || last == ';' || last == ':' || last == ',') ? " " : "; ";
-      pending_separator = false;
-    }
-    line += (static_cast<unsigned char>(c) < 0x20 && c != '\t') ? '?' : c;
-    if (line.size() >= max_length) {
-      line += "...";
-      break;
-    }
-  }
-  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
-  return line;
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
+    return line;
+}
+
+std::optional<std::string> read_file(const std::string& path, std::vector<std::uint8_t>& bytes) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (status.type() == fs::file_type::not_found) return "no such file";
+    if (ec) return "cannot access the file: " + ec.message();
+    if (status.type() == fs::file_type::directory) return "is a directory";
+    if (status.type() != fs::file_type::regular) return "is not a regular file";
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::string("cannot open the file: ") + std::strerror(errno);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) return "read error";
+    return std::nullopt;
 }
 
 std::string directory_of(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+    const std::size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
 }  // namespace detail

@@ -168,6 +168,11 @@ void finish_model(Model& model);
 // Collapses a multi-line message (nlohmann::json's, tinyobjloader's) into one line.
 std::string one_line(std::string_view text, std::size_t max_length = 400);
 
+// Reads a whole file that a model is or names (model, buffer, library): nullopt, or why not in
+// a few words ("no such file", "is a directory", "is not a regular file", "cannot open the
+// file: …", "read error"), for the caller to put into its one-line message.
+std::optional<std::string> read_file(const std::string& path, std::vector<std::uint8_t>& bytes);
+
 // The directory part of a path, with a trailing '/', or "" for a bare file name.
 std::string directory_of(const std::string& path);
 

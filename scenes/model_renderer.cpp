@@ -35,10 +35,7 @@ PreparedTexture prepare_texture(const TextureImage& image) {
         }
     t.texture.levels.push_back(std::move(level));
     generate_mipmaps(t.texture);
-    t.sampler.wrap_s = image.wrap_s;
-    t.sampler.wrap_t = image.wrap_t;
-    t.sampler.min_filter = Filter::linear_mipmap_linear;  // trilinear
-    t.sampler.mag_filter = Filter::linear;
+    t.sampler = trilinear_sampler(image.wrap_s, image.wrap_t);
     return t;
 }
 
@@ -158,9 +155,11 @@ struct FrameDraws {
         // A shadow map is drawn from both sides (a one-sided caster still blocks the sun).
         s.raster.cull = material.double_sided || depth_only_target ? CullFace::none : CullFace::back;
         s.raster.front_face = inst.mirrored() ? FrontFace::cw : FrontFace::ccw;
-        if (Out == SurfaceOutput::shaded && material.alpha_mode == Material::AlphaMode::blend) {
+        if (Out != SurfaceOutput::albedo && material.alpha_mode == Material::AlphaMode::blend) {
             s.blend = blend_premultiplied_alpha();
             s.depth.write = false;
+            // The AOVs hold the nearest opaque surface: a blended one leaves them alone.
+            s.blend.extra_write_mask.fill(glm::bvec4(false));
         }
         const SurfaceVertexShader vs{vp, inst.world, normal_matrix(inst.world)};
         const std::span<const ModelVertex> vertices(mesh.vertices);
@@ -181,6 +180,7 @@ struct FrameDraws {
     // BLEND instances back to front by the view depth of their bounds' centre, and within each
     // instance its triangles back to front by their centroids — the usual approximation of
     // order-dependent transparency (exact only where objects and triangles do not interleave).
+    template <SurfaceOutput Out>
     void draw_blended(RenderPass& pass, const glm::mat4& view) const {
         std::vector<std::pair<float, std::size_t>> order;  // (view-space z, instance)
         for (std::size_t i = 0; i < instances.size(); ++i)
@@ -209,7 +209,7 @@ struct FrameDraws {
             for (const auto& [tz, t] : tris)
                 for (int k = 0; k < 3; ++k) sorted.push_back(mesh.indices[3 * t + k]);
             // draw() runs the geometry stage at once: `sorted` may be reused afterwards.
-            draw<SurfaceOutput::shaded>(pass, inst, sorted, view_projection);
+            draw<Out>(pass, inst, sorted, view_projection);
         }
     }
 };
@@ -316,38 +316,35 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
                   GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, opt.background}, s);
     };
 
-    // ---- Colour ----
+    // ---- Colour, and the AOVs in the same pass: with any AOV asked for, the shaders also write
+    // the normal, position and albedo to draw buffers 1..3 (multiple render targets); BLEND
+    // draws mask those off (glColorMaski), so they hold the nearest opaque surface.
+    const bool aovs = opt.normal_aov || opt.position_aov || opt.albedo_aov;
+    Image2D<glm::vec4> normal, position, albedo;
+    Framebuffer fb{&f.color, &f.depth};
+    if (aovs) {
+        normal = position = albedo = Image2D<glm::vec4>(width, height, glm::vec4(0.0f));
+        fb.extra_color = {&normal, &position, &albedo};
+    }
     {
-        RenderPass pass(Framebuffer{&f.color, &f.depth}, opt.threads);
+        RenderPass pass(fb, opt.threads);
         pass.clear(glm::vec4(opt.background, 1.0f), 1.0f);
-        draws.draw_opaque<SurfaceOutput::shaded>(pass);
-        // After the model, so that the early depth test skips the ground it hides.
-        draw_ground.operator()<SurfaceOutput::shaded>(pass);
-        draws.draw_blended(pass, view.view);
+        const auto draw_all = [&]<SurfaceOutput Out>() {
+            draws.draw_opaque<Out>(pass);
+            // After the model, so that the early depth test skips the ground it hides.
+            draw_ground.template operator()<Out>(pass);
+            draws.draw_blended<Out>(pass, view.view);
+        };
+        if (aovs)
+            draw_all.template operator()<SurfaceOutput::shaded_aovs>();
+        else
+            draw_all.template operator()<SurfaceOutput::shaded>();
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
     }
-
-    // ---- AOVs: the colour pass's opaque draws replayed in the same order with the same state
-    // into a fresh depth buffer, so the same fragment wins every pixel as in the colour pass;
-    // one pass writes all three through multiple render targets (normal, position, albedo).
-    // BLEND surfaces write no depth, so they are not in the AOVs: they cannot share the colour
-    // pass, whose blended draws would replace the extra targets (blending is for target 0 only).
-    if (opt.normal_aov || opt.position_aov || opt.albedo_aov) {
-        Image2D<glm::vec4> normal(width, height, glm::vec4(0.0f)), position = normal, albedo = normal;
-        Image2D<float> depth(width, height, 1.0f);
-        Framebuffer fb{&normal, &depth};
-        fb.extra_color = {&position, &albedo, nullptr};
-        RenderPass pass(fb, opt.threads);
-        pass.clear(glm::vec4(0.0f), 1.0f);
-        draws.draw_opaque<SurfaceOutput::aovs>(pass);
-        draw_ground.operator()<SurfaceOutput::aovs>(pass);
-        pass.finish();
-        f.passes.push_back({"aovs", pass.stats()});
-        if (opt.normal_aov) add_channel_aovs(f, normal, {"N.X", "N.Y", "N.Z"});
-        if (opt.position_aov) add_channel_aovs(f, position, {"P.X", "P.Y", "P.Z"});
-        if (opt.albedo_aov) add_channel_aovs(f, albedo, {"albedo.R", "albedo.G", "albedo.B"});
-    }
+    if (opt.normal_aov) add_channel_aovs(f, normal, {"N.X", "N.Y", "N.Z"});
+    if (opt.position_aov) add_channel_aovs(f, position, {"P.X", "P.Y", "P.Z"});
+    if (opt.albedo_aov) add_channel_aovs(f, albedo, {"albedo.R", "albedo.G", "albedo.B"});
 
     return f;
 }

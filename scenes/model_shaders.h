@@ -128,10 +128,11 @@ struct ModelLighting {
 enum class SurfaceOutput : std::uint8_t {
     shaded,  // base·E; BLEND materials premultiplied (rgb·a, a), others opaque (a = 1)
     albedo,  // base colour only (the MASK casters of the shadow map, which write no colour)
-    // The AOVs, one draw buffer each (multiple render targets, as glDrawBuffers):
-    //   location 0 the shading normal N (world space, facing the viewer), for N.X/Y/Z;
-    //   location 1 the world position, for P.X/Y/Z;   location 2 the base colour, for albedo.R/G/B
-    aovs,
+    // shaded at location 0, and the AOVs in the same pass, one draw buffer each (multiple render
+    // targets, as glDrawBuffers): location 1 the shading normal N (world space, facing the
+    // viewer), for N.X/Y/Z; location 2 the world position, for P.X/Y/Z; location 3 the base
+    // colour, for albedo.R/G/B. BLEND draws mask locations 1..3 off (glColorMaski).
+    shaded_aovs,
 };
 
 // The surface's fragment shader. Masked is glTF's alphaMode MASK: fragments whose alpha is
@@ -168,14 +169,13 @@ struct SurfaceShader {
                 continue;
             }
             const glm::vec3 n = shading_normal(in, quad.front_facing);
-            if constexpr (Out == SurfaceOutput::aovs) {
-                o.color0 = glm::vec4(n, 1.0f);
-                o.extra_color[0] = glm::vec4(in.world, 1.0f);
-                o.extra_color[1] = glm::vec4(glm::vec3(base), 1.0f);
-            } else {
-                const glm::vec3 rgb = glm::vec3(base) * lighting->irradiance(in.world, n);
-                o.color0 =
-                    m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a) : glm::vec4(rgb, 1.0f);
+            const glm::vec3 rgb = glm::vec3(base) * lighting->irradiance(in.world, n);
+            o.color0 =
+                m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a) : glm::vec4(rgb, 1.0f);
+            if constexpr (Out == SurfaceOutput::shaded_aovs) {
+                o.extra_color[0] = glm::vec4(n, 1.0f);
+                o.extra_color[1] = glm::vec4(in.world, 1.0f);
+                o.extra_color[2] = glm::vec4(glm::vec3(base), 1.0f);
             }
         }
     }
@@ -236,16 +236,15 @@ struct GroundShader {
             const glm::vec2 i = 2.0f * (tri(p[lane] - 0.5f * w) - tri(p[lane] + 0.5f * w)) / w;
             const float checker = 0.5f - 0.5f * i.x * i.y;
             const glm::vec3 base(0.44f + 0.06f * checker);
-            if constexpr (Out == SurfaceOutput::aovs) {
-                o = glm::vec4(up, 1.0f);
-                out.lane[lane].extra_color[0] = glm::vec4(world, 1.0f);
-                out.lane[lane].extra_color[1] = glm::vec4(base, 1.0f);
-            } else {
-                const glm::vec3 lit = base * lighting->irradiance(world, up);
-                const float r = glm::length(glm::vec2(world.x - centre.x, world.z - centre.z));
-                const float u = std::clamp((r - 0.6f * radius) / (0.4f * radius), 0.0f, 1.0f);
-                const float fade = u * u * (3.0f - 2.0f * u);
-                o = glm::vec4(lit + (background - lit) * fade, 1.0f);
+            const glm::vec3 lit = base * lighting->irradiance(world, up);
+            const float r = glm::length(glm::vec2(world.x - centre.x, world.z - centre.z));
+            const float u = std::clamp((r - 0.6f * radius) / (0.4f * radius), 0.0f, 1.0f);
+            const float fade = u * u * (3.0f - 2.0f * u);
+            o = glm::vec4(lit + (background - lit) * fade, 1.0f);
+            if constexpr (Out == SurfaceOutput::shaded_aovs) {
+                out.lane[lane].extra_color[0] = glm::vec4(up, 1.0f);
+                out.lane[lane].extra_color[1] = glm::vec4(world, 1.0f);
+                out.lane[lane].extra_color[2] = glm::vec4(base, 1.0f);
             }
         }
     }

@@ -218,12 +218,6 @@ Texture2D<glm::vec4> make_puff_texture(int size = 128, std::uint32_t seed = 7);
 
 // Trilinear (LINEAR_MIPMAP_LINEAR) with clamp to edge: the edge texels are 0, so nothing
 // outside [0, 1]² adds density.
-inline Sampler puff_sampler() {
-    Sampler s;
-    s.wrap_s = s.wrap_t = Wrap::clamp_to_edge;
-    s.min_filter = Filter::linear_mipmap_linear;
-    s.mag_filter = Filter::linear;
-    return s;
-}
+inline Sampler puff_sampler() { return trilinear_sampler(Wrap::clamp_to_edge, Wrap::clamp_to_edge); }
 
 }  // namespace rk

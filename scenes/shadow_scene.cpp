@@ -83,13 +83,13 @@ struct ReceiverVertexShader {
     }
 };
 
-// What the camera pass writes, one per slide figure (and two for the EXR channels).
+// What the camera pass writes to draw buffer 0, one per slide figure. Draw buffers 1 and 2 get
+// the EXR channels in the same pass: (D_t, visibility, D_ref, 1) and (albedo · E, 1).
 enum class View : std::uint8_t {
     shaded,           // albedo · E · visibility: the final image
     unshadowed,       // albedo · E: the camera view without shadows
     mask,             // the comparison's result: white lit, black shadowed
     projected_depth,  // the shadow map projected onto the scene (linearised light depth)
-    aovs,             // the EXR channels, two draw buffers: (D_t, visibility, D_ref, 1) and (albedo · E, 1)
 };
 
 // A value shown as grey. Like the course's framework, visualisations are written as colours
@@ -131,6 +131,10 @@ struct ReceiverShader {
         const float b = shadow_bias(bias, n_dot_l);
         const float visibility = shadow_visibility(map->depth, sampler, pcf, q, b);
         const float lit = albedo * irradiance;
+        // The EXR channels (draw buffers 1 and 2), whatever draw buffer 0 shows.
+        const glm::vec3 p = dehomogenize(q);
+        out.extra_color[0] = glm::vec4(q.w > 0.0f ? stored_depth(p) : 1.0f, visibility, q.w > 0.0f ? p.z : 1.0f, 1.0f);
+        out.extra_color[1] = glm::vec4(glm::vec3(lit), 1.0f);
         switch (view) {
             case View::shaded:
                 out.color0 = glm::vec4(glm::vec3(lit * visibility), 1.0f);
@@ -143,15 +147,8 @@ struct ReceiverShader {
                 break;
             case View::projected_depth: {
                 // Projective texturing: the shadow map as a slide projector would throw it.
-                const glm::vec3 p = dehomogenize(q);
                 const bool inside = q.w > 0.0f && p.x >= 0.0f && p.x <= 1.0f && p.y >= 0.0f && p.y <= 1.0f;
                 out.color0 = inside ? grey(linear_light_depth(map->light, stored_depth(p))) : glm::vec4(0, 0, 0, 1);
-                break;
-            }
-            case View::aovs: {
-                const glm::vec3 p = dehomogenize(q);
-                out.color0 = glm::vec4(q.w > 0.0f ? stored_depth(p) : 1.0f, visibility, q.w > 0.0f ? p.z : 1.0f, 1.0f);
-                out.extra_color[0] = glm::vec4(glm::vec3(lit), 1.0f);
                 break;
             }
         }
@@ -424,27 +421,18 @@ public:
             f.passes.push_back({"shadow map", pass.stats()});
         }
 
-        // Pass 2: the camera pass, once for the colour and once for the EXR channels, which go to
-        // two render targets (attachment 0 cleared to (1, 0, 1, 0), the extra one to 0).
+        // Pass 2: the camera pass. Draw buffer 0 is the frame; the EXR channels go to draw buffers
+        // 1 and 2 in the same pass (multiple render targets), which start as glClearBufferfv
+        // would leave them: (1, 0, 1, 0) — far, shadowed, far — and 0.
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));
         f.depth = Image2D<float>(req.width, req.height, 1.0f);
-        Image2D<glm::vec4> aov_light(req.width, req.height), aov_lit(req.width, req.height, glm::vec4(0.0f));
-        Image2D<float> aov_depth(req.width, req.height);
-        const struct {
-            Image2D<glm::vec4>* color;
-            Image2D<glm::vec4>* extra;
-            Image2D<float>* depth;
-            View view;
-            glm::vec4 clear;
-            bool overlay;
-            const char* name;
-        } targets[2] = {{&f.color, nullptr, &f.depth, spec.view, glm::vec4(0, 0, 0, 1), true, "camera"},
-                        {&aov_light, &aov_lit, &aov_depth, View::aovs, glm::vec4(1, 0, 1, 0), false, "aovs"}};
-        for (const auto& t : targets) {
-            Framebuffer fb{t.color, t.depth};
-            fb.extra_color[0] = t.extra;
+        Image2D<glm::vec4> aov_light(req.width, req.height, glm::vec4(1, 0, 1, 0)),
+            aov_lit(req.width, req.height, glm::vec4(0.0f));
+        {
+            Framebuffer fb{&f.color, &f.depth};
+            fb.extra_color = {&aov_light, &aov_lit, nullptr};
             RenderPass pass(fb, req.threads);
-            pass.clear(t.clear, 1.0f);
+            pass.clear(glm::vec4(0, 0, 0, 1), 1.0f);
             const int panels = static_cast<int>(spec.pcf_panels.size());
             const int columns = panels > 1 ? 2 : 1, rows = (panels + columns - 1) / columns;
             for (int i = 0; i < panels; ++i) {
@@ -453,10 +441,10 @@ public:
                 vp.height = req.height / rows;
                 vp.x = (i % columns) * vp.width;
                 vp.y = (rows - 1 - i / columns) * vp.height;  // panel 0 top left
-                draw_view(pass, vp, camera, map, spec, spec.pcf_panels[static_cast<std::size_t>(i)], t.view, t.overlay);
+                draw_view(pass, vp, camera, map, spec, spec.pcf_panels[static_cast<std::size_t>(i)]);
             }
             pass.finish();
-            f.passes.push_back({t.name, pass.stats()});
+            f.passes.push_back({"camera", pass.stats()});
         }
 
         // Panel captions (drawn by `rasterkit figures`), in the panels' order: top left first.
@@ -464,8 +452,9 @@ public:
         for (int i = 0; panels > 1 && i < panels; ++i) {
             const int n = spec.pcf_panels[static_cast<std::size_t>(i)];
             const int size = std::max(6, req.height / 28);
-            f.labels.push_back({n == 1 ? "1×1: one NEAREST compare" : n == 2 ? "2×2: LINEAR compare"
-                                                                       : std::to_string(n) + "×" + std::to_string(n) + " PCF",
+            f.labels.push_back({n == 1   ? "1×1: one NEAREST compare"
+                                : n == 2 ? "2×2: LINEAR compare"
+                                         : std::to_string(n) + "×" + std::to_string(n) + " PCF",
                                 (i % 2) * (req.width / 2) + size / 2, (i / 2) * (req.height / 2) + size / 2, size});
         }
 
@@ -486,23 +475,24 @@ private:
     glm::vec3 sun_direction() const { return setup_.light.direction; }
 
     void draw_view(RenderPass& pass, const Viewport& vp, const Camera& camera, const ShadowMap& map,
-                   const FrameSpec& spec, int pcf, View view, bool overlay) const {
+                   const FrameSpec& spec, int pcf) const {
         const glm::mat4 vp_camera = camera.projection(float(vp.width) / float(vp.height)) * camera.view();
         RenderState state;
         state.raster.viewport = vp;
         state.raster.cull = CullFace::back;
         state.depth.test = true;
         const ReceiverVertexShader vs{vp_camera, map.world_to_texture()};
-        const ReceiverShader fs{&map,          map.world_to_texture(), setup_.sampler,   spec.bias,        pcf, view,
-                                setup_.albedo, setup_.light,           spec.directional, -sun_direction(), 0.8f};
+        const ReceiverShader fs{&map,      map.world_to_texture(), setup_.sampler, spec.bias,        pcf,
+                                spec.view, setup_.albedo,          setup_.light,   spec.directional, -sun_direction(),
+                                0.8f};
         for (const TriangleMesh& m : setup_.objects)
             pass.draw(std::span<const MeshVertex>(m.vertices), std::span<const std::uint32_t>(m.indices), vs, fs,
                       state);
-        if (!overlay) return;
-
         // The light frustum as a wire box; for the spot light its near face shows the shadow map.
+        // It is in the frame only: the EXR channels' draw buffers are masked off (glColorMaski).
         const std::array<glm::vec3, 8> c = frustum_corners(map);
         RenderState overlay_state = state;
+        overlay_state.blend.extra_write_mask.fill(glm::bvec4(false));
         overlay_state.raster.cull = CullFace::none;
         overlay_state.depth.func = CompareFunc::lequal;
         if (!spec.directional) {

@@ -49,6 +49,10 @@ inline RenderState state_from_gl(const GlDraw& d, int width, int height) {
     s.blend.dst_factor_alpha = factor_from_gl(d.dst_alpha);
     s.blend.constant_color = glm::vec4(d.blend_color[0], d.blend_color[1], d.blend_color[2], d.blend_color[3]);
     s.blend.write_mask = glm::bvec4(d.color_mask[0], d.color_mask[1], d.color_mask[2], d.color_mask[3]);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const bool* m = d.extra_color_mask[i];
+        s.blend.extra_write_mask[i] = glm::bvec4(m[0], m[1], m[2], m[3]);
+    }
     s.clip_distance_count = d.clip_distances;
     s.provoking_first = d.provoking_first;
     return s;

@@ -199,6 +199,14 @@ struct MrtFS {
     }
 };
 
+// Location 0 its colour, location i its colour + i.
+struct MrtAllFS {
+    void operator()(const ColorV& in, const FragmentIn&, FragmentOut& out) const {
+        out.color0 = in.color;
+        for (int i = 0; i < 3; ++i) out.extra_color[i] = in.color + float(i + 1);
+    }
+};
+
 }  // namespace
 
 TEST_CASE("multiple render targets: attachment 0 blends, extra draw buffers are replaced") {
@@ -237,6 +245,44 @@ TEST_CASE("multiple render targets: attachment 0 blends, extra draw buffers are 
     CHECK(both > 0);
     CHECK(none > 0);
     CHECK(pass.stats().fragments_written == std::uint64_t(red_only + green_only + 2 * both));
+}
+
+TEST_CASE("glColorMaski: each draw buffer has its own write mask") {
+    // GL 4.5 §17.4.2: glColorMaski(buf, ...) masks the channels of draw buffer `buf` only. Draw
+    // buffer 0 fully masked, 1 writing red and alpha, 2 (extra_color[1]) writing green only, 3
+    // fully masked; a masked channel keeps what the attachment held before the draw.
+    constexpr int size = 16;
+    const glm::vec4 old0(0.1f, 0.2f, 0.3f, 0.4f), old1(-1, -2, -3, -4), old2(-5, -6, -7, -8), old3(-9);
+    Image2D<glm::vec4> color(size, size, old0), extra1(size, size, old1), extra2(size, size, old2),
+        extra3(size, size, old3);
+    Framebuffer fb;
+    fb.color = &color;
+    fb.extra_color = {&extra1, &extra2, &extra3};
+    RenderPass pass(fb);
+    RenderState s;
+    s.blend.write_mask = glm::bvec4(false);
+    s.blend.extra_write_mask = {glm::bvec4(true, false, false, true), glm::bvec4(false, true, false, false),
+                                glm::bvec4(false)};
+    const glm::vec4 c(0.5f, 0.625f, 0.75f, 0.875f);
+    const std::vector<Vtx> quad = full_quad(0.0f, c);
+    pass.draw(std::span<const Vtx>(quad), {}, PassVS{}, MrtAllFS{}, s);
+    pass.finish();
+    // MrtAllFS writes c to location 0 and c + i to location i.
+    const glm::vec4 want1(c.r + 1, old1.g, old1.b, c.a + 1), want2(old2.r, c.g + 2, old2.b, old2.a);
+    int wrong = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            wrong += color.at(x, y) != old0 || extra1.at(x, y) != want1 || extra2.at(x, y) != want2 ||
+                     extra3.at(x, y) != old3;
+    CHECK(wrong == 0);
+    // Draw buffer 0 masked off does not stop the others: the fragments were written.
+    CHECK(pass.stats().fragments_written == std::uint64_t(size * size));
+
+    // set_color_mask is glColorMask: every draw buffer at once.
+    RenderState all;
+    all.blend.set_color_mask(glm::bvec4(false, false, true, false));
+    CHECK(all.blend.write_mask == glm::bvec4(false, false, true, false));
+    for (const glm::bvec4& m : all.blend.extra_write_mask) CHECK(m == glm::bvec4(false, false, true, false));
 }
 
 TEST_CASE("a framebuffer rejects an extra colour attachment of another size") {

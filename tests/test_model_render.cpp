@@ -260,8 +260,9 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     const float shadowed = f.color.at(in_shadow.x, in_shadow.y).g, sunny = f.color.at(lit.x, lit.y).g;
     INFO("shadowed ", shadowed, ", sunny ", sunny);
     CHECK(shadowed < 0.6f * sunny);
-    REQUIRE(f.passes.size() == 3);
+    REQUIRE(f.passes.size() == 2);  // the AOVs are in the colour pass (multiple render targets)
     CHECK(f.passes[0].name == "shadow map");
+    CHECK(f.passes[1].name == "colour");
     CHECK(f.passes[0].stats.triangles_submitted == 14);  // the box's 12 and the marker's 2
 }
 
@@ -279,10 +280,10 @@ TEST_CASE("a model is a Scene: the same frame as its renderer, turned by time, o
     const RenderedFrame f = scene.render(request);
     CHECK(f.color.texels == direct.color.texels);
     CHECK(channel(f, "albedo.R").texels == channel(direct, "albedo.R").texels);
-    REQUIRE(f.passes.size() == 2);
+    // One pass: the AOVs are draw buffers 1..3 of the colour pass (multiple render targets).
+    REQUIRE(f.passes.size() == 1);
     CHECK(f.passes[0].name == "colour");
-    CHECK(f.passes[1].name == "aovs");
-    CHECK(f.total().fragments_shaded == f.passes[0].stats.fragments_shaded + f.passes[1].stats.fragments_shaded);
+    CHECK(f.total().fragments_shaded == f.passes[0].stats.fragments_shaded);
 
     // Half a turn (6 s at 30°/s) about the pivot shows the quads from behind: culled, so only
     // the background remains where they were.

@@ -18,9 +18,7 @@ float tiled_noise(glm::vec2 p, int period, std::uint32_t seed) {
         const int v = (static_cast<int>(c) + d) % period;
         return static_cast<std::uint32_t>(v < 0 ? v + period : v);
     };
-    const auto lattice = [&](int dx, int dy) {
-        return noise::hash01(seed, wrap(cell.x, dx), wrap(cell.y, dy));
-    };
+    const auto lattice = [&](int dx, int dy) { return noise::hash01(seed, wrap(cell.x, dx), wrap(cell.y, dy)); };
     const float bottom = lattice(0, 0) * (1.0f - w.x) + lattice(1, 0) * w.x;
     const float top = lattice(0, 1) * (1.0f - w.x) + lattice(1, 1) * w.x;
     return bottom * (1.0f - w.y) + top * w.y;
@@ -94,12 +92,6 @@ TerrainTextures make_terrain_textures(int size) {
     return t;
 }
 
-Sampler terrain_sampler() {
-    Sampler s;
-    s.wrap_s = s.wrap_t = Wrap::repeat;
-    s.min_filter = Filter::linear_mipmap_linear;
-    s.mag_filter = Filter::linear;
-    return s;
-}
+Sampler terrain_sampler() { return trilinear_sampler(Wrap::repeat, Wrap::repeat); }
 
 }  // namespace rk

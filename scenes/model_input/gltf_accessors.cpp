@@ -113,7 +113,8 @@ AccessorView AccessorReader::view(int a, const std::string& role) {
     const std::size_t byte_offset = accessor.byteOffset;
     const std::size_t component = component_size(view.component_type);
     const std::size_t element = component * std::size_t(view.components);
-    if (view.normalized && (view.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT || view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+    if (view.normalized && (view.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                            view.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         diagnostics_.fail(view.label +
                           " is normalized, which FLOAT and UNSIGNED_INT accessors must not be (glTF 2.0 §5.1)");
 
@@ -172,7 +173,8 @@ void AccessorReader::expect_format(const AccessorView& view, std::initializer_li
     if (std::find(types.begin(), types.end(), view.type) == types.end()) {
         std::string list;
         for (int t : types) list += (list.empty() ? "" : " or ") + std::string(type_name(t));
-        diagnostics_.fail(view.label + " has type " + type_name(view.type) + "; it must be " + list + " (glTF 2.0 §3.7.2.1)");
+        diagnostics_.fail(view.label + " has type " + type_name(view.type) + "; it must be " + list +
+                          " (glTF 2.0 §3.7.2.1)");
     }
     if (std::find(component_types.begin(), component_types.end(), view.component_type) == component_types.end()) {
         std::string list;
@@ -218,7 +220,10 @@ std::vector<float> AccessorReader::finite_floats(const AccessorView& view) const
 
 std::vector<std::uint32_t> AccessorReader::indices(int a, const std::string& role, std::size_t vertex_count) {
     const AccessorView v = view(a, role);
-    expect_format(v, {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}, false);
+    expect_format(v, {TINYGLTF_TYPE_SCALAR},
+                  {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                  false);
     // Read as integers, not as floats: a float cannot hold every 32-bit index.
     std::vector<std::uint32_t> out(v.count);
     const std::size_t component = component_size(v.component_type);
@@ -229,7 +234,7 @@ std::vector<std::uint32_t> AccessorReader::indices(int a, const std::string& rol
             static_cast<std::uint32_t>(raw_component(v.sparse_values + k * component, v.component_type));
     const std::uint32_t restart = v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 0xFFu
                                   : v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 0xFFFFu
-                                                                                 : 0xFFFFFFFFu;
+                                                                                               : 0xFFFFFFFFu;
     bool warned_restart = false;
     for (std::size_t i = 0; i < out.size(); ++i) {
         if (out[i] >= vertex_count)

@@ -2,7 +2,7 @@
 // tinygltf checks the JSON types of what it requires and the GLB's chunks, but not that an index
 // points into the array it names (§3.3), nor most ranges. After this check the conversion reads
 // the tinygltf::Model without further tests. What tinygltf does with a member of the wrong JSON
-// type that glTF marks optional is to ignore it (the default applies); docs/model-input.md says so.
+// type that glTF marks optional is to ignore it (the default applies); docs/command-line.md says so.
 #include "scenes/model_input/gltf_document.h"
 
 #include <cmath>
@@ -88,7 +88,9 @@ private:
     [[noreturn]] void fail(const std::string& what) const { diagnostics_.fail(what); }
     void warn(const std::string& what) { diagnostics_.warn(what); }
 
-    static std::string at(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+    static std::string at(const char* array, std::size_t i) {
+        return std::string(array) + "[" + std::to_string(i) + "]";
+    }
 
     // An index into another array (glTF 2.0 §3.3); -1 is tinygltf's "absent".
     void index(int value, const std::string& where, std::size_t count, const char* target, bool required = false) {
@@ -99,8 +101,8 @@ private:
     }
     void in_range(double value, const std::string& where, double min, double max, bool min_open = false,
                   bool max_open = false) {
-        const bool ok = std::isfinite(value) && (min_open ? value > min : value >= min) &&
-                        (max_open ? value < max : value <= max);
+        const bool ok =
+            std::isfinite(value) && (min_open ? value > min : value >= min) && (max_open ? value < max : value <= max);
         if (!ok)
             fail(where + " must be in " + (min_open ? "(" : "[") + number_text(min) + ", " + number_text(max) +
                  (max_open ? ")" : "]") + ", not " + number_text(value));
@@ -159,9 +161,9 @@ private:
                                             TINYGLTF_TYPE_VEC4,   TINYGLTF_TYPE_MAT2, TINYGLTF_TYPE_MAT3,
                                             TINYGLTF_TYPE_MAT4};
         static const std::set<int> components = {
-            TINYGLTF_COMPONENT_TYPE_BYTE,           TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-            TINYGLTF_COMPONENT_TYPE_SHORT,          TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,   TINYGLTF_COMPONENT_TYPE_FLOAT};
+            TINYGLTF_COMPONENT_TYPE_BYTE,         TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+            TINYGLTF_COMPONENT_TYPE_SHORT,        TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_COMPONENT_TYPE_FLOAT};
         static const std::set<int> index_components = {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
                                                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                                                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT};
@@ -180,8 +182,7 @@ private:
             if (a.sparse.count < 1) fail(sparse + ".count must be at least 1, not " + std::to_string(a.sparse.count));
             index(a.sparse.indices.bufferView, sparse + ".indices.bufferView", m_.bufferViews.size(), "bufferView",
                   true);
-            index(a.sparse.values.bufferView, sparse + ".values.bufferView", m_.bufferViews.size(), "bufferView",
-                  true);
+            index(a.sparse.values.bufferView, sparse + ".values.bufferView", m_.bufferViews.size(), "bufferView", true);
             if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
                 fail(sparse + ": a byteOffset must not be negative");
             if (!index_components.count(a.sparse.indices.componentType))
@@ -213,11 +214,10 @@ private:
             numbers(material.pbrMetallicRoughness.baseColorFactor, pbr + ".baseColorFactor", {4}, 0.0, 1.0);
             const tinygltf::TextureInfo& base = material.pbrMetallicRoughness.baseColorTexture;
             index(base.index, pbr + ".baseColorTexture.index", m_.textures.size(), "texture");
-            if (base.index >= 0 && base.texCoord < 0)
-                fail(pbr + ".baseColorTexture.texCoord must not be negative");
+            if (base.index >= 0 && base.texCoord < 0) fail(pbr + ".baseColorTexture.texCoord must not be negative");
             if (material.alphaMode != "OPAQUE" && material.alphaMode != "MASK" && material.alphaMode != "BLEND")
-                fail(where + ".alphaMode must be one of OPAQUE, MASK, BLEND, not '" +
-                     one_line(material.alphaMode, 40) + "'");
+                fail(where + ".alphaMode must be one of OPAQUE, MASK, BLEND, not '" + one_line(material.alphaMode, 40) +
+                     "'");
             in_range(material.alphaCutoff, where + ".alphaCutoff", 0.0, inf);
             const auto volume = material.extensions.find("KHR_materials_volume");
             if (volume == material.extensions.end()) continue;
@@ -274,7 +274,8 @@ private:
 
     void check_scenes() {
         for (std::size_t s = 0; s < m_.scenes.size(); ++s)
-            for (const int node : m_.scenes[s].nodes) index(node, at("scenes", s) + ".nodes", m_.nodes.size(), "node", true);
+            for (const int node : m_.scenes[s].nodes)
+                index(node, at("scenes", s) + ".nodes", m_.nodes.size(), "node", true);
         index(m_.defaultScene, "scene", m_.scenes.size(), "scene");
     }
 

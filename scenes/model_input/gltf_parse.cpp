@@ -8,10 +8,6 @@
 #include "scenes/model_input/gltf_document.h"
 
 #include <bit>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -47,20 +43,11 @@ std::string expand_file_path(const std::string& path, void*) { return path; }  /
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
     auto& context = *static_cast<ParseContext*>(user);
     const std::string shown = quoted_name(path.substr(std::min(context.base_dir.size(), path.size())));
-    std::string error;
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (status.type() == std::filesystem::file_type::not_found) {
-        error = shown + ": file not found (looked for " + one_line(path, 200) + ")";
-    } else if (status.type() != std::filesystem::file_type::regular) {
-        error = shown + " is not a regular file";
-    } else {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) error = shown + " cannot be opened: " + std::strerror(errno);
-        if (in) out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        if (in.bad()) error = shown + ": read error";
-    }
-    if (error.empty()) return true;
+    const auto why = read_file(path, *out);
+    if (!why) return true;
+    const std::string error = *why == "no such file"
+                                  ? shown + ": file not found (looked for " + one_line(path, 200) + ")"
+                                  : shown + ": " + *why;
     context.read_errors.push_back(error);
     *err = error;
     return false;
@@ -114,9 +101,10 @@ tinygltf::Model parse(const std::vector<std::uint8_t>& bytes, bool binary, Diagn
         diagnostics.warn("the file is a binary GLB despite its .gltf extension");
         binary = true;
     }
-    // tinygltf takes the container's length as 32 bits and does not look at its version field.
-    if (binary && bytes.size() > std::numeric_limits<std::uint32_t>::max())
-        diagnostics.fail("the GLB is larger than 4 GiB, more than its 32-bit length field can hold (glTF 2.0 §4.4.2)");
+    // tinygltf takes the file's length as 32 bits and does not look at a GLB's version field.
+    if (bytes.size() > std::numeric_limits<std::uint32_t>::max())
+        diagnostics.fail("the file is larger than 4 GiB, more than tinygltf (and a GLB's 32-bit length field, glTF "
+                         "2.0 §4.4.2) can hold");
     if (binary && bytes.size() >= 8 && read_u32(bytes.data()) == glb_magic && read_u32(bytes.data() + 4) != 2)
         diagnostics.fail("GLB container version " + std::to_string(read_u32(bytes.data() + 4)) +
                          " is not supported (only version 2, glTF 2.0 §4.4.2)");

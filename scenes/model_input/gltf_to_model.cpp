@@ -115,8 +115,8 @@ public:
         bool ok = image.as_is;  // parse() kept the encoded bytes, or warned why it could not
         if (!ok) error = "its bytes could not be read (see the warning before)";
         if (image.bufferView >= 0)
-            result.source = diagnostics_.path() + " (" + image_label + ", bufferView " +
-                            std::to_string(image.bufferView) + ")";
+            result.source =
+                diagnostics_.path() + " (" + image_label + ", bufferView " + std::to_string(image.bufferView) + ")";
         else if (starts_with(image.uri, "data:") || image.uri.empty())
             result.source = diagnostics_.path() + " (" + image_label + ", data: URI)";
         else
@@ -255,8 +255,7 @@ public:
             warn(label + " has no POSITION attribute and is skipped (glTF 2.0 §3.7.2.1)");
             return std::nullopt;
         }
-        if (!primitive.targets.empty())
-            warn(label + ": morph targets are ignored; the base shape is drawn");
+        if (!primitive.targets.empty()) warn(label + ": morph targets are ignored; the base shape is drawn");
         const std::string of = " of " + label;
 
         Mesh mesh;
@@ -293,7 +292,8 @@ public:
             const AccessorView view = accessors.view(texcoord, "TEXCOORD_0" + of);
             accessors.expect_format(view, {TINYGLTF_TYPE_VEC2},
                                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, true);
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                    true);
             same_count(view);
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.texcoords.resize(vertex_count);
@@ -303,7 +303,8 @@ public:
             const AccessorView view = accessors.view(color, "COLOR_0" + of);
             accessors.expect_format(view, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
                                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, true);
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                    true);
             same_count(view);
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.colors.resize(vertex_count);
@@ -377,7 +378,7 @@ public:
     glm::dmat4 local_transform(int n) {
         const tinygltf::Node& source = node(n);
         const std::vector<double>&matrix = source.matrix, &translation = source.translation,
-                              &rotation = source.rotation, &scale = source.scale;  // sizes checked
+              &rotation = source.rotation, &scale = source.scale;  // sizes checked
         if (matrix.size() == 16) {
             if (!translation.empty() || !rotation.empty() || !scale.empty())
                 warn(node_label(n) + " has both matrix and TRS properties; the matrix is used");
@@ -463,8 +464,7 @@ public:
     void visit_node(int n, const glm::mat4& world) {
         const tinygltf::Node& node_json = node(n);
         if (node_json.mesh >= 0) {
-            if (node_json.skin >= 0)
-                warn(node_label(n) + ": skinning is ignored; the mesh is drawn in its bind pose");
+            if (node_json.skin >= 0) warn(node_label(n) + ": skinning is ignored; the mesh is drawn in its bind pose");
             for (int mesh : mesh_map_[std::size_t(node_json.mesh)]) model_.instances.push_back({mesh, world});
         }
         if (node_json.camera >= 0) add_camera(n, world);

@@ -18,7 +18,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -89,17 +88,6 @@ std::string quoted(std::string_view text, std::size_t max_length) {
     return q;
 }
 
-std::string read_text_file(const std::string& path, bool& ok) {
-    std::error_code ec;
-    ok = std::filesystem::is_regular_file(path, ec);
-    if (!ok) return {};
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    ok = static_cast<bool>(in);
-    return text.str();
-}
-
 // What the line check has counted so far.
 struct ObjScan {
     std::size_t positions = 0, texcoords = 0, normals = 0, faces = 0, lines_and_points = 0;
@@ -165,7 +153,8 @@ private:
 
     void parse_checked() {
         CheckedLines lines(
-            text_, [](void* self, std::string_view line, std::size_t number) {
+            text_,
+            [](void* self, std::string_view line, std::size_t number) {
                 static_cast<ObjLoader*>(self)->scan_line(line, number);
             },
             this);
@@ -275,14 +264,16 @@ private:
             for (const std::string& name : split_mtllib(line.substr(keyword + 6))) {
                 if (!loaded_.insert(name).second) continue;
                 const std::string& obj_path = loader_.path_;
-                const std::string mtl_path = (!name.empty() && name.front() == '/') ? name : directory_of(obj_path) + name;
-                bool ok = false;
-                const std::string text = read_text_file(mtl_path, ok);
-                if (!ok) {
-                    loader_.warn("material library '" + one_line(name, 80) + "' not found (looked for " + mtl_path +
-                                 "); its materials are drawn with the default material");
+                const std::string mtl_path =
+                    (!name.empty() && name.front() == '/') ? name : directory_of(obj_path) + name;
+                std::vector<std::uint8_t> bytes;
+                if (const auto why = read_file(mtl_path, bytes)) {
+                    loader_.warn("material library '" + one_line(name, 80) + "' " +
+                                 (*why == "no such file" ? "not found" : "cannot be read: " + *why) + " (looked for " +
+                                 mtl_path + "); its materials are drawn with the default material");
                     continue;
                 }
+                const std::string text(bytes.begin(), bytes.end());
                 // A library without a material would make tinyobjloader invent a nameless one.
                 if (text.find("newmtl") == std::string::npos) continue;
                 const std::size_t first = materials->size();

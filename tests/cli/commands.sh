@@ -47,14 +47,14 @@ run render --model "$MODELS/hierarchy.gltf" --stage --size 96x64 --aov all \
 expect_status 0 "render --model --stage --aov all"
 check "--stats goes to stderr, stdout stays empty" test -z "$out"
 for text in "pass" "triangles" "clipped" "culled" "rasterized" "fragments" "depth-rej" "written" \
-            "shadow map" "colour" "aovs" "total" "time: load"; do
+            "shadow map" "colour" "total" "time: load"; do
   expect_stderr_has "$text" "--stats"
 done
 # A built-in scene reports its passes one by one too.
 mkdir -p "$SCRATCH/stats"
 run render --scene shadow --size 64x48 --out "$SCRATCH/stats/shadow.png" --stats
 expect_status 0 "render --scene shadow --stats"
-for text in "shadow map" "camera" "aovs" "total"; do
+for text in "shadow map" "camera" "total"; do
   expect_stderr_has "$text" "--stats of a built-in scene"
 done
 for f in quad.png quad.depth.png quad.normal.png quad.position.png quad.albedo.png quad.exr; do

@@ -117,6 +117,7 @@ struct RenderTarget {
     int width = 0, height = 0;
     ColorFormat format = ColorFormat::rgba32f;
     GLuint fbo = 0, color = 0, depth = 0;
+    GLuint extra[3] = {0, 0, 0};  // GL_RGBA32F at GL_COLOR_ATTACHMENT1..3
 };
 
 // One sample() lookup as the fragment shader's std430 `struct Lookup` lays it out
@@ -165,7 +166,7 @@ struct GlOracle::Impl {
     RenderTarget& target(int width, int height, ColorFormat format);
     void apply_draw_state(const GlDraw& draw, const RenderTarget& target);
     void validate(const GlDraw& draw, size_t index) const;
-    void read_back(const RenderTarget& target, GlFrame& frame);
+    void read_back(const RenderTarget& target, int extra_draw_buffers, GlFrame& frame);
     void upload_texture(GLuint texture, const GlTexture& tex);
 };
 
@@ -328,6 +329,7 @@ void GlOracle::Impl::destroy() {
             glDeleteFramebuffers(1, &t.fbo);
             glDeleteRenderbuffers(1, &t.color);
             glDeleteRenderbuffers(1, &t.depth);
+            glDeleteRenderbuffers(3, t.extra);
         }
         for (auto& [key, p] : programs) glDeleteProgram(p);
         glDeleteBuffers(1, &vbo);
@@ -433,6 +435,7 @@ RenderTarget& GlOracle::Impl::target(int width, int height, ColorFormat format) 
         glDeleteFramebuffers(1, &old.fbo);
         glDeleteRenderbuffers(1, &old.color);
         glDeleteRenderbuffers(1, &old.depth);
+        glDeleteRenderbuffers(3, old.extra);
         targets.erase(targets.begin());
     }
     RenderTarget t;
@@ -449,11 +452,18 @@ RenderTarget& GlOracle::Impl::target(int width, int height, ColorFormat format) 
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+    glGenRenderbuffers(3, t.extra);
+    for (GLenum i = 0; i < 3; ++i) {
+        glBindRenderbuffer(GL_RENDERBUFFER, t.extra[i]);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1 + i, GL_RENDERBUFFER, t.extra[i]);
+    }
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         glDeleteFramebuffers(1, &t.fbo);
         glDeleteRenderbuffers(1, &t.color);
         glDeleteRenderbuffers(1, &t.depth);
+        glDeleteRenderbuffers(3, t.extra);
         throw std::runtime_error("GL oracle: framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
                                  " " + format_name(format) + " + GL_DEPTH_COMPONENT32F is incomplete (status " +
                                  hex(status) + ")");
@@ -509,12 +519,16 @@ void GlOracle::Impl::apply_draw_state(const GlDraw& d, const RenderTarget& t) {
     glBlendEquationSeparate(d.equation_rgb, d.equation_alpha);
     glBlendFuncSeparate(d.src_rgb, d.dst_rgb, d.src_alpha, d.dst_alpha);
     glBlendColor(d.blend_color[0], d.blend_color[1], d.blend_color[2], d.blend_color[3]);
-    glColorMask(d.color_mask[0], d.color_mask[1], d.color_mask[2], d.color_mask[3]);
+    glColorMaski(0, d.color_mask[0], d.color_mask[1], d.color_mask[2], d.color_mask[3]);
+    for (GLuint i = 0; i < 3; ++i) {
+        const bool* m = d.extra_color_mask[i];
+        glColorMaski(1 + i, m[0], m[1], m[2], m[3]);
+    }
     // GL 4.5 §17.3.9: linear -> sRGB encoding on write (and blending in linear) for sRGB targets.
     set_enabled(GL_FRAMEBUFFER_SRGB, t.format == ColorFormat::srgb8);
 }
 
-void GlOracle::Impl::read_back(const RenderTarget& t, GlFrame& frame) {
+void GlOracle::Impl::read_back(const RenderTarget& t, int extra_draw_buffers, GlFrame& frame) {
     const size_t n = static_cast<size_t>(t.width) * static_cast<size_t>(t.height);
     frame.width = t.width;
     frame.height = t.height;
@@ -536,6 +550,11 @@ void GlOracle::Impl::read_back(const RenderTarget& t, GlFrame& frame) {
             for (int c = 0; c < 4; ++c) frame.color[i][c] = static_cast<float>(bytes[i * 4 + c]) / 255.0f;
     }
     glReadPixels(0, 0, t.width, t.height, GL_DEPTH_COMPONENT, GL_FLOAT, frame.depth.data());
+    for (int i = 0; i < extra_draw_buffers; ++i) {
+        frame.extra_color[i].assign(n, glm::vec4(0.0f));
+        glReadBuffer(GL_COLOR_ATTACHMENT1 + static_cast<GLenum>(i));
+        glReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_FLOAT, frame.extra_color[i].data());
+    }
     check("glReadPixels");
 }
 
@@ -616,6 +635,8 @@ std::string GlOracle::renderer() const { return impl_->renderer; }
 
 GlFrame GlOracle::render(const GlFrameSpec& spec, const std::vector<GlDraw>& draws) {
     if (spec.unorm8 && spec.srgb8) throw std::invalid_argument("GL oracle: GlFrameSpec: unorm8 and srgb8 are exclusive");
+    if (spec.extra_draw_buffers < 0 || spec.extra_draw_buffers > 3)
+        throw std::invalid_argument("GL oracle: GlFrameSpec: extra_draw_buffers must be in [0, 3]");
     for (size_t i = 0; i < draws.size(); ++i) impl_->validate(draws[i], i);
     CurrentContext current(impl_->mutex, impl_->display, impl_->context);
     Impl& gl = *impl_;
@@ -628,7 +649,9 @@ GlFrame GlOracle::render(const GlFrameSpec& spec, const std::vector<GlDraw>& dra
     const ColorFormat format = spec.unorm8 ? ColorFormat::rgba8 : spec.srgb8 ? ColorFormat::srgb8 : ColorFormat::rgba32f;
     const RenderTarget& t = gl.target(spec.width, spec.height, format);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
-    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    const GLenum draw_buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                    GL_COLOR_ATTACHMENT3};
+    glDrawBuffers(1 + spec.extra_draw_buffers, draw_buffers);
 
     // GL 4.5 §17.4.3: Clear obeys the pixel ownership, scissor and the write masks (and sRGB
     // encoding), so put them in the state that clears everything, as written.
@@ -639,6 +662,8 @@ GlFrame GlOracle::render(const GlFrameSpec& spec, const std::vector<GlDraw>& dra
     glClearColor(spec.clear_color.r, spec.clear_color.g, spec.clear_color.b, spec.clear_color.a);
     glClearDepth(spec.clear_depth);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (int i = 0; i < spec.extra_draw_buffers; ++i)
+        glClearBufferfv(GL_COLOR, 1 + i, &spec.extra_clear_color[i][0]);
     gl.check("glClear");
 
     glBindVertexArray(gl.vao);
@@ -669,7 +694,7 @@ GlFrame GlOracle::render(const GlFrameSpec& spec, const std::vector<GlDraw>& dra
     }
     glFinish();
     GlFrame frame;
-    gl.read_back(t, frame);
+    gl.read_back(t, spec.extra_draw_buffers, frame);
     return frame;
 }
 
@@ -737,7 +762,7 @@ std::vector<glm::vec4> GlOracle::sample(const GlTexture& texture, const std::vec
     glFinish();
 
     GlFrame frame;
-    gl.read_back(t, frame);
+    gl.read_back(t, 0, frame);
     // Lookup i was fragment (i % width, i / width); the readback is row-major, bottom row first.
     frame.color.resize(samples.size());
     return frame.color;

@@ -62,7 +62,9 @@ struct GlDraw {
     unsigned src_rgb = 1, dst_rgb = 0, src_alpha = 1, dst_alpha = 0;  // GL_ONE, GL_ZERO
     float blend_color[4] = {0, 0, 0, 0};
     bool dual_source = false;
-    bool color_mask[4] = {true, true, true, true};
+    bool color_mask[4] = {true, true, true, true};  // glColorMaski(0, ...)
+    // glColorMaski(1 + i, ...): the masks of the extra draw buffers (GlFrameSpec::extra_draw_buffers).
+    bool extra_color_mask[3][4] = {{true, true, true, true}, {true, true, true, true}, {true, true, true, true}};
     // Optional: a complete GLSL 4.50 fragment shader replacing the built-in one. It receives
     // `in vec4 v_color0; in vec4 v_color1;` (with the qualifier above) and must declare its own
     // outputs. Used for gl_FragCoord / gl_FragDepth / discard cases.
@@ -87,6 +89,12 @@ struct GlFrameSpec {
     bool srgb8 = false;   // GL_SRGB8_ALPHA8 (with GL_FRAMEBUFFER_SRGB enabled) instead
     glm::vec4 clear_color{0, 0, 0, 0};
     float clear_depth = 1.0f;
+    // Multiple render targets: GL_COLOR_ATTACHMENT1..n (GL_RGBA32F) as draw buffers 1..n
+    // (glDrawBuffers), each cleared to its extra_clear_color (glClearBufferfv). GL leaves a draw
+    // buffer that the fragment shader does not write undefined (GL 4.5 §17.4.1), so draws into
+    // such a frame need a fragment_source that declares layout(location = 1 .. n) outputs.
+    int extra_draw_buffers = 0;  // 0 .. 3
+    glm::vec4 extra_clear_color[3] = {};
 };
 
 struct GlFrame {
@@ -96,6 +104,7 @@ struct GlFrame {
     // encoded bytes (not decoded back to linear; alpha is linear).
     std::vector<glm::vec4> color;
     std::vector<float> depth;      // width*height, GL_DEPTH_COMPONENT32F values
+    std::vector<glm::vec4> extra_color[3];  // draw buffers 1..extra_draw_buffers, as `color`
     const glm::vec4& color_at(int x, int y) const { return color[static_cast<size_t>(y) * width + x]; }
     float depth_at(int x, int y) const { return depth[static_cast<size_t>(y) * width + x]; }
 };
