@@ -178,8 +178,11 @@ TEST_CASE("polygon offset: units ±1 then EQUAL lets no fragment pass") {
 
 TEST_CASE("polygon offset with slope factor and clamp matches GL within 2^-20") {
     std::mt19937 rng(5);
-    for (auto [factor, units, clamp] : {std::tuple{2.0f, 1.0f, 0.0f}, std::tuple{-1.5f, -4.0f, 0.0f},
-                                        std::tuple{8.0f, 0.0f, 0.0005f}, std::tuple{-8.0f, -2.0f, -0.0002f}}) {
+    for (const auto& offset : {std::tuple{2.0f, 1.0f, 0.0f}, std::tuple{-1.5f, -4.0f, 0.0f},
+                               std::tuple{8.0f, 0.0f, 0.0005f}, std::tuple{-8.0f, -2.0f, -0.0002f}}) {
+        // Plain variables, not a structured binding: CAPTURE's lambda cannot name a binding in
+        // clang 14 (the sanitizer and fuzz builds use clang).
+        const float factor = std::get<0>(offset), units = std::get<1>(offset), clamp = std::get<2>(offset);
         GlDraw d;
         d.depth_test = true;
         d.polygon_offset = true;
@@ -200,7 +203,8 @@ TEST_CASE("polygon offset with slope factor and clamp matches GL within 2^-20") 
 
 TEST_CASE("depth values within 2^-20 of llvmpipe's, for several depth ranges") {
     std::mt19937 rng(6);
-    for (auto [n, f] : {std::pair{0.0f, 1.0f}, std::pair{0.25f, 0.75f}, std::pair{1.0f, 0.0f}}) {
+    for (const auto& range : {std::pair{0.0f, 1.0f}, std::pair{0.25f, 0.75f}, std::pair{1.0f, 0.0f}}) {
+        const float n = range.first, f = range.second;  // not a binding: CAPTURE (see above)
         GlDraw d;
         d.depth_test = true;
         d.depth_func = n < f ? gl_less : 0x0204;  // GL_GREATER for the reversed range

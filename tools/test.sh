@@ -59,8 +59,10 @@ fuzz() {
     echo "test.sh: clang++-14 is not installed: the fuzz regression pass is skipped"
     return 0
   fi
-  CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRASTERKIT_FUZZ=ON \
-    -DRASTERKIT_TESTS=OFF >/dev/null
+  # -O1 -g1 and no NDEBUG, as the ASan build: assertions are checked, and it compiles faster
+  # than -O2 -g (RelWithDebInfo).
+  CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DRASTERKIT_FUZZ=ON -DRASTERKIT_TESTS=OFF >/dev/null
   cmake --build build-fuzz -j"$jobs" --target fuzz_all
   rm -rf build-fuzz/ci
   # The regression pass: every committed input (seeds, and each crash found before) once; any
