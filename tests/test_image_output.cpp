@@ -2,6 +2,7 @@
 // buffer as channel Z; a write is whole or absent (checked writes, a full disk, symbolic links,
 // read-only files); texture decoding; sizes are bounded.
 #include "raster/framebuffer.h"
+#include "scenes/image_files/declared_size.h"
 #include "scenes/image_files/image_output.h"
 #include "scenes/image_files/png_codec.h"
 #include "scenes/image_files/texture_decoding.h"
@@ -148,6 +149,65 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     const std::vector<std::uint8_t> text{'h', 'e', 'l', 'l', 'o'};
     CHECK_FALSE(decode_image_rgba8(text, d, error));
     CHECK(error == "not a PNG, JPEG, BMP, GIF or WebP image");
+}
+
+TEST_CASE("a header declaring more pixels than its file can hold is refused before decoding") {
+    // Found by fuzzing (slow, not crashing): small files whose headers declare large images.
+    // stb_image allocates and fills the declared image whatever data follows; a JPEG's missing
+    // entropy data it decodes as zeros. Before the bound, decoding each took (ASan build, fuzz
+    // target, loaded machine) the times in docs/robustness.md ("Decoding textures").
+    const std::string dir = std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/";
+    const auto read = [&](const std::string& name) {
+        std::ifstream in(dir + name, std::ios::binary);
+        return std::vector<std::uint8_t>{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    };
+    struct Bomb {
+        const char* file;
+        std::size_t size;
+        const char* declared;
+    };
+    for (const Bomb& b : {Bomb{"bomb-jpeg-16384.jpg", 144, "16384x16384 pixels, more than a JPEG file of 144 bytes"},
+                          Bomb{"bomb-gif-16384.gif", 35, "16384x16384 pixels, more than a GIF file of 35 bytes"},
+                          Bomb{"bomb-bmp-8192.bmp", 54, "8192x8192 pixels, more than a BMP file of 54 bytes"},
+                          Bomb{"bomb-png-16384.png", 74, "16384x16384 pixels, more than a PNG file of 74 bytes"}}) {
+        CAPTURE(b.file);
+        const std::vector<std::uint8_t> bytes = read(b.file);
+        REQUIRE(bytes.size() == b.size);
+        DecodedImage d;
+        std::string error;
+        CHECK_FALSE(decode_image_rgba8(bytes, d, error));
+        CHECK(error == std::string("cannot decode the image: its header declares ") + b.declared + " can hold");
+    }
+    // Found by fuzz_image (a timeout of 24 s): a 2 × 2 PNG whose IDAT chunk declares 1.9 GB;
+    // stb allocates that much before it reads the data. A chunk must fit in the file.
+    {
+        const std::vector<std::uint8_t> bytes = read("timeout-png-idat-1.9gb.png");
+        REQUIRE(bytes.size() == 50);
+        DecodedImage d;
+        std::string error;
+        CHECK_FALSE(decode_image_rgba8(bytes, d, error));
+        CHECK(error == "cannot decode the image: Corrupt PNG (a chunk declares 1912605973 bytes, more than the file holds)");
+    }
+    // The bounds are the formats' best compression, so real files pass with room: a flat grey
+    // 2048² PNG (stb's encoder, level 5, filter Sub) and the corpus's small images decode.
+    const std::vector<std::uint8_t> grey(2048 * 2048, 128);
+    const std::vector<std::uint8_t> flat = encode_png(2048, 2048, 1, grey.data());
+    MESSAGE("a flat 2048² grey PNG takes " << flat.size() << " bytes: " << 2048.0 * 2048.0 / double(flat.size())
+                                           << " pixels per byte (the bound allows 8256)");
+    CHECK(2048u * 2048u < max_encodable_pixels(EncodedFormat::png, flat.size()));
+    DecodedImage d;
+    std::string error;
+    CHECK(decode_image_rgba8(flat, d, error));
+    CHECK(d.width == 2048);
+    for (const char* name : {"check.bmp", "check.gif", "checker.png", "grad.jpg", "gray.png", "rgb16.png", "rgba.png"}) {
+        CAPTURE(name);
+        CHECK(decode_image_rgba8(read(name), d, error));
+    }
+    // Each bound at its edge: one pixel more than a file of that size can hold is refused.
+    CHECK(max_encodable_pixels(EncodedFormat::jpeg, 100) == 51200);
+    CHECK(max_encodable_pixels(EncodedFormat::gif, 3) == 8193);
+    CHECK(max_encodable_pixels(EncodedFormat::bmp, 54) == 432);
+    CHECK(max_encodable_pixels(EncodedFormat::png, 1) == 8256);
 }
 
 TEST_CASE("EXR: linear float RGBA and the raw depth as Z") {

@@ -1,5 +1,7 @@
 #include "scenes/image_files/png_codec.h"
 
+#include "scenes/image_files/declared_size.h"
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -87,6 +89,24 @@ bool jpeg_huffman_tables_valid(std::span<const std::uint8_t> b) {
     return true;
 }
 
+// stb_image makes room for a PNG's IDAT chunk as its length field declares — up to 2³¹ − 1
+// bytes — before it reads the data, so a 50-byte file declaring a 1.9 GB chunk costs a 2 GB
+// allocation (5 to 24 s under AddressSanitizer; found by fuzz_image). A chunk is its 4-byte
+// length, 4-byte type, the data and a 4-byte CRC (PNG §5.3): every chunk up to IEND must fit
+// in the file, or stb fails anyway once it runs out of data. Returns the first chunk's
+// declared length that does not fit, or 0.
+std::size_t png_chunk_past_end(std::span<const std::uint8_t> b) {
+    std::size_t i = 8;  // after the signature
+    while (i + 8 <= b.size()) {
+        const std::size_t length = std::size_t(b[i]) << 24 | std::size_t(b[i + 1]) << 16 |
+                                   std::size_t(b[i + 2]) << 8 | std::size_t(b[i + 3]);
+        if (length > b.size() - i - 8) return std::max<std::size_t>(length, 1);
+        if (b[i + 4] == 'I' && b[i + 5] == 'E' && b[i + 6] == 'N' && b[i + 7] == 'D') return 0;
+        i += 12 + length;
+    }
+    return 0;  // truncated within a chunk header: stb reports it
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(int width, int height, int channels, const std::uint8_t* pixels) {
@@ -113,9 +133,32 @@ bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, s
         error = "cannot decode the image: Corrupt JPEG (a Huffman table with more than 256 codes)";
         return false;
     }
+    if (starts_with(encoded, {0x89, 'P'})) {
+        if (const std::size_t length = png_chunk_past_end(encoded)) {
+            error = "cannot decode the image: Corrupt PNG (a chunk declares " + std::to_string(length) +
+                    " bytes, more than the file holds)";
+            return false;
+        }
+    }
     const auto* data = encoded.data();
     const int size = static_cast<int>(encoded.size());
     int w = 0, h = 0, channels_in_file = 0;
+    // A header declaring more pixels than the file can encode is refused before the decoder
+    // allocates and fills them (declared_size.h).
+    if (stbi_info_from_memory(data, size, &w, &h, &channels_in_file) && w > 0 && h > 0) {
+        const EncodedFormat format = starts_with(encoded, {0x89, 'P'})   ? EncodedFormat::png
+                                     : starts_with(encoded, {0xFF, 0xD8}) ? EncodedFormat::jpeg
+                                     : starts_with(encoded, {'G', 'I'})   ? EncodedFormat::gif
+                                                                          : EncodedFormat::bmp;
+        const std::uint64_t pixels = std::uint64_t(w) * std::uint64_t(h);
+        if (pixels > max_encodable_pixels(format, encoded.size())) {
+            static constexpr const char* names[] = {"PNG", "JPEG", "GIF", "BMP"};
+            error = "cannot decode the image: its header declares " + std::to_string(w) + "x" + std::to_string(h) +
+                    " pixels, more than a " + names[static_cast<int>(format)] + " file of " +
+                    std::to_string(encoded.size()) + " bytes can hold";
+            return false;
+        }
+    }
     const bool sixteen = stbi_is_16_bit_from_memory(data, size);
     void* pixels = sixteen ? static_cast<void*>(stbi_load_16_from_memory(data, size, &w, &h, &channels_in_file, 4))
                            : static_cast<void*>(stbi_load_from_memory(data, size, &w, &h, &channels_in_file, 4));
