@@ -12,11 +12,13 @@
 //   - every frame renders for every camera; frames are bit-identical for 1 and 2 threads.
 #include "scenes/landscape/heightfield.h"
 #include "scenes/landscape/landscape_scene.h"
+#include "scenes/landscape/landscape_shaders.h"
 #include "scenes/landscape/terrain_patches.h"
 #include "scenes/scene.h"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -67,6 +69,22 @@ TEST_CASE("grid normals are perpendicular to the neighbour vectors p and q") {
             CHECK(std::abs(glm::dot(n, q)) < 1e-4f * glm::length(q));
             CHECK(n.y > 0.0f);
         }
+}
+
+TEST_CASE("the height field's row-by-row build equals the per-point height bit for bit") {
+    // The grid is built from tabulated lattice coordinates and per-row lattice values
+    // (heightfield.cpp); terrain_height computes each point alone, as the noise is defined.
+    HeightfieldParams p = small_field();
+    p.size_x = 301;  // not square, an odd size, a negative origin, and the scene's landmarks' kind
+    p.size_z = 77;
+    p.origin = {-137.0f, 52.0f};
+    p.landmarks = {{{10.0f, 90.0f}, 30.0f, 40.0f}, {{-60.0f, 100.0f}, 20.0f, -25.0f}};
+    const Heightfield f(p);
+    long long differing = 0;
+    for (int j = 0; j < p.size_z; ++j)
+        for (int i = 0; i < p.size_x; ++i)
+            differing += f.at(i, j) != terrain_height(p, f.world_xz(float(i), float(j)));
+    CHECK(differing == 0);
 }
 
 TEST_CASE("patch triangles face up (surface) or out of their patch (skirts), at every level of detail") {
@@ -228,6 +246,118 @@ TEST_CASE("every frame renders for every camera") {
         }
     CHECK_THROWS_AS(render("no-such-frame", 16), std::invalid_argument);
     CHECK_THROWS_AS(render("final", 16, "no-such-camera"), std::invalid_argument);
+}
+
+TEST_CASE("shadow casters whose shadow cannot reach a view are dropped; one that can is kept") {
+    // A camera at the origin looking along −z; light shining towards +z (from in front of the
+    // camera towards it) and down.
+    Camera c;
+    c.eye = {0, 0, 0};
+    c.target = {0, 0, -1};
+    c.near_plane = 1.0f;
+    c.far_plane = 100.0f;
+    const Frustum fr(c.projection(1.0f) * c.view());
+    const glm::vec3 towards_camera = glm::normalize(glm::vec3(0.0f, -0.5f, 1.0f));
+    const Bounds behind{{-1, -1, 10}, {1, 1, 20}}, ahead_beyond{{-1, -1, -300}, {1, 1, -200}};
+    CHECK_FALSE(fr.shadow_reaches(behind, towards_camera, 0.0f));  // its shadow falls away from the view
+    CHECK(fr.shadow_reaches(ahead_beyond, towards_camera, 0.0f));   // beyond far, but its shadow comes in
+    CHECK_FALSE(fr.shadow_reaches(ahead_beyond, -towards_camera, 0.0f));
+    CHECK(fr.shadow_reaches({{-1, -1, -20}, {1, 1, -10}}, towards_camera, 0.0f));  // inside: always
+    // The margin: a box 2.5 units behind the near plane (z = −1) is kept with a margin larger
+    // than that distance and dropped with a smaller one.
+    const Bounds just_behind{{-1, -1, 1.5f}, {1, 1, 3}};
+    CHECK_FALSE(fr.shadow_reaches(just_behind, towards_camera, 1.0f));
+    CHECK(fr.shadow_reaches(just_behind, towards_camera, 4.0f));
+}
+
+TEST_CASE("EXR channels: path lengths and the water's R, src0, src1 equal the separate frames") {
+    // The composite writes them in the same passes, to extra draw buffers; the separate frames
+    // write them to draw buffer 0. Same fragments, same shader arithmetic: equal bit for bit.
+    const int size = 96;
+    const RenderedFrame final_frame = render("final", size);
+    for (const char* name : {"terrain.R", "terrain.G", "terrain.B", "reflection.R", "reflection.G", "reflection.B",
+                             "path.eye", "path.sun", "path.length", "water.add.R", "water.add.G", "water.add.B",
+                             "water.fresnel", "water.mul.R", "water.mul.G", "water.mul.B"}) {
+        CAPTURE(name);
+        bool found = false;
+        for (const auto& [n, img] : final_frame.aovs) found = found || n == name;
+        CHECK(found);
+    }
+    // Path length: the false colour of path.length is the path-length frame wherever the terrain
+    // was drawn (path.length ≥ 0; −1 elsewhere: sky and rocket).
+    const RenderedFrame path = render("path-length", size);
+    const Image2D<float>& length = aov(final_frame, "path.length");
+    const Image2D<float>& eye = aov(final_frame, "path.eye");
+    const Image2D<float>& sun = aov(final_frame, "path.sun");
+    int terrain = 0, under_water = 0, colour_differs = 0, channels_differ = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            channels_differ += aov(path, "path.length").at(x, y) != length.at(x, y);
+            if (length.at(x, y) < 0.0f) continue;
+            ++terrain;
+            under_water += length.at(x, y) > 0.0f;
+            colour_differs += glm::vec4(false_colour(length.at(x, y)), 1.0f) != path.color.at(x, y);
+            CHECK(length.at(x, y) == eye.at(x, y) + sun.at(x, y));
+        }
+    CHECK(terrain > size * size / 3);
+    CHECK(under_water > size * size / 10);
+    CHECK(colour_differs == 0);
+    CHECK(channels_differ == 0);
+    // The water's inputs: each channel equals its frame's colour (0 where there is no water).
+    struct Channel {
+        const char* frame;
+        const char* names[3];
+    };
+    for (const Channel& c : {Channel{"fresnel", {"water.fresnel", "water.fresnel", "water.fresnel"}},
+                             Channel{"water-add", {"water.add.R", "water.add.G", "water.add.B"}},
+                             Channel{"water-mul", {"water.mul.R", "water.mul.G", "water.mul.B"}}}) {
+        CAPTURE(c.frame);
+        const RenderedFrame f = render(c.frame, size);
+        int water = 0, differing = 0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                water += aov(final_frame, "water.mul.G").at(x, y) > 0.0f;
+                for (int k = 0; k < 3; ++k) differing += aov(final_frame, c.names[k]).at(x, y) != f.color.at(x, y)[k];
+            }
+        CHECK(water > size * size / 10);
+        CHECK(differing == 0);
+    }
+}
+
+TEST_CASE("the sheet's direction lookup and the point lookup: the water frames differ only by the waves") {
+    // For flat water the two lookups give the same texture coordinate (test_planar_reflection.cpp:
+    // the x, y and w of RVP_to_tex·(reflect(d), 0) and of RVP_to_tex·(p, 1) are the same up to
+    // rounding). The frames' water has waves (strength 0.06): the direction follows the wave
+    // normal, so the reflection ripples, where the point lookup ignores the normal.
+    const int size = 128;
+    const RenderedFrame point = render("water", size);
+    const RenderedFrame direction = render("water-direction", size);
+    const Image2D<float>& water = aov(point, "water.mul.G");
+    int pixels = 0, differing = 0;
+    double sum = 0.0;
+    float worst = 0.0f;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const glm::vec3 d = glm::abs(glm::vec3(point.color.at(x, y)) - glm::vec3(direction.color.at(x, y)));
+            const float m = std::max({d.r, d.g, d.b});
+            if (!(water.at(x, y) > 0.0f)) {
+                CHECK(m == 0.0f);  // no water: the lookup is not used
+                continue;
+            }
+            ++pixels;
+            sum += m;
+            worst = std::max(worst, m);
+            differing += m > 1.0f / 255.0f;
+        }
+    const double mean = sum / pixels;
+    MESSAGE("water pixels " << pixels << ": mean difference " << mean << ", worst " << worst << ", " << differing
+                            << " differ by more than 1/255");
+    CHECK(pixels > size * size / 10);
+    CHECK(mean > 0.0);  // the waves do enter the direction lookup
+    // Observed at 128²: mean 0.00055 over 3015 water pixels, worst 0.079 (65 pixels differ by more
+    // than 1/255): the ripples. Allowed: twice each.
+    CHECK(mean < 0.0011);
+    CHECK(worst < 0.16f);
 }
 
 TEST_CASE("the final frame is bit-identical for 1 and 2 threads") {

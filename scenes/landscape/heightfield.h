@@ -74,7 +74,6 @@ public:
     Bounds bounds() const;
 
 private:
-    float sample_height(glm::vec2 xz) const;  // noise, shaped, plus the landmarks
     HeightfieldParams params_;
     std::vector<float> heights_;
 };
@@ -82,5 +81,8 @@ private:
 // The noise value (in about [0, 1]) the height field stores, at world (x, z): a heterogeneous
 // fBm (see heightfield.cpp). Exposed for the tests.
 float terrain_noise(const HeightfieldParams& params, glm::vec2 xz);
+// The height the field stores at world (x, z), computed for that one point (the grid is built
+// row by row, faster, with the same float operations: the tests compare the two).
+float terrain_height(const HeightfieldParams& params, glm::vec2 xz);
 
 }  // namespace rk

@@ -76,6 +76,7 @@ struct FrameSpec {
     bool trail = true;
     WaterOutput water_output = WaterOutput::blended;
     const char* camera = "sheet";  // the frame's default camera
+    ReflectionLookup lookup = ReflectionLookup::point;
 };
 
 std::vector<FrameSpec> frame_specs() {
@@ -94,6 +95,9 @@ std::vector<FrameSpec> frame_specs() {
          K::composite, C::oblique, T::path_length, false, false},
         {"water", "absorption, reflection, Fresnel and surface transmission without the trail (the sheet's figure 5c)",
          K::composite, C::oblique, T::absorbed, true, false},
+        {"water-direction",
+         "the water frame with the sheet's lookup RVP_to_tex * (reflect(d), 0): the waves distort the reflection",
+         K::composite, C::oblique, T::absorbed, true, false, WaterOutput::blended, "sheet", ReflectionLookup::direction},
         {"reflection-unclipped", "the reflection map without clipping: the terrain under the water shows (wrong)",
          K::reflection_map, C::none, T::absorbed, true, true, WaterOutput::blended, "grazing"},
         {"reflection-discard", "the reflection map clipped in the fragment shader (discard behind the water plane)",
@@ -215,7 +219,7 @@ public:
 
         // Pass 1: the shadow map (every patch, the camera's level of detail).
         PassStats shadow_stats;
-        const ShadowMap shadow = render_shadow_map(cam, shadow_map_size(req), req.threads, shadow_stats);
+        const ShadowMap shadow = render_shadow_map(m, cam, shadow_map_size(req), req.threads, shadow_stats);
         f.passes.push_back({"shadow map", shadow_stats});
 
         // Pass 2: the reflection map.
@@ -238,35 +242,56 @@ public:
         }
         f.passes.push_back({"reflection", reflection_stats});
 
-        // Passes 3–5 into the camera's view.
+        // Passes 3–5 into the camera's view, in three render passes over the same colour and depth
+        // buffers that differ in their extra draw buffers (the EXR channels): the terrain writes
+        // its path lengths to one, the water its src0, R and src1 to two others, and the rocket,
+        // sky and trail none, so that each channel holds what its own pass wrote.
         f.color = Image2D<glm::vec4>(req.width, req.height);
         f.depth = Image2D<float>(req.width, req.height);
-        RenderPass pass(Framebuffer{&f.color, &f.depth}, req.threads);
-        pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
+        Image2D<glm::vec4> path(req.width, req.height, glm::vec4(-1.0f));  // −1: no terrain here
+        Image2D<glm::vec4> water_add(req.width, req.height, glm::vec4(0.0f));
+        Image2D<glm::vec4> water_mul(req.width, req.height, glm::vec4(0.0f));
         const ViewSetup camera_view = direct_view(m, cam);
-        TerrainMesh mesh;
-        select_patches(camera_view, cam, mesh);
-        if (spec.kind == FrameKind::water_buffer) {
-            draw_terrain_black(pass, camera_view, mesh);
-        } else {
-            draw_terrain(pass, camera_view, mesh, shadow, spec.terrain, false);
+        PassStats camera_stats;
+        {
+            Framebuffer fb{&f.color, &f.depth};
+            fb.extra_color[0] = &path;
+            RenderPass pass(fb, req.threads);
+            pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
+            TerrainMesh mesh;
+            select_patches(camera_view, cam, mesh);
+            if (spec.kind == FrameKind::water_buffer) {
+                draw_terrain_black(pass, camera_view, mesh);
+            } else {
+                draw_terrain(pass, camera_view, mesh, shadow, spec.terrain, false);
+            }
+            pass.finish();
+            camera_stats += pass.stats();
         }
-        pass.finish();
-        Image2D<glm::vec4> terrain_colour = f.color;
+        add_rgb(f, "terrain", f.color);
         if (spec.water) {
-            const WaterOutput out = spec.water_output;
-            draw_water(pass, camera_view, reflection, m.rvp_to_tex, cam.eye, out);
+            Framebuffer fb{&f.color, &f.depth};
+            fb.extra_color[0] = &water_add;
+            fb.extra_color[1] = &water_mul;
+            RenderPass pass(fb, req.threads);
+            draw_water(pass, camera_view, reflection, m.rvp_to_tex, cam.eye, spec.water_output, spec.lookup);
+            pass.finish();
+            camera_stats += pass.stats();
         }
         if (spec.kind == FrameKind::composite) {
+            RenderPass pass(Framebuffer{&f.color, &f.depth}, req.threads);
             draw_rocket(pass, camera_view);
             draw_sky(pass, camera_view);
             if (spec.trail) draw_trail(pass, camera_view, req.time, glm::vec2(req.width, req.height));
+            pass.finish();
+            camera_stats += pass.stats();
         }
-        pass.finish();
-        f.passes.push_back({"camera", pass.stats()});
+        f.passes.push_back({"camera", camera_stats});
 
-        add_rgb(f, "terrain", terrain_colour);
         add_rgb(f, "reflection", reflection);
+        add_channel_aovs(f, path, {"path.eye", "path.sun", "path.length"});
+        add_channel_aovs(f, water_add, {"water.add.R", "water.add.G", "water.add.B", "water.fresnel"});
+        add_channel_aovs(f, water_mul, {"water.mul.R", "water.mul.G", "water.mul.B"});
         return f;
     }
 
@@ -309,13 +334,22 @@ private:
         return std::clamp(4 * std::max(req.width, req.height), 256, setup_.shadow_map_size);
     }
 
-    ShadowMap render_shadow_map(const Camera& cam, int size, int threads, PassStats& stats) const {
+    ShadowMap render_shadow_map(const ReflectionMatrices& m, const Camera& cam, int size, int threads,
+                                PassStats& stats) const {
         ShadowMap map = make_shadow_map(size, directional_light_matrices(setup_.sun_direction, assets().bounds));
         TerrainMesh mesh;
         PatchSelection sel;
         sel.cull = false;
         sel.lod_eye = cam.eye;
         sel.lod_distance = 110.0f;  // as the camera pass: casters and receivers are the same triangles
+        // Only patches whose shadow can fall into a view that reads the map: the camera's and the
+        // mirrored camera's (culled like their own patches, with the standard projection). The
+        // sun shines towards +z, the course's camera looks towards −z: the full-detail ground
+        // behind the camera casts its shadows away from everything seen. The margin of 4 texels
+        // covers the 2 × 2 PCF footprint (terrain_patches.h, Frustum::shadow_reaches).
+        sel.receiver_views = {direct_view(m, cam).cull_vp, mirrored_view(m, cam, ReflectionClip::none).cull_vp};
+        sel.light_direction = setup_.sun_direction;
+        sel.caster_margin = 4.0f * shadow_texel_world_size(map, assets().bounds.lo);
         assets().patches.build(sel, mesh);
         ShadowPass pass(map, {}, CullFace::none, threads);
         // The displaced grid as positions (the shadow pass takes any vertex with a position).
@@ -446,7 +480,8 @@ private:
 
     // The water plane: one quad over the whole terrain at y = h.
     void draw_water(RenderPass& pass, const ViewSetup& v, const Image2D<glm::vec4>& reflection,
-                    const glm::mat4& rvp_to_tex, const glm::vec3& eye, WaterOutput out) const {
+                    const glm::mat4& rvp_to_tex, const glm::vec3& eye, WaterOutput out,
+                    ReflectionLookup lookup) const {
         const Bounds b = assets().bounds;
         const float h = setup_.water_height;
         const WaterVertex quad[4] = {
@@ -458,7 +493,7 @@ private:
         clamp.mag_filter = Filter::linear;
         const glm::vec3 surface = glm::pow(glm::vec3(0.6f, 0.8f, 0.8f), glm::vec3(1.5f));
         const WaterShader fs{&reflection, clamp,   &assets().textures,      rvp_to_tex, eye, h,
-                             0.06f,       surface, ReflectionLookup::point, out};
+                             0.06f,       surface, lookup,  out};
         RenderState s;
         s.depth.test = true;
         s.raster.cull = CullFace::none;  // seen from above and from below

@@ -32,12 +32,13 @@ struct SunLight {
     glm::vec3 ambient{0.0f};                 // sky light on an upward surface
 };
 
-// What a terrain fragment writes (one per frame of the scene, and per AOV).
+// What a terrain fragment writes to draw buffer 0 (one per frame of the scene). Draw buffer 1
+// (extra_color[0]) always gets the path lengths (d_eye, d_sun, d_eye + d_sun, 1): the EXR's
+// path.* channels, written in the same pass.
 enum class TerrainOutput : std::uint8_t {
     absorbed,     // lit colour × T(d_eye + d_sun): the final terrain
     unabsorbed,   // lit colour, as if the water were clear
     path_length,  // d_eye + d_sun as false colour (blue 0 → green → yellow → red 60 units)
-    path_value,   // (d_eye, d_sun, d_eye + d_sun, 1) for the EXR channels
 };
 
 // The false-colour ramp of the path-length frame: s/60 through blue, cyan, green, yellow, red.
@@ -151,10 +152,8 @@ struct TerrainShader {
                 case TerrainOutput::path_length:
                     o.color0 = glm::vec4(false_colour(d_eye + d_sun), 1.0f);
                     break;
-                case TerrainOutput::path_value:
-                    o.color0 = glm::vec4(d_eye, d_sun, d_eye + d_sun, 1.0f);
-                    break;
             }
+            o.extra_color[0] = glm::vec4(d_eye, d_sun, d_eye + d_sun, 1.0f);
         }
     }
 };
@@ -208,14 +207,19 @@ struct SkyShader {
 
 // ---- Water ----------------------------------------------------------------------------------------
 
-// How the water looks the reflection up (texture_space.h, reflection_texture_matrix):
+// How the water looks the reflection up (texture_space.h, reflection_texture_matrix, derives
+// that for flat water both give the same texture coordinate, up to rounding):
 //   point      RVP_to_tex·(p, 1): the water point itself projected into the reflection map —
-//              exact for a flat mirror at every distance
+//              ignores the wave normal (the reflection does not ripple)
 //   direction  RVP_to_tex·(r, 0): the reflected view direction as a point at infinity (the
-//              sheet's variant) — sees the wave normal, wrong by a parallax near the camera
+//              sheet's variant) — follows the wave normal, bending the lookup by the same angle
+//              whatever the distance of what is reflected
 enum class ReflectionLookup : std::uint8_t { point, direction };
 
-// What the water writes: the blended result, or one of its inputs for the figures.
+// What the water writes to draw buffer 0: the blended result, or one of its inputs for the
+// figures. Draw buffers 1 and 2 (extra_color[0], [1]) always get (src0, R) and (src1, 1): the
+// EXR's water.* channels, written in the same pass (rasterkit lets the extra draw buffers be
+// written beside a dual-source blend; they are replaced, not blended).
 enum class WaterOutput : std::uint8_t {
     blended,    // add_color, mul_color with (ONE, SRC1_COLOR) over the terrain
     fresnel,    // R as grey (no blending)
@@ -275,6 +279,8 @@ struct WaterShader {
             const glm::vec3 add = r * reflected;
             const glm::vec3 mul = (1.0f - r) * surface_transmission;
             FragmentOut& o = out.lane[k];
+            o.extra_color[0] = glm::vec4(add, r);
+            o.extra_color[1] = glm::vec4(mul, 1.0f);
             switch (output) {
                 case WaterOutput::blended:
                     o.color0 = glm::vec4(add, 0.0f);

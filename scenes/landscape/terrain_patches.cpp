@@ -27,6 +27,16 @@ bool Frustum::intersects(const Bounds& b) const {
     return true;
 }
 
+bool Frustum::shadow_reaches(const Bounds& b, const glm::vec3& light_direction, float margin) const {
+    for (const glm::vec4& p : planes) {
+        const float length = glm::length(glm::vec3(p));
+        if (!(length > 0.0f)) continue;
+        const glm::vec4 grown = p + glm::vec4(0.0f, 0.0f, 0.0f, margin * length);  // margin units farther out
+        if (!reaches(grown, b) && glm::dot(glm::vec3(p), light_direction) <= 0.0f) return false;
+    }
+    return true;
+}
+
 TerrainPatches::TerrainPatches(const Heightfield& field, int patch_quads) : field_(field), quads_(patch_quads) {
     for (int j0 = 0; j0 + quads_ < field.size_z(); j0 += quads_)
         for (int i0 = 0; i0 + quads_ < field.size_x(); i0 += quads_) {
@@ -49,12 +59,20 @@ void TerrainPatches::build(const PatchSelection& sel, TerrainMesh& mesh) const {
     mesh.indices.clear();
     mesh.patches = mesh.patches_culled = mesh.patches_under = 0;
     const Frustum frustum(sel.view_projection);
+    std::vector<Frustum> receivers;
+    for (const glm::mat4& m : sel.receiver_views) receivers.emplace_back(m);
+    const auto casts_into_a_receiver = [&](const Bounds& b) {
+        if (receivers.empty()) return true;
+        for (const Frustum& r : receivers)
+            if (r.shadow_reaches(b, sel.light_direction, sel.caster_margin)) return true;
+        return false;
+    };
     for (const Patch& p : patches_) {
         if (sel.keep_side && !Frustum::reaches(*sel.keep_side, p.bounds)) {
             ++mesh.patches_under;
             continue;
         }
-        if (sel.cull && !frustum.intersects(p.bounds)) {
+        if (sel.cull ? !frustum.intersects(p.bounds) : !casts_into_a_receiver(p.bounds)) {
             ++mesh.patches_culled;
             continue;
         }

@@ -42,6 +42,12 @@ struct PatchSelection {
     // (its eye is the real one mirrored at the water): it would see them as walls, so that pass
     // goes without (and risks a crack's width of sky in the reflection instead).
     bool skirts = true;
+    // Shadow casters (cull = false): a patch is kept only if its shadow can fall into one of
+    // these view-projections' frusta (the views that read the shadow map), grown by
+    // `caster_margin` world units — see Frustum::shadow_reaches. Empty: every patch.
+    std::vector<glm::mat4> receiver_views;
+    glm::vec3 light_direction{0.0f, -1.0f, 0.0f};  // propagation direction of the light
+    float caster_margin = 0.0f;
 };
 
 class TerrainPatches {
@@ -80,6 +86,15 @@ struct Frustum {
     bool intersects(const Bounds& b) const;
     // True when some point of the box has dot(plane, (x, 1)) ≥ 0.
     static bool reaches(const glm::vec4& plane, const Bounds& b);
+    // False when the box's shadow — the box swept along the light's propagation direction L,
+    // {x + t·L : x in the box, t ≥ 0} — lies entirely outside one of the planes moved outwards
+    // by `margin` world units. The sweep leaves the half-space dot(n, x) + d < 0 never if
+    // dot(n, L) ≤ 0 (moving along L does not increase the distance), and always eventually
+    // otherwise; so it is outside iff the box is outside and dot(n, L) ≤ 0 (conservative like
+    // intersects). A caster dropped this way writes no shadow-map texel within `margin` of any
+    // point of the frustum, so with a margin of a few texels what the frustum's receivers read
+    // from the map is unchanged.
+    bool shadow_reaches(const Bounds& b, const glm::vec3& light_direction, float margin) const;
 };
 
 }  // namespace rk
