@@ -29,17 +29,31 @@ bool plane_enabled(int plane, const ClipConfig& config) {
     return true;
 }
 
-// The point at parameter t from `in` (inside) to `out` (outside): in + t (out − in).
-// Always computed from the inside vertex, so an edge shared by two triangles is cut at
-// bit-identical points whichever triangle it belongs to (watertight clipped edges).
-ClipVertex cut_edge(const ClipVertex& in, const ClipVertex& out, float t, const ClipConfig& config) {
+// The point at parameter t from `from` towards `to`: from + t (to − from).
+ClipVertex interpolate(const ClipVertex& from, const ClipVertex& to, float t, const ClipConfig& config) {
     ClipVertex r;
-    r.position = in.position + t * (out.position - in.position);
+    r.position = from.position + t * (to.position - from.position);
     for (int i = 0; i < config.clip_distance_count; ++i)
-        r.clip_distance[i] = in.clip_distance[i] + t * (out.clip_distance[i] - in.clip_distance[i]);
+        r.clip_distance[i] = from.clip_distance[i] + t * (to.clip_distance[i] - from.clip_distance[i]);
     for (int i = 0; i < config.varying_count; ++i)
-        r.varyings[i] = in.varyings[i] + t * (out.varyings[i] - in.varyings[i]);
+        r.varyings[i] = from.varyings[i] + t * (to.varyings[i] - from.varyings[i]);
     return r;
+}
+
+// Where the edge from `in` (distance d_in ≥ 0) to `out` (d_out < 0) crosses the plane. The
+// crossing is at t = d_in / (d_in − d_out) from `in`, or equally at t' = 1 − t =
+// d_out / (d_out − d_in) from `out`; it is computed from the end *nearer* the plane, so that
+// the parameter is ≤ ½. Rounding t costs |B − A|·ulp(t)/2 in position, and a float in [¼, ½)
+// has half the ulp of one in [½, 1): with both ends a million units away (t ≈ ½), starting
+// from the far end puts the cut up to 0.06 units (2 pixels of a 64-wide viewport) inside
+// x = −w, leaving the viewport's outermost column empty where GL covers it. Mesa's clipper
+// (the draw module's do_clip_tri, which llvmpipe uses with its guard band off) chooses the end
+// the same way, the inside one on a tie. The choice depends only on the two vertices, not on
+// the direction the edge is walked, so an edge shared by two triangles is cut at bit-identical
+// points in both (watertight clipped edges).
+ClipVertex cut_edge(const ClipVertex& in, const ClipVertex& out, float d_in, float d_out, const ClipConfig& config) {
+    if (-d_out < d_in) return interpolate(out, in, d_out / (d_out - d_in), config);
+    return interpolate(in, out, d_in / (d_in - d_out), config);
 }
 
 float plane_distance(const ClipVertex& v, int plane) { return plane_distance(v.position, v.clip_distance, plane); }
@@ -89,11 +103,10 @@ int clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
             const bool in_cur = d_cur >= 0.0f, in_next = d_next >= 0.0f;
             if (in_cur) dst[n++] = cur;
             if (in_cur != in_next) {
-                // t where the distance crosses zero, measured from the inside end.
                 if (in_cur)
-                    dst[n++] = cut_edge(cur, next, d_cur / (d_cur - d_next), config);
+                    dst[n++] = cut_edge(cur, next, d_cur, d_next, config);
                 else
-                    dst[n++] = cut_edge(next, cur, d_next / (d_next - d_cur), config);
+                    dst[n++] = cut_edge(next, cur, d_next, d_cur, config);
             }
         }
         count = n;

@@ -67,16 +67,17 @@ std::vector<glm::vec4> white(std::size_t n) { return std::vector<glm::vec4>(n, g
 
 TEST_CASE("vertices at ±1e6: clipped exactly as GL clips; at ±2^32, ±1e30, ±1e38: no crash, nothing outside") {
     // At 1e6 the clipper's parameter t = d0 / (d0 − d1) still resolves 1 part in 10^6 (float
-    // carries 24 bits), so both implementations cover the whole viewport.
+    // carries 24 bits), so both implementations cover the whole viewport — provided the cut is
+    // computed from the end nearer the plane (raster/clip.cpp, cut_edge): from the far end, t ≈ ½
+    // rounds in [½, 1), where a float's ulp is twice that in [¼, ½), and the cut lands up to 2
+    // pixels inside x = −w (rasterkit's clipper did so, leaving the leftmost column, 48 pixels,
+    // empty).
     const float mid = 1e6f;
     const Outcome defined = draw_both(64, 48, {{-mid, -mid, 0, 1}, {mid, -mid, 0, 1}, {0, mid, 0, 1}}, white(3));
     CHECK(defined.guarded.guard_violations == 0);
     CHECK(defined.covered_gl == 64 * 48);
-    // Observed: llvmpipe covers all 3072 pixels, rasterkit all but its leftmost column (48
-    // pixels, x = 0): where the clipped edge meets x = −w, the cut point lands a hair inside
-    // the viewport's left edge in rasterkit's float clipper. Open (docs/robustness.md); the bound
-    // is the observed 48 with no margin, so any further loss fails.
-    CHECK(defined.mismatches <= 48);
+    CHECK(defined.covered_rk == 64 * 48);
+    CHECK(defined.mismatches == 0);
     MESSAGE("at 1e6: " << defined.mismatches << " pixels differ from llvmpipe, the first at (" << defined.first_mismatch_x
                        << ", " << defined.first_mismatch_y << ")");
     // Beyond, t rounds to 0 or 1 in float and the cut points collapse — in llvmpipe as in

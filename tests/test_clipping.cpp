@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
@@ -248,4 +249,31 @@ TEST_CASE("clip_triangle: watertight cut points and flat varyings from the provo
         CHECK(p1[i].position.x >= -p1[i].position.w);
         CHECK(p1[i].varyings[1] == 12.0f);  // flat: the provoking (last) vertex's value
     }
+}
+
+TEST_CASE("clip_triangle: the cut is computed from the end nearer the plane (exact at ±1e6, as GL's clipper)") {
+    // A triangle reaching a million units past every side of the view volume, w = 1: clipped,
+    // it is the whole square [−1, 1]². The edge from (1e6, −1e6) to (−1e6, −1e6) crosses x = −w at
+    // t ≈ ½ from either end; from the inside end t = 0.50000048 rounds in [½, 1) and the cut
+    // lands at x = −0.9375 (2 pixels inside a 64-wide viewport), from the nearer outside end
+    // t = 0.49999949 rounds in [¼, ½), with half the ulp, and the cut is x = −1 exactly.
+    ClipConfig cfg;
+    ClipVertex a{}, b{}, c{};
+    a.position = {-1e6f, -1e6f, 0.0f, 1.0f};
+    b.position = {1e6f, -1e6f, 0.0f, 1.0f};
+    c.position = {0.0f, 1e6f, 0.0f, 1.0f};
+    ClipVertex out[max_clipped_vertices];
+    const int n = clip_triangle(a, b, c, 2, cfg, out);
+    REQUIRE(n >= 4);
+    float lo_x = 2.0f, hi_x = -2.0f, lo_y = 2.0f, hi_y = -2.0f;
+    for (int i = 0; i < n; ++i) {
+        lo_x = std::min(lo_x, out[i].position.x / out[i].position.w);
+        hi_x = std::max(hi_x, out[i].position.x / out[i].position.w);
+        lo_y = std::min(lo_y, out[i].position.y / out[i].position.w);
+        hi_y = std::max(hi_y, out[i].position.y / out[i].position.w);
+    }
+    CHECK(lo_x == -1.0f);
+    CHECK(hi_x == 1.0f);
+    CHECK(lo_y == -1.0f);
+    CHECK(hi_y == 1.0f);
 }
