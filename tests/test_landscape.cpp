@@ -123,6 +123,28 @@ TEST_CASE("patch triangles face up (surface) or out of their patch (skirts), at 
     }
 }
 
+TEST_CASE("min_step: no patch finer than it, coarser ones unchanged (the shadow pass's casters)") {
+    HeightfieldParams one = small_field();  // 129² samples: 4 × 4 patches of 32 quads
+    const Heightfield f(one);
+    const TerrainPatches patches(f, 32);
+    PatchSelection sel;
+    sel.cull = false;
+    sel.skirts = false;
+    sel.lod_eye = {0.0f, 0.0f, 0.0f};
+    sel.lod_distance = 40.0f;  // the patch at the eye at step 1, the far ones at 2
+    TerrainMesh fine, coarse;
+    patches.build(sel, fine);
+    sel.min_step = 4;
+    patches.build(sel, coarse);
+    REQUIRE(coarse.patches == 16);
+    CHECK(coarse.indices.size() == 16u * (32u / 4u) * (32u / 4u) * 6u);
+    CHECK(fine.indices.size() > coarse.indices.size());
+    for (const GridVertex& v : coarse.vertices) {
+        CHECK(int(v.i) % 4 == 0);
+        CHECK(int(v.j) % 4 == 0);
+    }
+}
+
 TEST_CASE("frustum culling: a box in view is kept, one behind the camera is dropped") {
     Camera c;
     c.eye = {0, 0, 0};

@@ -341,7 +341,16 @@ private:
         PatchSelection sel;
         sel.cull = false;
         sel.lod_eye = cam.eye;
-        sel.lod_distance = 110.0f;  // as the camera pass: casters and receivers are the same triangles
+        sel.lod_distance = 110.0f;  // the camera pass's level of detail, …
+        // … but no caster grid finer than about 2.5 shadow-map texels: the map's texel is 1.7
+        // units at 2048² (512² frames), coarser than the camera's full-detail grid of 1 unit, so
+        // casters at a 4-unit grid write nearly the same depths. Measured on the final frame at
+        // 512²: 288k instead of 549k shadow triangles; 10 pixels change, 6 by more than 1/255,
+        // the largest by 0.022 (an 8-unit grid: 180k, 26 pixels above 1/255, up to 0.030; a
+        // 16-unit grid: 525 pixels, up to 0.16, visible). The receivers' bias of 3 units absorbs
+        // the coarser surface's chords.
+        const float texel = shadow_texel_world_size(map, assets().bounds.lo);
+        while (2 * sel.min_step <= int(2.5f * texel)) sel.min_step *= 2;
         // Only patches whose shadow can fall into a view that reads the map: the camera's and the
         // mirrored camera's (culled like their own patches, with the standard projection). The
         // sun shines towards +z, the course's camera looks towards −z: the full-detail ground
@@ -349,7 +358,7 @@ private:
         // covers the 2 × 2 PCF footprint (terrain_patches.h, Frustum::shadow_reaches).
         sel.receiver_views = {direct_view(m, cam).cull_vp, mirrored_view(m, cam, ReflectionClip::none).cull_vp};
         sel.light_direction = setup_.sun_direction;
-        sel.caster_margin = 4.0f * shadow_texel_world_size(map, assets().bounds.lo);
+        sel.caster_margin = 4.0f * texel;
         assets().patches.build(sel, mesh);
         ShadowPass pass(map, {}, CullFace::none, threads);
         // The displaced grid as positions (the shadow pass takes any vertex with a position).

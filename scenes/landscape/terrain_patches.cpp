@@ -78,7 +78,8 @@ void TerrainPatches::build(const PatchSelection& sel, TerrainMesh& mesh) const {
         }
         ++mesh.patches;
         const glm::vec3 nearest = glm::clamp(sel.lod_eye, p.bounds.lo, p.bounds.hi);
-        const int s = lod_step(glm::length(nearest - sel.lod_eye), sel.lod_distance);
+        const int s = std::min(std::max(lod_step(glm::length(nearest - sel.lod_eye), sel.lod_distance), sel.min_step),
+                               quads_);
         const int n = quads_ / s;  // quads per side
         const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
         for (int b = 0; b <= n; ++b)

@@ -36,6 +36,7 @@ struct PatchSelection {
     glm::vec3 lod_eye{0.0f};             // distances for the level of detail are measured from here
     std::optional<glm::vec4> keep_side;  // skip patches entirely on this plane's negative side
     float lod_distance = 110.0f;         // full resolution within this distance, half up to twice it, …
+    int min_step = 1;                    // no patch finer than every min_step-th sample (a power of two)
     bool cull = true;                    // false: every patch (the shadow map)
     // Skirts hang down from the patch borders inside the ground, where only a camera above the
     // ground never sees them. The mirrored camera of the reflection pass is under the ground
