@@ -3,6 +3,7 @@
 // function pointer per (tile, draw) — never per fragment.
 #pragma once
 
+#include "pipeline/record_array.h"
 #include "pipeline/render_state.h"
 #include "pipeline/stats.h"
 #include "raster/framebuffer.h"
@@ -25,12 +26,16 @@ struct BinnedDraw {
     RenderState state;
     int varying_count = 0;
 
-    std::vector<TriangleSetup> triangles;
-    std::vector<Plane> planes;  // varying_count planes per triangle
+    // The set-up triangles and varying_count planes per triangle, record i's at planes[i·varying_count].
+    // Written by the geometry stage's batches in parallel, each into records it owns; records
+    // of triangles that produced nothing are left unset, and no bin names them.
+    RecordArray<TriangleSetup> triangles;
+    RecordArray<Plane> planes;
+    std::size_t triangle_count = 0;  // triangles set up and binned
 
     // Bins in compressed rows: tile t holds tile_triangles[tile_begin[t] .. tile_begin[t+1]).
     std::vector<std::uint32_t> tile_begin;
-    std::vector<std::uint32_t> tile_triangles;
+    RecordArray<std::uint32_t> tile_triangles;
 };
 
 }  // namespace rk

@@ -4,16 +4,13 @@
 #include "raster/coverage.h"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 namespace rk {
 
-RenderPass::RenderPass(Framebuffer fb, int threads) : fb_(fb) {
+RenderPass::RenderPass(Framebuffer fb, int threads) : fb_(fb), pool_(threads) {
     fb_.validate();
-    threads_ = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    tiles_x_ = (fb_.width() + tile_size - 1) / tile_size;
-    tiles_y_ = (fb_.height() + tile_size - 1) / tile_size;
+    grid_.tiles_x = (fb_.width() + tile_size - 1) / tile_size;
+    grid_.tiles_y = (fb_.height() + tile_size - 1) / tile_size;
 }
 
 RenderState RenderPass::resolve(const RenderState& state) const {
@@ -32,7 +29,12 @@ RenderState RenderPass::resolve(const RenderState& state) const {
 }
 
 void RenderPass::record(std::unique_ptr<BinnedDraw> draw) {
-    if (!draw->triangles.empty()) draws_.push_back(std::move(draw));
+    if (draw->triangle_count > 0) {
+        draws_.push_back(std::move(draw));
+        return;
+    }
+    release(*draw);
+    spare_.push_back(std::move(draw));
 }
 
 std::unique_ptr<BinnedDraw> RenderPass::take_spare_draw() {
@@ -59,43 +61,39 @@ void RenderPass::clear_depth(float depth) {
     if (fb_.depth) fb_.depth->fill(std::clamp(depth, 0.0f, 1.0f));
 }
 
+void RenderPass::release(BinnedDraw& d) {
+    d.triangles.clear();  // keeps the capacity for the next frame
+    d.planes.clear();
+    d.triangle_count = 0;
+    d.tile_triangles.clear();
+    d.fragment_shader.reset();
+}
+
 void RenderPass::finish() {
     if (draws_.empty()) return;
     const auto start = std::chrono::steady_clock::now();
-    const int tiles = tiles_x_ * tiles_y_;
-    std::atomic<int> next{0};
-    const int workers = std::min(threads_, tiles);
-    std::vector<PassStats> worker_stats(static_cast<std::size_t>(workers));
-
-    // Workers take whole tiles from a shared counter; inside a tile, draws and their
-    // triangles run in submission order.
-    const auto work = [&](PassStats& result) {
-        PassStats stats;  // on this worker's stack: no cache line shared with another worker
-        for (int t; (t = next.fetch_add(1, std::memory_order_relaxed)) < tiles;) {
-            const int tx = t % tiles_x_, ty = t / tiles_x_;
-            const PixelRect rect{tx * tile_size, ty * tile_size, std::min((tx + 1) * tile_size, fb_.width()),
-                                 std::min((ty + 1) * tile_size, fb_.height())};
-            for (const auto& d : draws_) {
-                const std::uint32_t b = d->tile_begin[t], e = d->tile_begin[t + 1];
-                if (b != e) d->rasterize_tile(*d, fb_, rect, d->tile_triangles.data() + b, e - b, stats);
-            }
-        }
-        result = stats;
+    const int tiles = static_cast<int>(grid_.count());
+    // One counter set per worker, each on its own cache lines.
+    struct alignas(64) WorkerStats {
+        PassStats stats;
     };
-    if (workers == 1) {
-        work(worker_stats[0]);
-    } else {
-        std::vector<std::thread> pool;
-        for (int i = 1; i < workers; ++i) pool.emplace_back(work, std::ref(worker_stats[i]));
-        work(worker_stats[0]);
-        for (auto& th : pool) th.join();
-    }
-    for (const PassStats& s : worker_stats) stats_ += s;
+    std::vector<WorkerStats> worker_stats(static_cast<std::size_t>(pool_.size()));
+
+    // Workers take whole tiles; inside a tile, draws and their triangles run in submission order.
+    pool_.run(tiles, [&](int t, int worker) {
+        const int tx = t % grid_.tiles_x, ty = t / grid_.tiles_x;
+        const PixelRect rect{tx * tile_size, ty * tile_size, std::min((tx + 1) * tile_size, fb_.width()),
+                             std::min((ty + 1) * tile_size, fb_.height())};
+        PassStats stats;  // on this worker's stack while the tile runs
+        for (const auto& d : draws_) {
+            const std::uint32_t b = d->tile_begin[std::size_t(t)], e = d->tile_begin[std::size_t(t) + 1];
+            if (b != e) d->rasterize_tile(*d, fb_, rect, d->tile_triangles.data() + b, e - b, stats);
+        }
+        worker_stats[std::size_t(worker)].stats += stats;
+    });
+    for (const WorkerStats& s : worker_stats) stats_ += s.stats;
     for (auto& d : draws_) {
-        d->triangles.clear();  // keeps the capacity for the next frame
-        d->planes.clear();
-        d->tile_triangles.clear();
-        d->fragment_shader.reset();
+        release(*d);
         spare_.push_back(std::move(d));
     }
     draws_.clear();

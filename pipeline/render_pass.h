@@ -6,8 +6,9 @@
 //   ...
 //   pass.finish();   // every tile runs its triangles, draw by draw, in submission order
 //
-// draw() runs the geometry stage at once (vertex shading, clipping, setup) and bins the
-// triangles into 64×64 tiles; finish() runs the fragment stage tile by tile. A tile is owned by
+// draw() runs the geometry stage at once (vertex shading, clipping, setup, binning into 64×64
+// tiles), on all the pass's workers, in batches whose bins are merged in submission order
+// (pipeline/geometry_stage.h); finish() runs the fragment stage tile by tile. A tile is owned by
 // one worker thread at a time and processes its triangles in submission order, so the output
 // is bit-identical for any thread count. The framebuffer is complete only after finish(); a
 // pass can then record and finish the next frame, reusing its storage.
@@ -19,12 +20,14 @@
 #include "pipeline/render_state.h"
 #include "pipeline/shader.h"
 #include "pipeline/stats.h"
+#include "pipeline/thread_pool.h"
 #include "raster/framebuffer.h"
 
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace rk {
@@ -61,10 +64,12 @@ private:
     // A draw record with its vectors' storage kept from an earlier frame: a pass that renders
     // frame after frame (as a GL context does) allocates and page-faults its bins only once.
     std::unique_ptr<BinnedDraw> take_spare_draw();
+    static void release(BinnedDraw& d);  // empties a draw record, keeping its storage
 
     Framebuffer fb_;
-    int threads_;
-    int tiles_x_, tiles_y_;
+    ThreadPool pool_;
+    TileGrid grid_;
+    GeometryScratch scratch_;
     std::vector<std::unique_ptr<BinnedDraw>> draws_;
     std::vector<std::unique_ptr<BinnedDraw>> spare_;
     PassStats stats_;
@@ -89,9 +94,8 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
         case BlendPath::alpha_over: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::alpha_over>; break;
         case BlendPath::general: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::general>; break;
     }
-    run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), *d,
-                       stats_);
-    bin_triangles(*d, tiles_x_, tiles_y_);
+    run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), grid_,
+                       !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     stats_.geometry_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     record(std::move(d));
 }
