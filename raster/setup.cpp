@@ -141,8 +141,11 @@ bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const 
     const std::int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
     const auto ceil_px = [](std::int64_t s) { return int((s - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits); };
     const auto floor_px = [](std::int64_t s) { return int((s - subpixel_one / 2) >> subpixel_bits); };
-    out.bounds = overlap(region, PixelRect{ceil_px(xmin), ceil_px(ymin), floor_px(xmax) + 1, floor_px(ymax) + 1});
-    if (out.bounds.empty()) return false;
+    constexpr PixelRect int16_range{-32768, -32768, 32767, 32767};  // what PixelBounds16 holds
+    const PixelRect bounds = overlap(overlap(region, int16_range),
+                                     PixelRect{ceil_px(xmin), ceil_px(ymin), floor_px(xmax) + 1, floor_px(ymax) + 1});
+    if (bounds.empty()) return false;
+    out.bounds = bounds;
 
     out.ref_x = v[0].x;
     out.ref_y = v[0].y;

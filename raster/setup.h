@@ -94,14 +94,27 @@ struct HomogeneousPlaneSolver {
     Plane solve_depth(const glm::vec4 (&clip)[3], const Viewport& viewport, float ref_x, float ref_y) const;
 };
 
-struct TriangleSetup {
+// A set-up triangle's pixel bounds in 16 bits: they lie inside the draw region, so inside a
+// framebuffer of at most max_image_size (16384) pixels per side. Converts to and from PixelRect.
+struct PixelBounds16 {
+    std::int16_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    PixelBounds16() = default;
+    PixelBounds16(const PixelRect& r)  // NOLINT: implicit, like the PixelRect it stores
+        : x0(std::int16_t(r.x0)), y0(std::int16_t(r.y0)), x1(std::int16_t(r.x1)), y1(std::int16_t(r.y1)) {}
+    operator PixelRect() const { return {x0, y0, x1, y1}; }
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// The record the rasterizer reads per triangle: 128 bytes, two cache lines (aligned to them),
+// written once by the geometry stage and read by every tile the triangle is binned in.
+struct alignas(64) TriangleSetup {
     EdgeFunction edge[3];
-    PixelRect bounds;     // pixels whose centres may be covered, clipped to the draw region
-    float ref_x, ref_y;   // window position of vertex 0, the planes' reference point
-    Plane z;              // window depth z_w, without polygon offset
-    float z_min, z_max;   // the vertices' z_w range: interpolated depth is clamped to it
-    float z_offset;       // polygon offset o, added after interpolation (§14.6.5)
-    Plane inv_w;          // 1/w
+    PixelBounds16 bounds;  // pixels whose centres may be covered, clipped to the draw region
+    float ref_x, ref_y;    // window position of vertex 0, the planes' reference point
+    Plane z;               // window depth z_w, without polygon offset
+    float z_min, z_max;    // the vertices' z_w range: interpolated depth is clamped to it
+    float z_offset;        // polygon offset o, added after interpolation (§14.6.5)
+    Plane inv_w;           // 1/w
 
     // Depth of the fragment at (dx, dy) from the reference point, before the depth-range clamp.
     // The clamp to the vertices' range removes float error (a convex combination of the
@@ -113,6 +126,7 @@ struct TriangleSetup {
     }
     bool front_facing;
 };
+static_assert(sizeof(TriangleSetup) == 128, "a triangle record is two cache lines");
 
 // The whole triangle a clipped piece was cut from: its clip-space vertices and their plane
 // solver. A piece's depth and 1/w planes come from it, not from the piece's own vertices.
@@ -122,7 +136,7 @@ struct ClippedFrom {
 };
 
 // Sets up one triangle (vertices in submission order) for drawing into `region` (framebuffer ∩
-// viewport ∩ scissor). Returns false when it produces no fragment: culled, zero snapped area,
+// viewport ∩ scissor; it is clamped to 16-bit pixel coordinates). Returns false when it produces no fragment: culled, zero snapped area,
 // non-finite, or no pixel centre of `region` inside its bounding box. `culled` tells why.
 // `parent` is set for a piece of a clipped triangle (and ignored when its solver is singular).
 bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const PixelRect& region,

@@ -265,43 +265,64 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
 
     // ---- Shadow map (stage only) ----
     const Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
-    ShadowMap map;
+    std::shared_ptr<const ShadowMap> map;
     if (opt.stage) {
-        map = make_shadow_map(
-            shadow_map_size,
-            directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage)));
+        const LightMatrices light =
+            directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage));
+        // The map depends on the light and on the casters only: a sequence whose camera moves
+        // (a turntable) reuses it (pipeline/techniques/light_pass_cache.h).
+        LightPassKey key;
+        key.size = shadow_map_size;
+        key.view = light.view;
+        key.projection = light.projection;
+        for (const MeshInstance& inst : instances_) {
+            const Material::AlphaMode mode = draws.mode_of(inst);
+            if (mode == Material::AlphaMode::blend) continue;
+            const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
+            key.add_caster(std::span<const ModelVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices),
+                           inst.world, mode == Material::AlphaMode::opaque ? -1 : draws.material_of(inst));
+        }
         PassStats stats;
-        {
-            ShadowPass pass(map, {}, CullFace::none, opt.threads);
-            for (const MeshInstance& inst : instances_)
-                if (draws.mode_of(inst) == Material::AlphaMode::opaque) {
-                    const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
-                    pass.draw(std::span<const ModelVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices),
-                              inst.world);
+        bool reused = false;
+        map = shadow_cache_->find_or_render(
+            key,
+            [&] {
+                ShadowMap m = make_shadow_map(shadow_map_size, light);
+                {
+                    ShadowPass pass(m, {}, CullFace::none, opt.threads);
+                    for (const MeshInstance& inst : instances_)
+                        if (draws.mode_of(inst) == Material::AlphaMode::opaque) {
+                            const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
+                            pass.draw(std::span<const ModelVertex>(mesh.vertices),
+                                      std::span<const std::uint32_t>(mesh.indices), inst.world);
+                        }
+                    pass.finish();
+                    stats += pass.stats();
                 }
-            pass.finish();
-            stats += pass.stats();
-        }
-        // MASK casters need their cut-outs: drawn with the surface shader (which discards)
-        // into the same depth attachment, no colour — ShadowPass's DepthOnly cannot discard.
-        // BLEND surfaces cast no shadow (a shadow map holds one opaque depth per texel).
-        {
-            RenderPass pass(Framebuffer{nullptr, &map.depth}, opt.threads);
-            for (const MeshInstance& inst : instances_)
-                if (draws.mode_of(inst) == Material::AlphaMode::mask)
-                    draws.draw<SurfaceOutput::albedo>(pass, inst, meshes_[std::size_t(inst.mesh)].indices,
-                                                      map.view_projection(), true);
-            pass.finish();
-            stats += pass.stats();
-        }
-        f.passes.push_back({"shadow map", stats});
-        lighting.sun.map = &map;
-        lighting.sun.world_to_shadow = map.world_to_texture();
+                // MASK casters need their cut-outs: drawn with the surface shader (which discards)
+                // into the same depth attachment, no colour — ShadowPass's DepthOnly cannot discard.
+                // BLEND surfaces cast no shadow (a shadow map holds one opaque depth per texel).
+                {
+                    RenderPass pass(Framebuffer{nullptr, &m.depth}, opt.threads);
+                    for (const MeshInstance& inst : instances_)
+                        if (draws.mode_of(inst) == Material::AlphaMode::mask)
+                            draws.draw<SurfaceOutput::albedo>(pass, inst, meshes_[std::size_t(inst.mesh)].indices,
+                                                              m.view_projection(), true);
+                    pass.finish();
+                    stats += pass.stats();
+                }
+                return m;
+            },
+            &reused);
+        // A reused map did no work this frame: its row says so (and counts nothing).
+        f.passes.push_back({reused ? "shadow reused" : "shadow map", stats});
+        lighting.sun.map = map.get();
+        lighting.sun.world_to_shadow = map->world_to_texture();
         lighting.sun.to_sun = -stage.sun_direction;
         // Mostly sun, with enough ambient and headlight that the shadowed sides keep their
         // shape; together at most 1, so a white surface facing both is not clipped.
         lighting.sun.irradiance = 0.75f;
-        lighting.sun.texel_world_size = shadow_texel_world_size(map, sphere_.centre);
+        lighting.sun.texel_world_size = shadow_texel_world_size(*map, sphere_.centre);
         lighting.ambient = 0.15f;
         lighting.headlight = 0.1f;
     }

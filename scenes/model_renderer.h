@@ -18,6 +18,7 @@
 #pragma once
 
 #include "pipeline/stats.h"
+#include "pipeline/techniques/light_pass_cache.h"
 #include "raster/texture.h"
 #include "scenes/model.h"
 #include "scenes/model_framing.h"
@@ -27,6 +28,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -79,6 +81,9 @@ private:
     std::vector<PreparedTexture> textures_;
     glm::vec3 bounds_min_{0.0f}, bounds_max_{0.0f};
     BoundingSphere sphere_;
+    // The last shadow map and what it was rendered from, for the next frame of a sequence
+    // (shared by copies: their meshes live elsewhere, so their keys differ).
+    std::shared_ptr<LightPassCache> shadow_cache_ = std::make_shared<LightPassCache>();
 };
 
 }  // namespace rk
