@@ -33,13 +33,39 @@
 
 namespace rk {
 
+// Which texture coordinate set a texture reads and how KHR_texture_transform moves it:
+//   uv' = T(offset) · R(rotation) · S(scale) · (uv, 1)
+// with R(r) = [cos r, sin r; −sin r, cos r] (the extension's rotation, counter-clockwise in
+// glTF's top-left-origin UV space). Without the extension `matrix` is the identity.
+struct TextureTransform {
+    int texcoord = 0;  // TEXCOORD_n: 0 or 1
+    glm::mat3 matrix{1.0f};
+};
+
 // The glTF metallic-roughness material reduced to what the rasterizer uses (glTF 2.0 §3.9).
+// Texture indices are into Model::textures, -1 = none.
 struct Material {
     enum class AlphaMode { opaque, mask, blend };  // glTF 2.0 §3.9.4
 
     std::string name;
     glm::vec4 base_color_factor{1.0f};  // linear RGBA, multiplies the texture and COLOR_0
-    int base_color_texture = -1;        // index into Model::textures, -1 = none
+    int base_color_texture = -1;        // sRGB RGBA
+    TextureTransform base_color_uv;
+    float metallic_factor = 1.0f;  // glTF 2.0 §3.9.2 defaults
+    float roughness_factor = 1.0f;
+    int metallic_roughness_texture = -1;  // linear; roughness in G, metalness in B
+    TextureTransform metallic_roughness_uv;
+    int normal_texture = -1;  // linear, tangent space, (2·rgb − 1)·(scale, scale, 1)
+    TextureTransform normal_uv;
+    float normal_scale = 1.0f;
+    int occlusion_texture = -1;  // linear, R channel: 1 + strength·(R − 1)
+    TextureTransform occlusion_uv;
+    float occlusion_strength = 1.0f;
+    int emissive_texture = -1;  // sRGB RGB
+    TextureTransform emissive_uv;
+    glm::vec3 emissive_factor{0.0f};
+    float emissive_strength = 1.0f;  // KHR_materials_emissive_strength
+    bool unlit = false;              // KHR_materials_unlit: the base colour is the colour
     AlphaMode alpha_mode = AlphaMode::opaque;
     float alpha_cutoff = 0.5f;  // only meaningful for AlphaMode::mask
     bool double_sided = false;  // false = cull back faces (glTF 2.0 §3.9.5)
@@ -49,7 +75,8 @@ struct Material {
     std::optional<glm::vec3> sigma_t;
 };
 
-// A decoded image, 8-bit RGBA, rows top first as stored in the file.
+// A decoded image, 8-bit RGBA, rows top first as stored in the file, with the sampler the file
+// gives it (glTF 2.0 §3.8.4). One glTF texture used both as colour and as data becomes two.
 struct TextureImage {
     using Wrap = rk::Wrap;  // GL's wrap modes, which glTF 2.0 §3.8.4.3 names (clamp_to_border is unused)
 
@@ -57,9 +84,12 @@ struct TextureImage {
     int width = 0;
     int height = 0;
     std::vector<std::uint8_t> rgba8;  // width * height * 4 bytes, straight alpha
-    bool srgb = true;                 // base colour textures are sRGB-encoded (glTF 2.0 §3.9.2)
+    bool srgb = true;                 // base colour and emissive textures are sRGB-encoded (glTF 2.0 §3.9.2)
     Wrap wrap_s = Wrap::repeat;       // default sampler: repeat (glTF 2.0 §3.8.2)
     Wrap wrap_t = Wrap::repeat;
+    // The file's filters; without them the renderer's choice, trilinear (§3.8.4.2 leaves it open).
+    Filter min_filter = Filter::linear_mipmap_linear;
+    Filter mag_filter = Filter::linear;
 };
 
 // One drawable: a glTF mesh primitive, or the faces of one OBJ group that share a material.
@@ -69,7 +99,11 @@ struct Mesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      // empty = none; the renderer computes flat normals
     std::vector<glm::vec2> texcoords;    // TEXCOORD_0 / OBJ vt, origin top-left (see above)
+    std::vector<glm::vec2> texcoords1;   // TEXCOORD_1, same origin
     std::vector<glm::vec4> colors;       // COLOR_0, linear RGBA (RGB inputs get alpha 1)
+    // TANGENT: xyz along +u, w = ±1 the bitangent's sign, B = w·(N × T) (glTF 2.0 §3.7.2.1).
+    // Empty = none; the renderer generates them where a normal texture needs them.
+    std::vector<glm::vec4> tangents;
     std::vector<std::uint32_t> indices;  // triangle list, every index < positions.size()
     int material = -1;                   // index into Model::materials, -1 = default material
 

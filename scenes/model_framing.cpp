@@ -58,13 +58,23 @@ void fit_depth_range(Camera& camera, const BoundingSphere& sphere, float reach) 
     camera.near_plane = std::max(d - reach, reach * 1e-3f) * 0.99f;
 }
 
-ModelView orbit(const ModelView& view, const glm::vec3& pivot, float angle_radians) {
+ModelView orbit(const ModelView& view, const glm::vec3& pivot, float angle_radians, const glm::vec3& axis) {
     ModelView v = view;
-    const glm::mat4 turn = glm::translate(glm::mat4(1.0f), pivot) *
-                           glm::rotate(glm::mat4(1.0f), -angle_radians, glm::vec3(0.0f, 1.0f, 0.0f)) *
+    const glm::mat4 turn = glm::translate(glm::mat4(1.0f), pivot) * glm::rotate(glm::mat4(1.0f), -angle_radians, axis) *
                            glm::translate(glm::mat4(1.0f), -pivot);
     v.view = view.view * turn;
     return v;
+}
+
+void turn_z_up_to_y_up(Model& model) {
+    const glm::mat4 r = glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+    for (MeshInstance& i : model.instances) i.world = r * i.world;
+    for (ModelCamera& c : model.cameras) c.world = r * c.world;
+    for (ModelLight& l : model.lights) {
+        l.position = glm::vec3(r * glm::vec4(l.position, 1.0f));
+        l.direction = glm::vec3(r * glm::vec4(l.direction, 0.0f));
+    }
+    model.update_bounds();
 }
 
 }  // namespace rk

@@ -57,9 +57,16 @@ void fit_depth_range(Camera& camera, const BoundingSphere& sphere, float reach);
 // Sequences orbit the camera about the vertical axis through `pivot`:
 //   camera' = T(p)·R_y(a)·T(−p)·camera   ⇒   view' = view·T(p)·R_y(−a)·T(−p)
 // which works for any ModelView (look-at, glTF, orthographic) alike.
-ModelView orbit(const ModelView& view, const glm::vec3& pivot, float angle_radians);
+// (About `axis`, unit, instead of +Y: R_axis(a) in place of R_y(a).)
+ModelView orbit(const ModelView& view, const glm::vec3& pivot, float angle_radians,
+                const glm::vec3& axis = glm::vec3(0.0f, 1.0f, 0.0f));
 
-// How fast a model's sequence turns: one revolution in 12 s (288 frames at 24 fps).
+// How fast a model's sequence turns by default: one revolution in 12 s (288 frames at 24 fps).
 inline constexpr float model_orbit_degrees_per_second = 30.0f;
+
+// --up-axis z: a file whose up is +Z (the OBJ and CAD convention) turned to glTF's +Y up by
+// R_x(−90°): (x, y, z) → (x, z, −y), applied to the instances, cameras and lights; the bounds
+// are recomputed.
+void turn_z_up_to_y_up(Model& model);
 
 }  // namespace rk

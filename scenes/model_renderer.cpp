@@ -5,6 +5,9 @@
 #include "raster/blend.h"
 #include "raster/color.h"
 #include "raster/framebuffer.h"
+#include "scenes/tangent_frames.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +40,8 @@ PreparedTexture prepare_texture(const TextureImage& image) {
     generate_mipmaps(t.texture);
     t.sampler.wrap_s = image.wrap_s;
     t.sampler.wrap_t = image.wrap_t;
-    t.sampler.min_filter = Filter::linear_mipmap_linear;  // trilinear
-    t.sampler.mag_filter = Filter::linear;
+    t.sampler.min_filter = image.min_filter;  // the file's sampler; trilinear without one
+    t.sampler.mag_filter = image.mag_filter;
     return t;
 }
 
@@ -49,13 +52,18 @@ glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c
 }
 
 // Indexed as in the file when it has normals; otherwise every triangle gets its own three
-// vertices with the face normal (glTF 2.0 §3.7.2.1: "flat normals").
-PreparedMesh prepare_mesh(const Mesh& mesh) {
+// vertices with the face normal (glTF 2.0 §3.7.2.1: "flat normals"). Tangents are the file's,
+// else generated (scenes/tangent_frames.h) from the texture coordinates the material's normal
+// texture reads (`normal_texcoord`, -1 = it has none: tangents stay +X, unused).
+PreparedMesh prepare_mesh(const Mesh& mesh, int normal_texcoord) {
     PreparedMesh out;
     out.material = mesh.material;
     const auto vertex = [&](std::uint32_t i, const glm::vec3& normal) {
-        return ModelVertex{mesh.positions[i], normal, mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[i],
-                           mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[i]};
+        ModelVertex v{mesh.positions[i], normal, mesh.texcoords.empty() ? glm::vec2(0.0f) : mesh.texcoords[i],
+                      mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[i]};
+        if (!mesh.texcoords1.empty()) v.texcoord1 = mesh.texcoords1[i];
+        if (!mesh.tangents.empty()) v.tangent = mesh.tangents[i];
+        return v;
     };
     if (!mesh.normals.empty()) {
         out.vertices.reserve(mesh.positions.size());
@@ -70,6 +78,18 @@ PreparedMesh prepare_mesh(const Mesh& mesh) {
         }
         out.indices.resize(out.vertices.size());
         std::iota(out.indices.begin(), out.indices.end(), 0u);
+    }
+    const bool have_uv = normal_texcoord == 0 ? !mesh.texcoords.empty() : !mesh.texcoords1.empty();
+    if (mesh.tangents.empty() && normal_texcoord >= 0 && have_uv && !out.vertices.empty()) {
+        std::vector<glm::vec3> p, n;
+        std::vector<glm::vec2> uv;
+        for (const ModelVertex& v : out.vertices) {
+            p.push_back(v.position);
+            n.push_back(v.normal);
+            uv.push_back(normal_texcoord == 0 ? v.texcoord : v.texcoord1);
+        }
+        const std::vector<glm::vec4> t = generate_tangents(p, n, uv, out.indices);
+        for (std::size_t i = 0; i < t.size(); ++i) out.vertices[i].tangent = t[i];
     }
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const ModelVertex& v : out.vertices) {
@@ -129,6 +149,11 @@ Bounds shadow_bounds(const glm::vec3& lo, const glm::vec3& hi, const Stage& stag
 
 constexpr int shadow_map_size = 2048;
 
+// The stage's sun when the file has no directional light: 3.5 lux, so that a white Lambertian
+// surface facing it reflects 3.5/π ≈ 1.1 — about three times what the (halved) studio light
+// gives the ground, so that the shadow reads clearly; the tone curve's shoulder takes the rest.
+constexpr float stage_sun_illuminance = 3.5f;
+
 // Everything the draws of one frame share; records them into passes.
 struct FrameDraws {
     const std::vector<PreparedMesh>& meshes;
@@ -162,7 +187,7 @@ struct FrameDraws {
             s.blend = blend_premultiplied_alpha();
             s.depth.write = false;
         }
-        const SurfaceVertexShader vs{vp, inst.world, normal_matrix(inst.world)};
+        const SurfaceVertexShader vs{vp, inst.world, normal_matrix(inst.world), inst.mirrored() ? -1.0f : 1.0f};
         const std::span<const ModelVertex> vertices(mesh.vertices);
         if (material.alpha_mode == Material::AlphaMode::mask)
             pass.draw(vertices, indices, vs, SurfaceShader<Out, true>{surface, &lighting}, s);
@@ -216,6 +241,32 @@ struct FrameDraws {
 
 }  // namespace
 
+SurfaceMaterial ModelRenderer::surface_material(const Material& m) const {
+    SurfaceMaterial s;
+    s.base_color_factor = m.base_color_factor;
+    s.alpha_mode = m.alpha_mode;
+    s.alpha_cutoff = m.alpha_cutoff;
+    s.metallic = m.metallic_factor;
+    s.roughness = m.roughness_factor;
+    s.normal_scale = m.normal_scale;
+    s.occlusion_strength = m.occlusion_strength;
+    s.emissive_factor = m.emissive_factor * m.emissive_strength;
+    s.unlit = m.unlit;
+    const auto bind = [&](MaterialTexture& t, int index, const TextureTransform& uv) {
+        if (index < 0 || std::size_t(index) >= textures_.size()) return;
+        t.texture = &textures_[std::size_t(index)].texture;
+        t.sampler = textures_[std::size_t(index)].sampler;
+        t.texcoord = std::clamp(uv.texcoord, 0, 1);
+        t.transform = uv.matrix;
+    };
+    bind(s.base_color, m.base_color_texture, m.base_color_uv);
+    bind(s.metallic_roughness, m.metallic_roughness_texture, m.metallic_roughness_uv);
+    bind(s.normal, m.normal_texture, m.normal_uv);
+    bind(s.occlusion, m.occlusion_texture, m.occlusion_uv);
+    bind(s.emissive, m.emissive_texture, m.emissive_uv);
+    return s;
+}
+
 ModelRenderer::ModelRenderer(const Model& model)
     : instances_(model.instances),
       materials_(model.materials),
@@ -223,7 +274,26 @@ ModelRenderer::ModelRenderer(const Model& model)
       bounds_max_(model.bounds_max),
       sphere_(bounding_sphere(model)) {
     meshes_.reserve(model.meshes.size());
-    for (const Mesh& mesh : model.meshes) meshes_.push_back(prepare_mesh(mesh));
+    for (const Mesh& mesh : model.meshes) {
+        const bool normal_mapped = mesh.material >= 0 && std::size_t(mesh.material) < model.materials.size() &&
+                                   model.materials[std::size_t(mesh.material)].normal_texture >= 0;
+        meshes_.push_back(
+            prepare_mesh(mesh, normal_mapped ? model.materials[std::size_t(mesh.material)].normal_uv.texcoord : -1));
+    }
+    for (const ModelLight& l : model.lights) {
+        pbr::PunctualLight p;
+        p.type = l.type == ModelLight::Type::directional ? pbr::PunctualType::directional
+                 : l.type == ModelLight::Type::spot      ? pbr::PunctualType::spot
+                                                         : pbr::PunctualType::point;
+        p.color = l.color;
+        p.intensity = l.intensity;
+        p.range = l.range;
+        p.position = l.position;
+        p.direction = l.direction;
+        p.inner_cone_angle = l.inner_cone;
+        p.outer_cone_angle = l.outer_cone;
+        lights_.push_back(p);
+    }
     textures_.reserve(model.textures.size());
     for (const TextureImage& image : model.textures) textures_.push_back(prepare_texture(image));
     // glTF 2.0 §3.9.6: the default material is white, opaque, one-sided.
@@ -238,35 +308,53 @@ ModelRenderer::ModelRenderer(const Model& model)
 RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height, const ModelRenderOptions& opt) const {
     check_image_size(width, height);
     RenderedFrame f;
+    f.world_to_camera = view.view;
+    f.world_to_ndc = view.projection * view.view;
+    // The clear colour premultiplied, as the colour buffer holds it.
+    const glm::vec4 background(opt.background * opt.background_alpha, opt.background_alpha);
     f.color = Image2D<glm::vec4>(width, height, glm::vec4(0.0f));
     f.depth = Image2D<float>(width, height, 1.0f);
     const glm::mat4 vp = view.projection * view.view;
 
     std::vector<SurfaceMaterial> surfaces;
     surfaces.reserve(materials_.size());
-    for (const Material& m : materials_) {
-        SurfaceMaterial s;
-        s.base_color_factor = m.base_color_factor;
-        s.alpha_mode = m.alpha_mode;
-        s.alpha_cutoff = m.alpha_cutoff;
-        if (m.base_color_texture >= 0 && std::size_t(m.base_color_texture) < textures_.size()) {
-            s.texture = &textures_[std::size_t(m.base_color_texture)].texture;
-            s.sampler = textures_[std::size_t(m.base_color_texture)].sampler;
-        }
-        surfaces.push_back(s);
-    }
+    for (const Material& m : materials_) surfaces.push_back(surface_material(m));
 
     ModelLighting lighting;
     lighting.eye = view.eye();
     lighting.to_viewer = -view.forward();
     lighting.orthographic = view.orthographic;
+    if (opt.environment_intensity > 0.0f) {
+        lighting.environment = opt.environment ? opt.environment : &pbr::default_studio_environment();
+        // On the stage the sun is the key light: the image light is halved so that its shadow reads.
+        lighting.environment_intensity = opt.environment_intensity * (opt.stage ? 0.5f : 1.0f);
+        // The environment turned by θ about +Y: a world direction d is found at R_y(−θ)·d in the image.
+        lighting.world_to_environment =
+            glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(-opt.environment_rotation_degrees), glm::vec3(0, 1, 0)));
+    }
+    std::vector<pbr::PunctualLight> lights = lights_;
     // (FrameDraws holds `lighting` by reference: the stage adds its sun below.)
     const FrameDraws draws{meshes_, instances_, materials_, surfaces, lighting, vp};
 
-    // ---- Shadow map (stage only) ----
-    const Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
+    // ---- Shadow map (stage only): of the file's first directional light, else of the stage's sun ----
+    Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
     ShadowMap map;
     if (opt.stage) {
+        const auto directional = std::find_if(lights.begin(), lights.end(), [](const pbr::PunctualLight& l) {
+            return l.type == pbr::PunctualType::directional && l.direction.y < -1e-3f;
+        });
+        if (directional == lights.end()) {
+            pbr::PunctualLight sun;
+            sun.type = pbr::PunctualType::directional;
+            sun.direction = stage.sun_direction;
+            sun.intensity = stage_sun_illuminance;
+            lights.push_back(sun);
+            lighting.shadow.light = int(lights.size()) - 1;
+        } else {
+            // (A light that does not shine downwards cannot cast a shadow onto the ground.)
+            stage.sun_direction = directional->direction;
+            lighting.shadow.light = int(directional - lights.begin());
+        }
         map = make_shadow_map(
             shadow_map_size,
             directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage)));
@@ -295,16 +383,11 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
             stats += pass.stats();
         }
         f.passes.push_back({"shadow map", stats});
-        lighting.sun.map = &map;
-        lighting.sun.world_to_shadow = map.world_to_texture();
-        lighting.sun.to_sun = -stage.sun_direction;
-        // Mostly sun, with enough ambient and headlight that the shadowed sides keep their
-        // shape; together at most 1, so a white surface facing both is not clipped.
-        lighting.sun.irradiance = 0.75f;
-        lighting.sun.texel_world_size = shadow_texel_world_size(map, sphere_.centre);
-        lighting.ambient = 0.15f;
-        lighting.headlight = 0.1f;
+        lighting.shadow.map = &map;
+        lighting.shadow.world_to_shadow = map.world_to_texture();
+        lighting.shadow.texel_world_size = shadow_texel_world_size(map, sphere_.centre);
     }
+    lighting.lights = lights;
 
     const auto draw_ground = [&]<SurfaceOutput Out>(RenderPass& pass) {
         if (!opt.stage) return;
@@ -313,13 +396,13 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
         s.raster.cull = CullFace::back;
         pass.draw(std::span<const GroundVertex>(stage.ground), std::span<const std::uint32_t>(stage.indices),
                   GroundVertexShader{vp},
-                  GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, opt.background}, s);
+                  GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, background}, s);
     };
 
     // ---- Colour ----
     {
         RenderPass pass(Framebuffer{&f.color, &f.depth}, opt.threads);
-        pass.clear(glm::vec4(opt.background, 1.0f), 1.0f);
+        pass.clear(background, 1.0f);
         draws.draw_opaque<SurfaceOutput::shaded>(pass);
         // After the model, so that the early depth test skips the ground it hides.
         draw_ground.operator()<SurfaceOutput::shaded>(pass);

@@ -18,6 +18,8 @@
 #pragma once
 
 #include "pipeline/stats.h"
+#include "pipeline/techniques/pbr/environment.h"
+#include "pipeline/techniques/pbr/punctual_light.h"
 #include "raster/texture.h"
 #include "scenes/model.h"
 #include "scenes/model_framing.h"
@@ -44,7 +46,13 @@ struct ModelRenderOptions {
     bool position_aov = false;                  // P.X, P.Y, P.Z
     bool albedo_aov = false;                    // albedo.R, albedo.G, albedo.B
     int threads = 0;                            // 0 = one per hardware thread
-    glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear; the frame's clear colour (alpha 1)
+    glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear, straight; the frame's clear colour
+    float background_alpha = 1.0f;              // 0: transparent (the colour's alpha is the coverage)
+    // Image-based lighting: the environment (null = pbr::default_studio_environment()), scaled
+    // by the intensity (0 = no image light), turned by the rotation about +Y.
+    const pbr::PrefilteredEnvironment* environment = nullptr;
+    float environment_intensity = 1.0f;
+    float environment_rotation_degrees = 0.0f;
 };
 
 class ModelRenderer {
@@ -73,7 +81,10 @@ public:
     };
 
 private:
+    SurfaceMaterial surface_material(const Material& m) const;
+
     std::vector<PreparedMesh> meshes_;
+    std::vector<pbr::PunctualLight> lights_;  // the file's KHR_lights_punctual, world space
     std::vector<MeshInstance> instances_;
     std::vector<Material> materials_;  // the model's, then the default material
     std::vector<PreparedTexture> textures_;

@@ -22,6 +22,11 @@ void ModelScene::set_view(const ModelView& view, const glm::vec3& pivot) {
     pivot_ = pivot;
 }
 
+void ModelScene::set_turntable(float degrees_per_second, const glm::vec3& axis) {
+    turntable_speed_ = degrees_per_second;
+    turntable_axis_ = axis;
+}
+
 std::vector<NamedItem> ModelScene::frames() const { return {model_frame}; }
 std::vector<NamedItem> ModelScene::cameras() const { return {model_camera}; }
 
@@ -33,8 +38,8 @@ RenderedFrame ModelScene::render(const FrameRequest& request) const {
                                : view_;
     ModelRenderOptions options = options_;
     options.threads = request.threads;
-    const float angle = glm::radians(model_orbit_degrees_per_second * static_cast<float>(request.time));
-    return renderer_.render(orbit(view, pivot_, angle), request.width, request.height, options);
+    const float angle = glm::radians(turntable_speed_ * static_cast<float>(request.time));
+    return renderer_.render(orbit(view, pivot_, angle, turntable_axis_), request.width, request.height, options);
 }
 
 }  // namespace rk

@@ -21,6 +21,8 @@ public:
     ModelScene(const Model& model, const ModelRenderOptions& options);
 
     void set_view(const ModelView& view, const glm::vec3& pivot);
+    // The turntable of a sequence: degrees per second (0 = none) about `axis` (unit) through the pivot.
+    void set_turntable(float degrees_per_second, const glm::vec3& axis);
     const ModelRenderer& renderer() const { return renderer_; }
 
     std::string name() const override { return "model"; }
@@ -35,6 +37,8 @@ private:
     ModelRenderOptions options_;
     ModelView view_;
     glm::vec3 pivot_{0.0f};
+    float turntable_speed_ = model_orbit_degrees_per_second;
+    glm::vec3 turntable_axis_{0.0f, 1.0f, 0.0f};
 };
 
 }  // namespace rk

@@ -87,10 +87,52 @@ TEST_CASE("output paths are checked before rendering: extension (usage) and fold
     const fs::path dir = fresh_dir("check");
     CHECK_NOTHROW(check_output_path((dir / "a.png").string()));
     CHECK_NOTHROW(check_output_path((dir / "a.EXR").string()));
-    CHECK_THROWS_AS(check_output_path((dir / "a.tif").string()), UsageError);
+    for (const char* name : {"a.tif", "a.TIFF", "a.jpg", "a.jpeg", "a.hdr"})
+        CHECK_NOTHROW(check_output_path((dir / name).string()));
+    CHECK_THROWS_AS(check_output_path((dir / "a.bmp").string()), UsageError);
     CHECK_THROWS_WITH_AS(check_output_path((dir / "no" / "a.png").string()),
                          doctest::Contains("does not exist"), std::runtime_error);
     CHECK_THROWS_WITH_AS(check_output_path(dir.string() + "/"), doctest::Contains("no file extension"), UsageError);
+}
+
+TEST_CASE("--frames lists: N, A-B, A-BxSTEP, comma-separated, in order, without duplicates") {
+    CHECK(parse_frame_list("1-10x2") == std::vector<int>{1, 3, 5, 7, 9});
+    CHECK(parse_frame_list("1,5,9") == std::vector<int>{1, 5, 9});
+    CHECK(parse_frame_list("3-5,1,4") == std::vector<int>{3, 4, 5, 1});
+    CHECK(parse_frame_list("7") == std::vector<int>{7});
+    CHECK(parse_frame_list("0-4x10") == std::vector<int>{0});
+    for (const char* bad : {"", "1,", ",1", "1-10x0", "1-10x", "5-2", "1x2x3", "a", "1-10x-1"})
+        CHECK_THROWS_AS(parse_frame_list(bad), UsageError);
+    CHECK_THROWS_WITH_AS(parse_frame_list("0-2000000"), doctest::Contains("more than 1000000 frames"), UsageError);
+}
+
+TEST_CASE("--background R,G,B[,A] or none") {
+    CHECK(parse_background("1,0.5,0") == glm::vec4(1.0f, 0.5f, 0.0f, 1.0f));
+    CHECK(parse_background("0.2, 0.2, 0.2, 0.5") == glm::vec4(0.2f, 0.2f, 0.2f, 0.5f));
+    CHECK(parse_background("none") == glm::vec4(0.0f));
+    for (const char* bad : {"", "1,1", "1,1,1,1,1", "2,0,0", "-1,0,0", "a,b,c", "1,1,1,"})
+        CHECK_THROWS_AS(parse_background(bad), UsageError);
+}
+
+TEST_CASE("display-referred outputs get exposure and tone curve on the straight colour; the defaults change nothing") {
+    Image2D<glm::vec4> c(2, 1);
+    c.at(0, 0) = glm::vec4(0.5f, 0.25f, 1.0f, 1.0f);
+    c.at(1, 0) = glm::vec4(0.25f, 0.125f, 0.5f, 0.5f);  // premultiplied: straight (0.5, 0.25, 1), a = 0.5
+    CHECK(display_colour(c, {}).texels == c.texels);
+    OutputOptions o;
+    o.exposure_ev = 1.0f;  // ×2, no curve
+    const Image2D<glm::vec4> d = display_colour(c, o);
+    CHECK(d.at(0, 0) == glm::vec4(1.0f, 0.5f, 2.0f, 1.0f));
+    CHECK(d.at(1, 0) == glm::vec4(0.5f, 0.25f, 1.0f, 0.5f));
+    o.tone_map = pbr::ToneMap::aces;
+    const Image2D<glm::vec4> t = display_colour(c, o);
+    const glm::vec3 mapped = pbr::tone_map_aces_hill(glm::vec3(1.0f, 0.5f, 2.0f));
+    CHECK(glm::vec3(t.at(0, 0)) == mapped);
+    CHECK(glm::vec3(t.at(1, 0)) == mapped * 0.5f);  // the same straight colour, premultiplied again
+    CHECK(is_display_referred("a.png"));
+    CHECK(is_display_referred("a.jpg"));
+    CHECK_FALSE(is_display_referred("a.exr"));
+    CHECK_FALSE(is_display_referred("a.hdr"));
 }
 
 TEST_CASE("frame-number patterns") {

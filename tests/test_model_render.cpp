@@ -28,8 +28,11 @@ Mesh quad(float x0, float y0, float x1, float y1, float z, int material, bool cl
     return m;
 }
 
+// Unlit (KHR_materials_unlit): these tests are about which base colour reaches a pixel, so the
+// pixel is the base colour itself; the lit shading has its own tests (test_model_shading.cpp).
 Material material(glm::vec4 factor, Material::AlphaMode mode = Material::AlphaMode::opaque, bool double_sided = false) {
     Material m;
+    m.unlit = true;
     m.base_color_factor = factor;
     m.alpha_mode = mode;
     m.double_sided = double_sided;
@@ -46,8 +49,7 @@ Model model_of(std::vector<Mesh> meshes, std::vector<Material> materials) {
 }
 
 // Looking down −z at the unit square [0, 1]², which exactly fills the frame: pixel (x, y) sees
-// the point ((x + ½)/64, (y + ½)/64). With the headlight along the view, a surface facing the
-// camera receives E = ambient + headlight = 1, so its colour is its base colour.
+// the point ((x + ½)/64, (y + ½)/64).
 ModelView front_view() {
     ModelView v;
     v.view = glm::lookAt(glm::vec3(0.5f, 0.5f, 5.0f), glm::vec3(0.5f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
@@ -163,7 +165,6 @@ TEST_CASE("culling: one-sided back faces vanish, double-sided ones are lit from 
             aov);
         CHECK(f.depth.at(30, 30) < 1.0f);
         CHECK(channel(f, "N.Z").at(30, 30) == doctest::Approx(1.0f));
-        check_color(f.color.at(30, 30), {1, 1, 1});  // N·V = 1
     }
     SUBCASE("a mirrored instance (scale x −1) of a front-facing quad still faces the camera") {
         Model m = model_of({quad(-1, 0, 0, 1, 0, 0)}, {material(glm::vec4(1.0f))});
@@ -192,8 +193,6 @@ TEST_CASE("missing normals: flat normals of each triangle") {
     const float y = 40.5f / 64.0f;
     CHECK(channel(f, "P.Y").at(20, 40) == doctest::Approx(y).epsilon(1e-4));
     CHECK(channel(f, "P.Z").at(20, 40) == doctest::Approx(0.5f - y).epsilon(1e-4));
-    // Lambert with the headlight along +z: E = 0.15 + 0.85·cos 45°.
-    check_color(f.color.at(20, 40), glm::vec3(0.15f + 0.85f * s));
 }
 
 TEST_CASE("frames do not depend on the number of threads") {
@@ -235,6 +234,7 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     marker.positions = {{3, 0, 3}, {3.01f, 0, 3}, {3.01f, 0, 2.99f}, {3, 0, 2.99f}};
     marker.normals.assign(4, glm::vec3(0, 1, 0));
     Model m = model_of({box, marker}, {material(glm::vec4(0.8f))});
+    m.materials[0].unlit = false;
     m.meshes[0].material = 0;
     ModelRenderOptions options;
     options.stage = true;

@@ -48,6 +48,19 @@ void check_flag_values(const CameraFlags& f) {
                          format_number(*f.near_plane));
 }
 
+void check_orbit_values(const CameraFlags& f) {
+    if (f.azimuth && !std::isfinite(*f.azimuth)) throw UsageError("--azimuth must be a finite number of degrees");
+    if (f.elevation && !(std::abs(*f.elevation) < 90.0f))
+        throw UsageError("--elevation " + format_number(*f.elevation) +
+                         ": the elevation must be in (-90, 90) degrees (straight up or down has no azimuth)");
+    if (f.distance && !(*f.distance > 0.0f && std::isfinite(*f.distance)))
+        throw UsageError("--distance must be a finite distance > 0");
+    if (f.zoom && !(*f.zoom > 0.0f && std::isfinite(*f.zoom))) throw UsageError("--zoom must be a finite factor > 0");
+    if (f.distance && f.zoom) throw UsageError("--distance and --zoom exclude each other (--zoom scales the framing's distance)");
+    if (!f.eye.empty() && (f.azimuth || f.elevation || f.distance || f.zoom))
+        throw UsageError("--eye cannot be combined with --azimuth/--elevation/--distance/--zoom (they place the eye)");
+}
+
 std::string camera_list(const Model& model) {
     if (model.cameras.empty()) return "it has no cameras";
     std::string list = "cameras:";
@@ -71,6 +84,33 @@ void CameraFlags::add_to(CLI::App& cmd) {
                    "or of the --scene (see `rasterkit scenes`)")
         ->type_name("NAME|INDEX")
         ->group("Camera");
+    cmd.add_option("--azimuth", azimuth, "models: orbit camera, degrees about +Y from +Z towards +X (default 28.8)")
+        ->type_name("DEG")
+        ->group("Camera");
+    cmd.add_option("--elevation", elevation, "models: orbit camera, degrees above the horizon, |e| < 90 (default 21.5)")
+        ->type_name("DEG")
+        ->group("Camera");
+    cmd.add_option("--distance", distance, "models: orbit camera, distance from the target (default: framed)")
+        ->type_name("D")
+        ->group("Camera");
+    cmd.add_option("--zoom", zoom, "models: orbit camera, the framing's distance divided by F (2 = twice as close)")
+        ->type_name("F")
+        ->group("Camera");
+    cmd.add_flag("--print-camera", print_camera, "models: print the flags that reproduce the camera (stdout)")
+        ->group("Camera");
+}
+
+bool CameraFlags::any_orbit() const { return azimuth || elevation || distance || zoom; }
+
+float default_azimuth_degrees() { return glm::degrees(std::atan2(framing_direction.x, framing_direction.z)); }
+float default_elevation_degrees() {
+    return glm::degrees(std::asin(framing_direction.y / glm::length(framing_direction)));
+}
+
+std::string camera_flags_text(const Camera& c) {
+    return "--eye " + text(c.eye) + " --target " + text(c.target) + " --up " + text(c.up) + " --fov " +
+           format_number(c.fov_y_degrees) + " --near " + format_number(c.near_plane) + " --far " +
+           format_number(c.far_plane);
 }
 
 bool CameraFlags::any_look_at() const {
@@ -90,14 +130,26 @@ int find_model_camera(const Model& model, const std::string& name_or_index) {
 }
 
 ModelView model_view(const CameraFlags& flags, const Model& model, int gltf_camera, const BoundingSphere& sphere,
-                     float reach, float aspect) {
+                     float reach, float aspect, Camera* printed) {
     if (gltf_camera >= 0) return gltf_camera_view(model.cameras[std::size_t(gltf_camera)], aspect);
     check_flag_values(flags);
-    Camera c = framing_camera(sphere, aspect, flags.fov.value_or(45.0f));
+    check_orbit_values(flags);
+    // Framed for the default field of view, so that --fov alone zooms (a narrower field of view
+    // from the same place), as a camera's zoom lens does.
+    Camera c = framing_camera(sphere, aspect, 45.0f);
     const glm::vec3 offset = c.eye - c.target;
     apply_flags(flags, c);
     // Only a target given: keep the automatic camera's offset from it.
     if (flags.eye.empty() && !flags.target.empty()) c.eye = c.target + offset;
+    if (flags.any_orbit()) {
+        // The orbit about the target: d = (cos e sin a, sin e, cos e cos a) in the up-axis frame
+        // (+Y up; the model was turned to +Y up by --up-axis).
+        const float a = glm::radians(flags.azimuth.value_or(default_azimuth_degrees()));
+        const float e = glm::radians(flags.elevation.value_or(default_elevation_degrees()));
+        const float framed = glm::length(offset);
+        const float d = flags.distance ? *flags.distance : framed / flags.zoom.value_or(1.0f);
+        c.eye = c.target + d * glm::vec3(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a));
+    }
     if (!flags.near_plane || !flags.far_plane) {
         Camera fitted = c;
         fit_depth_range(fitted, sphere, reach);
@@ -105,6 +157,7 @@ ModelView model_view(const CameraFlags& flags, const Model& model, int gltf_came
         if (!flags.far_plane) c.far_plane = std::max(fitted.far_plane, c.near_plane * 2.0f);
     }
     check(c);
+    if (printed) *printed = c;
     return look_at_view(c, aspect);
 }
 

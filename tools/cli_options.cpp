@@ -78,6 +78,65 @@ FrameRange parse_frame_range(const std::string& text) {
     return r;
 }
 
+std::vector<int> parse_frame_list(const std::string& text) {
+    const std::string usage = "--frames " + text + ": expected N, A-B or A-BxSTEP items separated by commas, " +
+                              "with 0 <= A <= B and STEP >= 1, e.g. 1-48, 1-10x2 or 1,5,9";
+    std::vector<int> frames;
+    std::vector<bool> seen;
+    std::string_view rest(text);
+    while (true) {
+        const auto comma = rest.find(',');
+        const std::string_view item = rest.substr(0, comma);
+        const auto x = item.find('x');
+        int step = 1;
+        if (x != std::string_view::npos && !(parse_int(item.substr(x + 1), step) && step >= 1)) throw UsageError(usage);
+        FrameRange r;
+        try {
+            r = parse_frame_range(std::string(item.substr(0, x)));
+        } catch (const UsageError&) {
+            throw UsageError(usage);
+        }
+        for (long long f = r.first; f <= r.last; f += step) {
+            if (frames.size() >= max_frames)
+                throw UsageError("--frames " + text + ": more than " + std::to_string(max_frames) + " frames");
+            if (std::size_t(f) >= seen.size()) seen.resize(std::size_t(f) + 1, false);
+            if (!seen[std::size_t(f)]) frames.push_back(int(f));
+            seen[std::size_t(f)] = true;
+        }
+        if (comma == std::string_view::npos) break;
+        rest.remove_prefix(comma + 1);
+    }
+    return frames;
+}
+
+glm::vec4 parse_background(const std::string& text) {
+    if (text == "none") return glm::vec4(0.0f);
+    const auto fail = [&] {
+        return UsageError("--background " + text +
+                          ": expected R,G,B or R,G,B,A (linear, each 0..1) or none, e.g. 1,1,1 or 0.2,0.2,0.2,0.5");
+    };
+    std::vector<std::string> items;
+    std::string_view rest(text);
+    while (true) {
+        const auto comma = rest.find(',');
+        items.emplace_back(trim(rest.substr(0, comma)));
+        if (comma == std::string_view::npos) break;
+        rest.remove_prefix(comma + 1);
+    }
+    if (items.size() != 3 && items.size() != 4) throw fail();
+    glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        std::size_t used = 0;
+        try {
+            c[int(i)] = std::stof(items[i], &used);
+        } catch (const std::exception&) {
+            used = std::string::npos;
+        }
+        if (used != items[i].size() || items[i].empty() || !(c[int(i)] >= 0.0f && c[int(i)] <= 1.0f)) throw fail();
+    }
+    return c;
+}
+
 std::vector<std::string> split_list(const std::string& text) {
     std::vector<std::string> items;
     std::string_view rest(text);

@@ -26,6 +26,15 @@ struct FrameRange {
 };
 FrameRange parse_frame_range(const std::string& text);
 
+// --frames as other renderers take it: comma-separated items, each N, A-B or A-BxSTEP
+// ("1-10x2" = 1, 3, 5, 7, 9; "1,5,9"; "1-3,10"), in the order given, duplicates dropped.
+// At most max_frames frames.
+inline constexpr std::size_t max_frames = 1000000;
+std::vector<int> parse_frame_list(const std::string& text);
+
+// --background R,G,B[,A] (linear, 0..1 each; A default 1) or "none" (transparent: 0,0,0,0).
+glm::vec4 parse_background(const std::string& text);
+
 // --aov depth,normal: the comma-separated names, trimmed, without empty ones or duplicates.
 std::vector<std::string> split_list(const std::string& text);
 

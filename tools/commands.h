@@ -29,6 +29,19 @@ struct RenderArgs {
     double fps = 24.0;
     double time = 0.0;
     int threads = 0;
+    // Light and picture (models): the environment, its turn and scale; the tone curve and exposure.
+    std::string env;
+    float env_rotation = 0.0f;
+    float env_intensity = 1.0f;
+    std::string tonemap;  // empty = khronos-neutral for a model, none for a built-in scene
+    float exposure = 0.0f;
+    std::string exr_compression = "zip";
+    std::string up_axis = "y";
+    std::string background;                  // empty = the renderer's dark grey
+    std::optional<float> turntable_speed;    // degrees per second
+    std::optional<int> turntable_frames;     // one revolution in N frames
+    std::string turntable_axis;              // "x,y,z"; empty = +Y
+    bool skip_existing = false;
     CLI::Option* scene_option = nullptr;
     CLI::Option* time_option = nullptr;
 };

@@ -172,12 +172,33 @@ std::vector<std::string> available_aovs(const RenderedFrame& frame) {
     return names;
 }
 
+bool is_output_extension(const std::string& path) {
+    for (const char* ext : {".png", ".exr", ".jpg", ".jpeg", ".tif", ".tiff", ".hdr"})
+        if (has_extension(path, ext)) return true;
+    return false;
+}
+
+bool is_display_referred(const std::string& path) {
+    return is_output_extension(path) && !has_extension(path, ".exr") && !has_extension(path, ".hdr");
+}
+
+Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputOptions& output) {
+    Image2D<glm::vec4> out = color;
+    if (output.tone_map == pbr::ToneMap::none && output.exposure_ev == 0.0f) return out;
+    for (glm::vec4& c : out.texels) {
+        if (!(c.a > 0.0f)) continue;  // nothing drawn: transparent black stays so
+        const glm::vec3 straight = glm::vec3(c) / c.a;
+        c = glm::vec4(pbr::tone_map(output.tone_map, straight, output.exposure_ev) * c.a, c.a);
+    }
+    return out;
+}
+
 void check_output_path(const std::string& path) {
-    if (!has_extension(path, ".png") && !has_extension(path, ".exr")) {
+    if (!is_output_extension(path)) {
         const std::string ext = fs::path(path).extension().string();
         throw UsageError("--out " + path + ": " +
                          (ext.empty() ? std::string("no file extension") : "unknown extension '" + ext + "'") +
-                         " (use .png for sRGB 8-bit or .exr for linear float)");
+                         " (use .png, .jpg or .tif for sRGB 8-bit, .exr or .hdr for linear float)");
     }
     checked_destination(path);  // throws std::runtime_error naming the path
 }
@@ -217,7 +238,8 @@ std::string aov_png_path(const std::string& png_path, const std::string& suffix)
 }
 
 std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vector<std::string>& paths,
-                                     const std::vector<std::string>& requested_aovs, bool half) {
+                                     const std::vector<std::string>& requested_aovs, bool half,
+                                     const OutputOptions& output) {
     const std::vector<std::string> aovs = resolve_aovs(frame, requested_aovs);
     const std::vector<AovGroup> groups = aov_groups(frame);
     Plan plan;
@@ -229,11 +251,22 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                                 for (const AovGroup& g : groups)
                                     if (std::find(aovs.begin(), aovs.end(), g.name) != aovs.end())
                                         for (const Channel* c : g.channels) channels.push_back({c->first, &c->second});
-                                return encode_exr(path, &frame.color, channels, half);
+                                ExrOptions exr = output.exr;
+                                if (!exr.world_to_camera) exr.world_to_camera = frame.world_to_camera;
+                                if (!exr.world_to_ndc) exr.world_to_ndc = frame.world_to_ndc;
+                                return encode_exr(path, &frame.color, channels, half, exr);
                             }});
-        } else {
-            plan.push_back({path, [&frame] { return encode_png(frame.color); }});
+        } else if (has_extension(path, ".png")) {
+            plan.push_back({path, [&frame, &output] {
+                                const Image2D<glm::vec4> shown = display_colour(frame.color, output);
+                                return output.straight_alpha ? encode_png_rgba(shown) : encode_png(shown);
+                            }});
             for (const std::string& aov : aovs) plan_aov_pngs(plan, path, frame, groups, aov);
+        } else if (has_extension(path, ".hdr")) {
+            plan.push_back({path, [&frame, path] { return encode_plain_image(path, frame.color); }});
+        } else {
+            plan.push_back(
+                {path, [&frame, &output, path] { return encode_plain_image(path, display_colour(frame.color, output)); }});
         }
     }
     std::vector<std::string> files;

@@ -8,6 +8,8 @@
 // temporaries, so a failed frame leaves no file at all.
 #pragma once
 
+#include "pipeline/techniques/pbr/tone_mapping.h"
+#include "scenes/image_files/image_output.h"
 #include "scenes/scene.h"
 
 #include <string>
@@ -42,11 +44,32 @@ std::vector<std::string> planned_files(const std::vector<std::string>& paths, co
 // A UsageError if two of `paths` name one file (after following links and "." / ".." parts).
 void check_distinct_files(const std::vector<std::string>& paths);
 
+// How the colour becomes a file. Display-referred outputs (PNG, JPEG, TIFF) get the exposure
+// and the tone curve (pipeline/techniques/pbr/tone_mapping.h) applied to the straight colour
+// (premultiplied alpha undone first, redone after); scene-referred ones (EXR, HDR) stay linear
+// and unmapped. The defaults (none, EV 0) leave every pixel as rendered.
+struct OutputOptions {
+    pbr::ToneMap tone_map = pbr::ToneMap::none;
+    float exposure_ev = 0.0f;
+    ExrOptions exr;  // compression, worldToCamera / worldToNDC
+    bool straight_alpha = false;  // PNG/TIFF with an alpha channel (--background none)
+};
+
+// The output formats by extension: .png (sRGB 8-bit), .exr (linear float + Z, AOVs), .jpg/.jpeg
+// (sRGB 8-bit), .tif/.tiff (sRGB 8-bit RGBA), .hdr (Radiance RGBE, linear). The last three go
+// through the OpenImageIO module and carry no AOVs.
+bool is_output_extension(const std::string& path);
+bool is_display_referred(const std::string& path);
+
+// The colour a display-referred file shows: exposure and tone curve applied to the straight colour.
+Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputOptions& output);
+
 // Writes one frame to `paths` (already expanded from a sequence pattern) with the AOVs in
 // `aovs` (validated against the frame: an AOV it does not have is a UsageError). `half` writes
 // EXR colour and AOVs as half floats (Z stays float). Returns the files written.
 std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vector<std::string>& paths,
-                                     const std::vector<std::string>& aovs, bool half);
+                                     const std::vector<std::string>& aovs, bool half,
+                                     const OutputOptions& output = {});
 
 // The file an AOV of PNG output goes to: "out/f.png" + "depth" → "out/f.depth.png".
 std::string aov_png_path(const std::string& png_path, const std::string& suffix);

@@ -111,6 +111,18 @@ void print_materials(const Model& m) {
         std::string text =
             "    " + std::to_string(i) + " '" + mat.name + "': base colour " + vec(mat.base_color_factor);
         if (mat.base_color_texture >= 0) text += " x texture " + std::to_string(mat.base_color_texture);
+        if (mat.unlit) {
+            text += ", unlit";
+        } else {
+            text += ", metallic " + num(mat.metallic_factor) + " roughness " + num(mat.roughness_factor);
+            if (mat.metallic_roughness_texture >= 0)
+                text += " x texture " + std::to_string(mat.metallic_roughness_texture);
+        }
+        if (mat.normal_texture >= 0) text += ", normal texture " + std::to_string(mat.normal_texture);
+        if (mat.occlusion_texture >= 0) text += ", occlusion texture " + std::to_string(mat.occlusion_texture);
+        if (mat.emissive_factor != glm::vec3(0.0f))
+            text += ", emissive " + vec(mat.emissive_factor * mat.emissive_strength) +
+                    (mat.emissive_texture >= 0 ? " x texture " + std::to_string(mat.emissive_texture) : "");
         text += std::string(", ") + mode_name(mat.alpha_mode);
         if (mat.alpha_mode == Material::AlphaMode::mask) text += " cutoff " + num(mat.alpha_cutoff);
         text += mat.double_sided ? ", double-sided" : ", one-sided";
@@ -144,7 +156,7 @@ void print_cameras_and_lights(const Model& m) {
     }
     more(m.cameras.size());
     line("  lights     " + std::to_string(m.lights.size()) +
-         (m.lights.empty() ? "" : " (not used: rasterkit lights a model with a headlight, or with --stage a sun)"));
+         (m.lights.empty() ? "" : " (KHR_lights_punctual; with --stage the first downward directional one casts the shadow)"));
     for (std::size_t i = 0; i < m.lights.size() && i < max_listed; ++i) {
         const ModelLight& l = m.lights[i];
         std::string text = "    " + std::to_string(i) + " '" + l.name + "': " + light_type(l.type) + ", colour " +
@@ -179,10 +191,12 @@ void run_info(const InfoArgs& a) {
     for (const std::string& w : m.warnings) line("    " + w);
     line(
         "  rasterkit renders: every triangle of the scene's meshes with POSITION, NORMAL (flat normals when "
-        "missing), TEXCOORD_0 and COLOR_0; base colour factor x texture x COLOR_0; OPAQUE, MASK and BLEND; "
-        "double-sided; texture wrap modes; the cameras. Not used: lights and KHR_materials_volume (checked and "
-        "listed above); metallic-roughness, normal/occlusion/emissive maps, texture filters, skins, animations, "
-        "morph targets and accessor min/max (not read, so not checked).");
+        "missing), TANGENT (generated when missing), TEXCOORD_0/1 and COLOR_0; glTF metallic-roughness with "
+        "base colour, metallic-roughness, normal, occlusion and emissive textures, KHR_texture_transform, "
+        "KHR_materials_emissive_strength, KHR_materials_unlit; OPAQUE, MASK and BLEND; double-sided; the "
+        "samplers' wraps and filters; KHR_lights_punctual and an environment's image light; the cameras. Not "
+        "used: KHR_materials_volume (checked and listed above); skins, animations, morph targets and accessor "
+        "min/max (not read, so not checked).");
 }
 
 }  // namespace rk::cli

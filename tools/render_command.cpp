@@ -1,6 +1,7 @@
 // rasterkit render: one frame or a sequence, of a built-in scene or a model file.
 #include "scenes/image_files/image_output.h"
 #include "scenes/model.h"
+#include "scenes/model_environment.h"
 #include "scenes/model_scene.h"
 #include "scenes/scene.h"
 #include "tools/cli_errors.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <memory>
 #include <iostream>
@@ -43,6 +45,7 @@ Examples:
 // What the frames are rendered from: a built-in scene or a model file behind the same interface,
 // and the request each frame starts from (its time is set per frame).
 struct FrameSource {
+    std::unique_ptr<pbr::PrefilteredEnvironment> environment;  // --env, prefiltered; outlives the scene
     std::unique_ptr<Scene> scene;
     FrameRequest request;
     double load_ms = 0.0;  // reading and preparing the model
@@ -58,9 +61,24 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
     if (is_model && !a.frame.empty())
         throw UsageError("--frame " + a.frame + ": named frames belong to built-in scenes; a model has none");
     if (!is_model && a.stage) throw UsageError("--stage applies to --model (a built-in scene has its own set)");
-    if (!a.camera.camera.empty() && a.camera.any_look_at())
+    if (!a.camera.camera.empty() && (a.camera.any_look_at() || a.camera.any_orbit()))
         throw UsageError("--camera " + a.camera.camera +
-                         " cannot be combined with --eye/--target/--up/--fov/--near/--far");
+                         " cannot be combined with --eye/--target/--up/--fov/--near/--far or the orbit flags");
+    if (!is_model) {
+        const char* model_only = a.camera.any_orbit()         ? "--azimuth/--elevation/--distance/--zoom"
+                                 : a.camera.print_camera      ? "--print-camera"
+                                 : a.up_axis != "y"           ? "--up-axis"
+                                 : !a.background.empty()      ? "--background"
+                                 : a.turntable_speed || a.turntable_frames || !a.turntable_axis.empty()
+                                     ? "--turntable-*"
+                                     : nullptr;
+        if (model_only) throw UsageError(std::string(model_only) + " applies to --model (a built-in scene has its own)");
+    }
+    if (a.turntable_speed && a.turntable_frames)
+        throw UsageError("--turntable-speed and --turntable-frames exclude each other (both set the speed)");
+    if (a.turntable_speed && !std::isfinite(*a.turntable_speed))
+        throw UsageError("--turntable-speed must be a finite number of degrees per second");
+    if (a.turntable_frames && *a.turntable_frames < 1) throw UsageError("--turntable-frames must be at least 1");
     if (!a.frames.empty() && a.time_option && a.time_option->count())
         throw UsageError("--time and --frames exclude each other (a sequence's time is frame / fps)");
     if (!(a.fps > 0.0) || !std::isfinite(a.fps)) throw UsageError("--fps must be a positive number");
@@ -68,12 +86,20 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
     const bool any_exr =
         std::any_of(a.outputs.begin(), a.outputs.end(), [](const std::string& p) { return has_extension(p, ".exr"); });
     if (a.half && !any_exr) throw UsageError("--half applies to .exr output only (PNG is always 8-bit)");
+    if (!is_model && (!a.env.empty() || a.env_rotation != 0.0f || a.env_intensity != 1.0f))
+        throw UsageError("--env, --env-rotation and --env-intensity light a --model (a built-in scene has its own lights)");
+    if (!std::isfinite(a.env_rotation)) throw UsageError("--env-rotation must be a finite number of degrees");
+    if (!(a.env_intensity >= 0.0f) || !std::isfinite(a.env_intensity))
+        throw UsageError("--env-intensity must be a finite number >= 0");
+    if (!std::isfinite(a.exposure)) throw UsageError("--exposure must be a finite number of stops");
     for (const std::string& out : a.outputs) {
         // Only the extension here (a usage error); the folders are checked once the flags are
         // known to make sense (an output error).
-        if (!has_extension(out, ".png") && !has_extension(out, ".exr")) check_output_path(out);  // throws
+        if (!is_output_extension(out)) check_output_path(out);  // throws
         if (!a.frames.empty() && !has_frame_pattern(out))
             throw UsageError("--out " + out + ": a sequence needs '#' for the frame number, e.g. frames/f_####.png");
+        if (!a.background.empty() && parse_background(a.background).a < 1.0f && has_extension(out, ".jpg"))
+            throw UsageError("--out " + out + ": JPEG has no alpha for a transparent --background (use .png, .tif or .exr)");
         if (a.frames.empty() && has_frame_pattern(out))
             throw UsageError("--out " + out +
                              ": '#' is a frame-number pattern; give --frames A-B to render a sequence");
@@ -88,7 +114,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
             std::find(standard_aov_names().begin(), standard_aov_names().end(), name) == standard_aov_names().end())
             throw UsageError("--aov " + name + ": a model has no such AOV (it has: " + aov_list_text() + ")");
     const auto start = std::chrono::steady_clock::now();
-    const Model model = load_model(a.model);
+    Model model = load_model(a.model);
+    if (a.up_axis == "z") turn_z_up_to_y_up(model);
     const int gltf_camera = find_model_camera(model, a.camera.camera);
     if (a.size.empty()) {
         // The file's camera knows its picture's shape: keep it (at the default height).
@@ -101,23 +128,51 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
         return std::find(aovs.begin(), aovs.end(), n) != aovs.end() ||
                std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
     };
+    FrameSource source;
     ModelRenderOptions options;
+    if (!a.env.empty()) {
+        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(
+            pbr::prefilter_environment(bounded_environment(read_environment(a.env))));
+        options.environment = source.environment.get();
+    }
+    options.environment_intensity = a.env_intensity;
+    options.environment_rotation_degrees = a.env_rotation;
+    if (!a.background.empty()) {
+        const glm::vec4 bg = parse_background(a.background);
+        options.background = glm::vec3(bg);
+        options.background_alpha = bg.a;
+    }
     options.stage = a.stage;
     options.normal_aov = has("normal");
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
     auto scene = std::make_unique<ModelScene>(model, options);
-    FrameSource source;
     source.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
     const BoundingSphere sphere = scene->renderer().bounds();
     const float reach = a.stage ? scene->renderer().stage_reach() : sphere.radius;
-    const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height));
+    Camera used;
+    const ModelView view =
+        model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height), &used);
     // After the flags were found usable, so that a usage error stays the only line on stderr.
     for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
+    if (a.camera.print_camera)
+        std::cout << (gltf_camera >= 0 ? "--camera " + std::to_string(gltf_camera) : camera_flags_text(used)) << "\n";
     // Orbit about what the camera looks at: the --target, else the model's centre.
     const glm::vec3 pivot = a.camera.target.empty() ? sphere.centre : parse_vec3("--target", a.camera.target);
     scene->set_view(view, pivot);
+    // The turntable: the default speed unless a camera was given (then none), or as the flags say.
+    const bool camera_given = gltf_camera >= 0 || !a.camera.eye.empty() || a.camera.any_orbit();
+    float speed = camera_given ? 0.0f : model_orbit_degrees_per_second;
+    if (a.turntable_speed) speed = *a.turntable_speed;
+    if (a.turntable_frames) speed = float(360.0 * a.fps / *a.turntable_frames);
+    glm::vec3 axis(0.0f, 1.0f, 0.0f);
+    if (!a.turntable_axis.empty()) {
+        axis = parse_vec3("--turntable-axis", a.turntable_axis);
+        if (!(glm::length(axis) > 0.0f)) throw UsageError("--turntable-axis must not be 0,0,0");
+        axis = glm::normalize(axis);
+    }
+    scene->set_turntable(speed, axis);
     source.scene = std::move(scene);
     source.request.width = width;
     source.request.height = height;
@@ -153,6 +208,14 @@ RenderedFrame render_at(const FrameSource& source, double time) {
     }
 }
 
+pbr::ToneMap tone_map_named(const std::string& name) {
+    if (name == "none") return pbr::ToneMap::none;
+    if (name == "khronos-neutral") return pbr::ToneMap::khronos_neutral;
+    if (name == "aces") return pbr::ToneMap::aces;
+    if (name == "agx") return pbr::ToneMap::agx;
+    throw UsageError("--tonemap " + name + ": no such tone curve (none, khronos-neutral, aces, agx)");
+}
+
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -173,6 +236,15 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                              ->group("Input");
     model->excludes(a.scene_option);
     cmd->add_flag("--stage", a.stage, "models: add a ground plane, a sun and its shadows")->group("Input");
+    cmd->add_option("--up-axis", a.up_axis, "models: the file's up axis, y (glTF) or z (OBJ/CAD files; turned to +Y)")
+        ->type_name("y|z")
+        ->check(CLI::IsMember({"y", "z"}))
+        ->group("Input");
+    cmd->add_option("--background", a.background,
+                    "models: clear colour R,G,B[,A] (linear 0..1) or none (transparent: PNG RGBA,\n"
+                    "EXR alpha = coverage)")
+        ->type_name("RGB[A]|none")
+        ->group("Output");
     a.camera.add_to(*cmd);
     cmd->add_option("-o,--out", a.outputs, "output file(s): .png (sRGB 8-bit) or .exr (linear float + Z); repeatable")
         ->type_name("FILE")
@@ -185,11 +257,46 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->type_name("LIST")
         ->group("Output");
     cmd->add_flag("--half", a.half, "EXR colour and AOVs as half floats (Z stays float)")->group("Output");
-    cmd->add_option("--frames", a.frames, "render frames A-B (inclusive) as a sequence; --out needs a #### pattern")
-        ->type_name("A-B")
+    cmd->add_option("--exr-compression", a.exr_compression, "EXR compression: zip (default), piz, dwaa, none")
+        ->type_name("KIND")
+        ->check(CLI::IsMember({"zip", "piz", "dwaa", "none"}))
+        ->group("Output");
+    cmd->add_option("--tonemap", a.tonemap,
+                    "tone curve of PNG/JPEG/TIFF output: none, khronos-neutral (models' default), aces, agx;\n"
+                    "EXR and HDR stay linear")
+        ->type_name("CURVE")
+        ->group("Output");
+    cmd->add_option("--exposure", a.exposure, "exposure in stops before the tone curve (PNG/JPEG/TIFF; default 0)")
+        ->type_name("EV")
+        ->group("Output");
+    cmd->add_option("--env", a.env, "models: equirectangular environment (.hdr, .exr) lighting the model\n"
+                                    "(default: a built-in neutral studio)")
+        ->type_name("FILE")
+        ->group("Light");
+    cmd->add_option("--env-rotation", a.env_rotation, "models: turn the environment about +Y (default 0)")
+        ->type_name("DEG")
+        ->group("Light");
+    cmd->add_option("--env-intensity", a.env_intensity, "models: scale the environment's light; 0 = none (default 1)")
+        ->type_name("F")
+        ->group("Light");
+    cmd->add_option("--frames", a.frames,
+                    "render a sequence: A-B (inclusive), A-BxSTEP, or a list 1,5,9; --out needs a #### pattern")
+        ->type_name("LIST")
         ->group("Sequence");
     cmd->add_option("--fps", a.fps, "frames per second of a sequence: frame n is at time n / fps (default 24)")
         ->type_name("FPS")
+        ->group("Sequence");
+    cmd->add_flag("--skip-existing", a.skip_existing, "sequences: a frame whose outputs all exist is not rendered again")
+        ->group("Sequence");
+    cmd->add_option("--turntable-speed", a.turntable_speed,
+                    "models: degrees per second the camera turns in a sequence (default 30; 0 when a camera is given)")
+        ->type_name("DEG")
+        ->group("Sequence");
+    cmd->add_option("--turntable-frames", a.turntable_frames, "models: one full turn in N frames (at --fps)")
+        ->type_name("N")
+        ->group("Sequence");
+    cmd->add_option("--turntable-axis", a.turntable_axis, "models: the axis the turntable turns about (default 0,1,0)")
+        ->type_name("X,Y,Z")
         ->group("Sequence");
     a.time_option = cmd->add_option("--time", a.time, "time in seconds of a single frame (default 0)")
                         ->type_name("SECONDS")
@@ -207,9 +314,15 @@ void run_render(const RenderArgs& a) {
     const bool is_model = !a.model.empty();
     check_flag_combinations(a, is_model);
     const std::vector<std::string> aovs = split_list(a.aov);
+    OutputOptions output;
+    output.tone_map = tone_map_named(a.tonemap.empty() ? (is_model ? "khronos-neutral" : "none") : a.tonemap);
+    output.exposure_ev = a.exposure;
+    output.exr.compression = a.exr_compression;
+    output.straight_alpha = !a.background.empty() && parse_background(a.background).a < 1.0f;
+
     int width = default_height, height = default_height;
     if (!a.size.empty()) std::tie(width, height) = parse_size(a.size);
-    const FrameRange range = a.frames.empty() ? FrameRange{} : parse_frame_range(a.frames);
+    const std::vector<int> frames = a.frames.empty() ? std::vector<int>{0} : parse_frame_list(a.frames);
     const auto paths_of = [&](int frame) {
         std::vector<std::string> paths;
         for (const std::string& out : a.outputs)
@@ -217,8 +330,8 @@ void run_render(const RenderArgs& a) {
         return paths;
     };
     // A missing output folder is found before the model is even loaded.
-    for (const std::string& p : paths_of(range.first)) check_output_path(p);
-    check_distinct_files(planned_files(paths_of(range.first), aovs));
+    for (const std::string& p : paths_of(frames.front())) check_output_path(p);
+    check_distinct_files(planned_files(paths_of(frames.front()), aovs));
 
     // Before loading or allocating anything: a frame that cannot fit is refused, not killed.
     {
@@ -231,25 +344,33 @@ void run_render(const RenderArgs& a) {
     }
     const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, width, height);
 
-    ProgressBar progress(range.count());
-    for (int n = range.first; n <= range.last; ++n) {
+    ProgressBar progress(int(frames.size()));
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+        const int n = frames[k];
         const std::vector<std::string> paths = paths_of(n);
+        if (a.skip_existing && std::all_of(paths.begin(), paths.end(), [](const std::string& p) {
+                std::error_code ec;
+                return std::filesystem::exists(p, ec);
+            })) {
+            progress.update(int(k) + 1, paths.front() + " (exists, skipped)");
+            continue;
+        }
         for (const std::string& p : paths) check_output_path(p);
         const double time = a.frames.empty() ? a.time : n / a.fps;
         StepTimes times;
-        times.load_ms = n == range.first ? source.load_ms : 0.0;
+        times.load_ms = k == 0 ? source.load_ms : 0.0;
         auto start = std::chrono::steady_clock::now();
         const RenderedFrame frame = render_at(source, time);
         times.render_ms = elapsed_ms(start);
         start = std::chrono::steady_clock::now();
-        write_frame(frame, paths, aovs, a.half);
+        write_frame(frame, paths, aovs, a.half, output);
         times.write_ms = elapsed_ms(start);
         if (a.stats) {
             std::string title = paths.front() + " (" + std::to_string(width) + "x" + std::to_string(height);
             if (!a.frames.empty()) title += ", frame " + std::to_string(n) + ", t = " + format_number(time) + " s";
             print_stats(title + ")", frame.passes, times);
         }
-        progress.update(n - range.first + 1, paths.front());
+        progress.update(int(k) + 1, paths.front());
     }
 }
 

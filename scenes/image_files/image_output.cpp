@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <new>
 #include <stdexcept>
@@ -53,6 +54,25 @@ std::vector<std::uint8_t> encode_png(const Image2D<glm::vec4>& color) {
     return encode_png(w, h, 3, bytes.data());
 }
 
+std::vector<std::uint8_t> encode_png_rgba(const Image2D<glm::vec4>& color) {
+    const int w = color.width, h = color.height;
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y) {
+        const glm::vec4* src = color.row(h - 1 - y);  // file rows top first
+        std::uint8_t* dst = bytes.data() + static_cast<std::size_t>(y) * w * 4;
+        for (int x = 0; x < w; ++x) {
+            const float a = std::clamp(src[x].a, 0.0f, 1.0f);
+            const glm::vec4 straight = a > 0.0f ? glm::vec4(glm::vec3(src[x]) / a, a) : glm::vec4(0.0f);
+            const Rgba8 c = linear_to_srgb8_alpha8(straight);
+            dst[4 * x + 0] = c.r;
+            dst[4 * x + 1] = c.g;
+            dst[4 * x + 2] = c.b;
+            dst[4 * x + 3] = c.a;
+        }
+    }
+    return encode_png(w, h, 4, bytes.data());
+}
+
 std::vector<std::uint8_t> encode_png_gray(const Image2D<float>& channel, float lo, float hi) {
     const int w = channel.width, h = channel.height;
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(w) * h);
@@ -65,7 +85,7 @@ std::vector<std::uint8_t> encode_png_gray(const Image2D<float>& channel, float l
 }
 
 std::vector<std::uint8_t> encode_exr(const std::string& path, const Image2D<glm::vec4>* color,
-                                     std::span<const ExrChannel> extra, bool half) {
+                                     std::span<const ExrChannel> extra, bool half, const ExrOptions& options) {
     int w = color ? color->width : 0, h = color ? color->height : 0;
     for (const ExrChannel& c : extra) {
         if (!c.image) throw std::invalid_argument(path + ": channel '" + c.name + "' has no image");
@@ -104,13 +124,93 @@ std::vector<std::uint8_t> encode_exr(const std::string& path, const Image2D<glm:
         half_flags.push_back(half && n != "Z" ? 1 : 0);
         if (n == "Z") z_channel = i;
     }
-    const RkExrImage image{w, h, nc, name_pointers.data(), half_flags.data(), color ? 3 : -1, z_channel, pixels.data()};
+    const RkExrImage image{w,
+                           h,
+                           nc,
+                           name_pointers.data(),
+                           half_flags.data(),
+                           color ? 3 : -1,
+                           z_channel,
+                           pixels.data(),
+                           options.compression.c_str(),
+                           options.world_to_camera ? &(*options.world_to_camera)[0][0] : nullptr,
+                           options.world_to_ndc ? &(*options.world_to_ndc)[0][0] : nullptr};
     std::vector<std::uint8_t> bytes;
     RkByteSink sink{&bytes, append_bytes};
     char error[512] = "";
     if (!oiio.encode_exr(&image, &sink, error, sizeof error))
         throw std::runtime_error(path + ": cannot write: " + error);
     return bytes;
+}
+
+std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Image2D<glm::vec4>& color) {
+    const int w = color.width, h = color.height;
+    const bool hdr = has_extension(path, ".hdr");
+    const RkOiioModule& oiio = oiio_module(path, "writing " + std::filesystem::path(path).extension().string());
+    const int nc = has_extension(path, ".tif") || has_extension(path, ".tiff") ? 4 : 3;  // JPEG, HDR: no alpha
+    std::vector<unsigned char> bytes;
+    std::vector<float> floats;
+    if (hdr)
+        floats.resize(std::size_t(w) * h * 3);
+    else
+        bytes.resize(std::size_t(w) * h * std::size_t(nc));
+    for (int y = 0; y < h; ++y) {
+        const glm::vec4* src = color.row(h - 1 - y);  // file rows top first
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = std::size_t(y) * w + x;
+            if (hdr) {
+                for (int c = 0; c < 3; ++c) floats[i * 3 + std::size_t(c)] = src[x][c];
+                continue;
+            }
+            const Rgba8 c = linear_to_srgb8_alpha8(src[x]);
+            const std::uint8_t v[4] = {c.r, c.g, c.b, c.a};
+            for (int k = 0; k < nc; ++k) bytes[i * std::size_t(nc) + std::size_t(k)] = v[k];
+        }
+    }
+    const RkPlainImage image{w, h, hdr ? 3 : nc, hdr ? nullptr : bytes.data(), hdr ? floats.data() : nullptr};
+    std::vector<std::uint8_t> out;
+    RkByteSink sink{&out, append_bytes};
+    char error[512] = "";
+    const std::string name = "memory" + lower(std::filesystem::path(path).extension().string());
+    if (!oiio.encode_image(&image, name.c_str(), &sink, error, sizeof error))
+        throw std::runtime_error(path + ": cannot write: " + error);
+    return out;
+}
+
+bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,
+                      std::string& error) {
+    const RkOiioModule& oiio = oiio_module(path, "reading " + std::filesystem::path(path).extension().string());
+    struct Target {
+        Image2D<glm::vec4> file_order;
+    } target;
+    RkFloatSink sink{&target, [](void* context, int width, int height) -> float* {
+                         try {
+                             auto* t = static_cast<Target*>(context);
+                             t->file_order = Image2D<glm::vec4>(width, height);
+                             return &t->file_order.texels[0][0];
+                         } catch (const std::exception&) {
+                             return nullptr;
+                         }
+                     }};
+    char message[512] = "";
+    const std::string name = "memory" + lower(std::filesystem::path(path).extension().string());
+    if (!oiio.decode_rgba_float(encoded.data(), encoded.size(), name.c_str(), max_image_size, &sink, message,
+                                sizeof message)) {
+        error = message;
+        return false;
+    }
+    // File rows top first; Image2D rows bottom first (GL order).
+    const Image2D<glm::vec4>& f = target.file_order;
+    out = Image2D<glm::vec4>(f.width, f.height);
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) out.at(x, y) = f.at(x, f.height - 1 - y);
+    for (const glm::vec4& t : out.texels)
+        for (int c = 0; c < 4; ++c)
+            if (!std::isfinite(t[c])) {
+                error = "holds a value that is not finite";
+                return false;
+            }
+    return true;
 }
 
 void write_png(const std::string& path, const Image2D<glm::vec4>& color) { write_whole_file(path, encode_png(color)); }

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct ExrChannel {
 
 // PNG: RGB, sRGB-encoded 8-bit (the colour as a GL window would show it; alpha is dropped).
 std::vector<std::uint8_t> encode_png(const Image2D<glm::vec4>& color);
+// PNG RGBA 8-bit from premultiplied colour: straight alpha, as PNG requires (PNG spec §12.8):
+// rgb/a sRGB-encoded, a linear; a = 0 pixels are transparent black.
+std::vector<std::uint8_t> encode_png_rgba(const Image2D<glm::vec4>& color);
 // PNG of one float channel, mapped linearly from [lo, hi] to 0..255 (no sRGB curve): masks, depth.
 std::vector<std::uint8_t> encode_png_gray(const Image2D<float>& channel, float lo = 0.0f, float hi = 1.0f);
 
@@ -32,8 +36,25 @@ std::vector<std::uint8_t> encode_png_gray(const Image2D<float>& channel, float l
 // attachment is passed as {"Z", &depth}: the raw depth-buffer value, as GL stores it. `half`
 // stores every channel but Z as half float. `path` is named in errors (a missing module, a
 // channel of another size).
+// EXR compression (zip by default, as before) and the standard camera attributes worldToCamera
+// and worldToNDC (glm matrices; their memory layout is Imath's M44f for the same transform).
+struct ExrOptions {
+    std::string compression = "zip";  // zip, piz, dwaa, none
+    std::optional<glm::mat4> world_to_camera, world_to_ndc;
+};
 std::vector<std::uint8_t> encode_exr(const std::string& path, const Image2D<glm::vec4>* color,
-                                     std::span<const ExrChannel> extra = {}, bool half = false);
+                                     std::span<const ExrChannel> extra = {}, bool half = false,
+                                     const ExrOptions& options = {});
+
+// JPEG (.jpg/.jpeg), TIFF (.tif/.tiff, RGBA) as sRGB 8-bit, HDR (.hdr, Radiance RGBE) linear,
+// through the OpenImageIO module. Throws std::runtime_error naming `path`.
+std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Image2D<glm::vec4>& color);
+
+// A float image file (an environment: .hdr, .exr, anything OpenImageIO reads) decoded through
+// the module into linear RGBA, rows bottom first. False with a one-line reason (also for
+// values that are not finite).
+bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,
+                      std::string& error);
 
 void write_png(const std::string& path, const Image2D<glm::vec4>& color);
 void write_png_gray(const std::string& path, const Image2D<float>& channel, float lo = 0.0f, float hi = 1.0f);

@@ -16,7 +16,7 @@
 
 extern "C" {
 
-inline constexpr int rk_oiio_abi_version = 1;
+inline constexpr int rk_oiio_abi_version = 2;
 
 // Where encoded bytes go; append returns 0 when it could not store them (out of memory).
 struct RkByteSink {
@@ -38,6 +38,23 @@ struct RkExrImage {
     int alpha_channel;          // or -1
     int z_channel;              // or -1
     const float* pixels;
+    const char* compression;         // "zip", "piz", "dwaa", "none"
+    const float* world_to_camera;    // 16 floats (Imath's M44f layout = glm's) or null
+    const float* world_to_ndc;       // 16 floats or null
+};
+
+// Where decoded float pixels go: allocate returns width·height·4 floats (RGBA), or null.
+struct RkFloatSink {
+    void* context;
+    float* (*allocate)(void* context, int width, int height);
+};
+
+// An image to encode in another format (JPEG, TIFF, HDR...): `channels` interleaved values per
+// pixel, rows top first, 8-bit (`bytes`) or float (`floats`), one of them non-null.
+struct RkPlainImage {
+    int width, height, channels;
+    const unsigned char* bytes;
+    const float* floats;
 };
 
 struct RkOiioModule {
@@ -47,6 +64,12 @@ struct RkOiioModule {
     // `name` picks the reader by its extension (a file's name, or "memory.webp").
     int (*decode_rgba8)(const unsigned char* data, std::size_t size, const char* name, int max_side,
                         RkPixelSink* sink, char* error, std::size_t error_size);
+    // As decode_rgba8, to linear float RGBA as stored (HDR, EXR: radiance values; alpha 1 if none).
+    int (*decode_rgba_float)(const unsigned char* data, std::size_t size, const char* name, int max_side,
+                             RkFloatSink* sink, char* error, std::size_t error_size);
+    // `name` ("memory.jpg", "memory.tif", "memory.hdr") picks the writer.
+    int (*encode_image)(const RkPlainImage* image, const char* name, RkByteSink* sink, char* error,
+                        std::size_t error_size);
 };
 
 // The module's one exported symbol.

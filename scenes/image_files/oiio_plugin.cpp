@@ -32,7 +32,10 @@ int encode_exr(const RkExrImage* image, RkByteSink* sink, char* error, std::size
             spec.channelformats[std::size_t(i)] = image->half[i] ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
         spec.alpha_channel = image->alpha_channel;
         spec.z_channel = image->z_channel;
-        spec.attribute("compression", "zip");
+        spec.attribute("compression", image->compression ? image->compression : "zip");
+        // The EXR standard attributes worldToCamera / worldToNDC (OpenImageIO's names).
+        if (image->world_to_camera) spec.attribute("worldtocamera", OIIO::TypeMatrix44, image->world_to_camera);
+        if (image->world_to_ndc) spec.attribute("worldtoscreen", OIIO::TypeMatrix44, image->world_to_ndc);
 
         std::vector<unsigned char> bytes;
         OIIO::Filesystem::IOVecOutput proxy(bytes);
@@ -122,7 +125,89 @@ int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, 
     }
 }
 
-const RkOiioModule module{rk_oiio_abi_version, encode_exr, decode_rgba8};
+int decode_rgba_float(const unsigned char* data, std::size_t size, const char* name, int max_side, RkFloatSink* sink,
+                      char* error, std::size_t error_size) {
+    try {
+        OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
+        OIIO::ImageSpec config;
+        OIIO::Filesystem::IOProxy* proxy = &reader;
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        auto in = OIIO::ImageInput::open(name, &config);
+        if (!in) {
+            set_error(error, error_size, OIIO::geterror());
+            return 0;
+        }
+        const OIIO::ImageSpec spec = in->spec();
+        if (spec.width <= 0 || spec.height <= 0 || spec.width > max_side || spec.height > max_side ||
+            spec.nchannels <= 0 || spec.nchannels > 64) {
+            set_error(error, error_size,
+                      "unsupported image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                          " with " + std::to_string(spec.nchannels) + " channels");
+            return 0;
+        }
+        const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
+        const int channels = spec.nchannels;
+        std::vector<float> raw(pixels * std::size_t(channels));
+        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) {
+            set_error(error, error_size, in->geterror());
+            return 0;
+        }
+        in->close();
+        float* out = sink->allocate(sink->context, spec.width, spec.height);
+        if (!out) {
+            set_error(error, error_size, "out of memory");
+            return 0;
+        }
+        const int alpha = alpha_channel_of(spec);
+        const bool gray = channels <= 2;
+        for (std::size_t i = 0; i < pixels; ++i) {
+            const float* src = &raw[i * std::size_t(channels)];
+            float* dst = out + i * 4;
+            for (int c = 0; c < 3; ++c) dst[c] = gray ? src[0] : src[std::min(c, channels - 1)];
+            dst[3] = alpha >= 0 ? src[alpha] : 1.0f;
+        }
+        return 1;
+    } catch (const std::exception& e) {
+        set_error(error, error_size, e.what());
+        return 0;
+    }
+}
+
+int encode_image(const RkPlainImage* image, const char* name, RkByteSink* sink, char* error, std::size_t error_size) {
+    try {
+        const OIIO::TypeDesc type = image->floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+        OIIO::ImageSpec spec(image->width, image->height, image->channels, type);
+        if (image->channels == 4) spec.alpha_channel = 3;
+        std::vector<unsigned char> bytes;
+        OIIO::Filesystem::IOVecOutput proxy(bytes);
+        auto out = OIIO::ImageOutput::create(name);
+        if (!out) {
+            set_error(error, error_size, OIIO::geterror());
+            return 0;
+        }
+        if (!out->supports("ioproxy") || !out->set_ioproxy(&proxy)) {
+            set_error(error, error_size, std::string("this OpenImageIO cannot write ") + name + " to memory");
+            return 0;
+        }
+        const void* pixels = image->floats ? static_cast<const void*>(image->floats) : image->bytes;
+        const bool ok = out->open(name, spec) && out->write_image(type, pixels) && out->close();
+        if (!ok) {
+            set_error(error, error_size, out->geterror());
+            return 0;
+        }
+        out.reset();
+        if (!sink->append(sink->context, bytes.data(), bytes.size())) {
+            set_error(error, error_size, "out of memory");
+            return 0;
+        }
+        return 1;
+    } catch (const std::exception& e) {
+        set_error(error, error_size, e.what());
+        return 0;
+    }
+}
+
+const RkOiioModule module{rk_oiio_abi_version, encode_exr, decode_rgba8, decode_rgba_float, encode_image};
 
 }  // namespace
 

@@ -236,6 +236,15 @@ private:
         const std::string name = field(where, key);
         index(*info, "index", name, counts_.textures, "texture", true);
         integer(*info, "texCoord", name, 0, 1 << 20);
+        if (json* extensions = object_member(*info, "extensions", name))
+            if (json* t = object_member(*extensions, "KHR_texture_transform", name + ".extensions")) {
+                const std::string t_where = name + ".extensions.KHR_texture_transform";
+                number_array(*t, "offset", t_where, 2);
+                number_in(*t, "rotation", t_where, -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity(), false);
+                number_array(*t, "scale", t_where, 2);
+                integer(*t, "texCoord", t_where, 0, 1 << 20);
+            }
     }
 
     // Checks the document against the schema, as far as rasterkit reads it.
@@ -286,13 +295,17 @@ private:
                 if (!name.is_string()) fail(std::string(key) + " must contain only strings, not " + describe(name));
         }
         // glTF 2.0 §3.12: an asset that requires an extension must not be loaded without it.
-        static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_volume"};
+        static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_volume",
+                                                        "KHR_materials_emissive_strength", "KHR_materials_unlit",
+                                                        "KHR_texture_transform"};
         if (json* required = find(doc_, "extensionsRequired"))
             for (const json& name : *required)
-                if (!supported.count(name.get<std::string>()))
+                if (!supported.count(name.get<std::string>())) {
+                    std::string list;
+                    for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
                     fail("requires the extension " + name.get<std::string>() +
-                         ", which rasterkit does not support (supported: KHR_lights_punctual, "
-                         "KHR_materials_volume)");
+                         ", which rasterkit does not support (supported: " + list + ")");
+                }
         if (json* used = find(doc_, "extensionsUsed"))
             for (const json& name : *used)
                 if (!supported.count(name.get<std::string>()))
@@ -396,6 +409,8 @@ private:
             const std::string where = "samplers[" + std::to_string(i) + "]";
             integer_enum(sampler, "wrapS", where, {33071, 33648, 10497});
             integer_enum(sampler, "wrapT", where, {33071, 33648, 10497});
+            integer_enum(sampler, "magFilter", where, {9728, 9729});
+            integer_enum(sampler, "minFilter", where, {9728, 9729, 9984, 9985, 9986, 9987});
         }
         for (std::size_t i = 0; i < counts_.textures; ++i) {
             json& texture = doc_["textures"][i];
@@ -414,7 +429,18 @@ private:
                 const std::string pbr_where = where + ".pbrMetallicRoughness";
                 number_array(*pbr, "baseColorFactor", pbr_where, 4, 0.0, 1.0);
                 texture_info(*pbr, "baseColorTexture", pbr_where);
+                number_in(*pbr, "metallicFactor", pbr_where, 0.0, 1.0, false);
+                number_in(*pbr, "roughnessFactor", pbr_where, 0.0, 1.0, false);
+                texture_info(*pbr, "metallicRoughnessTexture", pbr_where);
             }
+            for (const char* t : {"normalTexture", "occlusionTexture", "emissiveTexture"})
+                texture_info(material, t, where);
+            if (json* normal = find(material, "normalTexture"); normal && normal->is_object())
+                number_in(*normal, "scale", where + ".normalTexture", -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity(), false);
+            if (json* occlusion = find(material, "occlusionTexture"); occlusion && occlusion->is_object())
+                number_in(*occlusion, "strength", where + ".occlusionTexture", 0.0, 1.0, false);
+            number_array(material, "emissiveFactor", where, 3, 0.0, 1.0);
             enumeration(material, "alphaMode", where, {"OPAQUE", "MASK", "BLEND"});
             number_in(material, "alphaCutoff", where, 0.0, std::numeric_limits<double>::infinity(), false);
             boolean(material, "doubleSided", where);
@@ -426,6 +452,10 @@ private:
                               std::numeric_limits<double>::infinity(), true);
                     number_array(*volume, "attenuationColor", volume_where, 3, 0.0, 1.0);
                 }
+                if (json* strength = object_member(*extensions, "KHR_materials_emissive_strength", ext_where))
+                    number_in(*strength, "emissiveStrength", ext_where + ".KHR_materials_emissive_strength", 0.0,
+                              std::numeric_limits<double>::infinity(), false);
+                object_member(*extensions, "KHR_materials_unlit", ext_where);
             }
         }
     }

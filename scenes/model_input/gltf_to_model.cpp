@@ -104,11 +104,32 @@ private:
         }
     }
 
-    // The Model::textures index for glTF texture `t`, decoding its image on first use;
-    // -1 with a warning when the image cannot be had.
-    int texture_for(int t, const std::string& user) {
-        if (auto it = texture_map_.find(t); it != texture_map_.end()) return it->second;
-        int& slot = texture_map_[t];
+    // GL's filter enums (glTF 2.0 §3.8.4.2: 9728 NEAREST, 9729 LINEAR, 9984..9987 the mipmapped ones).
+    static Filter filter_mode(int gl, Filter fallback) {
+        switch (gl) {
+            case 9728:
+                return Filter::nearest;
+            case 9729:
+                return Filter::linear;
+            case 9984:
+                return Filter::nearest_mipmap_nearest;
+            case 9985:
+                return Filter::linear_mipmap_nearest;
+            case 9986:
+                return Filter::nearest_mipmap_linear;
+            case 9987:
+                return Filter::linear_mipmap_linear;
+            default:
+                return fallback;
+        }
+    }
+
+    // The Model::textures index for glTF texture `t` decoded as sRGB colour or as linear data,
+    // decoding its image on first use; -1 with a warning when the image cannot be had.
+    int texture_for(int t, const std::string& user, bool srgb = true) {
+        const std::pair<int, bool> key{t, srgb};
+        if (auto it = texture_map_.find(key); it != texture_map_.end()) return it->second;
+        int& slot = texture_map_[key];
         slot = -1;
         const json& texture = doc_["textures"][std::size_t(t)];
         if (!texture.contains("source")) {
@@ -145,18 +166,47 @@ private:
         }
         if (ok) ok = decode_image(encoded, result, error);
         if (!ok) {
-            warn(image_label + " cannot be used: " + error + "; " + user + " is drawn without its base colour texture");
+            warn(image_label + " cannot be used: " + error + "; " + user + " is drawn without it");
             return -1;
         }
         if (texture.contains("sampler")) {
             const json& sampler = doc_["samplers"][texture["sampler"].get<std::size_t>()];
             result.wrap_s = wrap_mode(sampler.value("wrapS", 10497));
             result.wrap_t = wrap_mode(sampler.value("wrapT", 10497));
+            result.min_filter = filter_mode(sampler.value("minFilter", 0), Filter::linear_mipmap_linear);
+            result.mag_filter = filter_mode(sampler.value("magFilter", 0), Filter::linear);
         }
-        result.srgb = true;  // only base colour textures are loaded (glTF 2.0 §3.9.2)
+        result.srgb = srgb;  // colour (base colour, emissive) or data (glTF 2.0 §3.9.2, §3.9.3)
         model_.textures.push_back(std::move(result));
         slot = int(model_.textures.size()) - 1;
         return slot;
+    }
+
+    // A textureInfo (glTF 2.0 §5.22): the texture, its texCoord set and KHR_texture_transform,
+    //   uv' = T(offset)·R(rotation)·S(scale)·uv,  R = [cos r, sin r; −sin r, cos r]  (column-major below)
+    // whose own texCoord, when given, overrides the textureInfo's. Sets beyond TEXCOORD_1 are
+    // not loaded: a warning, and TEXCOORD_0.
+    int texture_reference(const json& info, const std::string& user, const char* slot, bool srgb,
+                          TextureTransform& uv) {
+        uv.texcoord = info.value("texCoord", 0);
+        if (info.contains("extensions") && info["extensions"].contains("KHR_texture_transform")) {
+            const json& t = info["extensions"]["KHR_texture_transform"];
+            const std::vector<double> offset = t.value("offset", std::vector<double>{0.0, 0.0});
+            const std::vector<double> scale = t.value("scale", std::vector<double>{1.0, 1.0});
+            const double r = t.value("rotation", 0.0);
+            const float c = float(std::cos(r)), s = float(std::sin(r));
+            const glm::mat3 translation(1, 0, 0, 0, 1, 0, float(offset[0]), float(offset[1]), 1);
+            const glm::mat3 rotation(c, -s, 0, s, c, 0, 0, 0, 1);
+            const glm::mat3 scaling(float(scale[0]), 0, 0, 0, float(scale[1]), 0, 0, 0, 1);
+            uv.matrix = translation * rotation * scaling;
+            uv.texcoord = t.value("texCoord", uv.texcoord);
+        }
+        if (uv.texcoord > 1) {
+            warn(user + " samples its " + slot + " with TEXCOORD_" + std::to_string(uv.texcoord) +
+                 "; only TEXCOORD_0 and TEXCOORD_1 are loaded, so it uses TEXCOORD_0");
+            uv.texcoord = 0;
+        }
+        return texture_for(info["index"].get<int>(), user, srgb);
     }
 
     void convert_materials() {
@@ -173,12 +223,40 @@ private:
                                                        float(factor[2].get<double>()), float(factor[3].get<double>()));
             }
             const std::string user = "material " + quoted_name(material.name);
-            if (pbr.contains("baseColorTexture")) {
-                const json& base = pbr["baseColorTexture"];
-                if (const int texcoord = base.value("texCoord", 0); texcoord != 0)
-                    warn(user + " samples its base colour with TEXCOORD_" + std::to_string(texcoord) +
-                         "; only TEXCOORD_0 is loaded, so it uses TEXCOORD_0");
-                material.base_color_texture = texture_for(base["index"].get<int>(), user);
+            if (pbr.contains("baseColorTexture"))
+                material.base_color_texture =
+                    texture_reference(pbr["baseColorTexture"], user, "baseColorTexture", true, material.base_color_uv);
+            material.metallic_factor = float(pbr.value("metallicFactor", 1.0));
+            material.roughness_factor = float(pbr.value("roughnessFactor", 1.0));
+            if (pbr.contains("metallicRoughnessTexture"))
+                material.metallic_roughness_texture =
+                    texture_reference(pbr["metallicRoughnessTexture"], user, "metallicRoughnessTexture", false,
+                                      material.metallic_roughness_uv);
+            if (source.contains("normalTexture")) {
+                const json& info = source["normalTexture"];
+                material.normal_texture = texture_reference(info, user, "normalTexture", false, material.normal_uv);
+                material.normal_scale = float(info.value("scale", 1.0));
+            }
+            if (source.contains("occlusionTexture")) {
+                const json& info = source["occlusionTexture"];
+                material.occlusion_texture =
+                    texture_reference(info, user, "occlusionTexture", false, material.occlusion_uv);
+                material.occlusion_strength = float(info.value("strength", 1.0));
+            }
+            if (source.contains("emissiveTexture"))
+                material.emissive_texture =
+                    texture_reference(source["emissiveTexture"], user, "emissiveTexture", true, material.emissive_uv);
+            if (source.contains("emissiveFactor")) {
+                const json& e = source["emissiveFactor"];
+                material.emissive_factor =
+                    glm::vec3(float(e[0].get<double>()), float(e[1].get<double>()), float(e[2].get<double>()));
+            }
+            if (source.contains("extensions")) {
+                const json& extensions = source["extensions"];
+                if (extensions.contains("KHR_materials_emissive_strength"))
+                    material.emissive_strength =
+                        float(extensions["KHR_materials_emissive_strength"].value("emissiveStrength", 1.0));
+                material.unlit = extensions.contains("KHR_materials_unlit");
             }
             const std::string alpha_mode = source.value("alphaMode", std::string("OPAQUE"));
             material.alpha_mode = alpha_mode == "MASK"    ? Material::AlphaMode::mask
@@ -319,6 +397,23 @@ private:
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.texcoords.resize(vertex_count);
             std::memcpy(mesh.texcoords.data(), values.data(), values.size() * sizeof(float));
+        }
+        if (const int texcoord = attribute("TEXCOORD_1"); texcoord >= 0) {
+            const AccessorView view = accessors.view(texcoord, "TEXCOORD_1" + of);
+            accessors.expect_format(view, {"VEC2"},
+                                    {component_float, component_unsigned_byte, component_unsigned_short}, true);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.texcoords1.resize(vertex_count);
+            std::memcpy(mesh.texcoords1.data(), values.data(), values.size() * sizeof(float));
+        }
+        if (const int tangent = attribute("TANGENT"); tangent >= 0) {
+            const AccessorView view = accessors.view(tangent, "TANGENT" + of);
+            accessors.expect_format(view, {"VEC4"}, {component_float}, false);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.tangents.resize(vertex_count);
+            std::memcpy(mesh.tangents.data(), values.data(), values.size() * sizeof(float));
         }
         if (const int color = attribute("COLOR_0"); color >= 0) {
             const AccessorView view = accessors.view(color, "COLOR_0" + of);
@@ -556,7 +651,7 @@ private:
     Counts counts_;
     std::vector<std::vector<std::uint8_t>> buffers_;
     std::vector<std::vector<int>> mesh_map_;  // glTF mesh → indices into model_.meshes
-    std::map<int, int> texture_map_;          // glTF texture → index into model_.textures
+    std::map<std::pair<int, bool>, int> texture_map_;  // (glTF texture, sRGB) → index into model_.textures
     std::vector<int> parent_;
 };
 

@@ -34,7 +34,7 @@ expect_error 2 "cannot be combined" "--camera with --eye" render --model "$M" --
 expect_error 2 "--eye is needed" "scene camera without --eye" render --scene basic --fov 30 --out "$O"
 
 # ---- outputs ----------------------------------------------------------------------------------
-expect_error 2 "unknown extension '.jpg'" "unknown extension" render --model "$M" --out "$SCRATCH/out/frame.jpg"
+expect_error 2 "unknown extension '.bmp'" "unknown extension" render --model "$M" --out "$SCRATCH/out/frame.bmp"
 expect_error 2 "no file extension" "no extension" render --out "$SCRATCH/out/frame"
 expect_error 1 "cannot write: folder '$SCRATCH/out/missing' does not exist" "missing folder" \
   render --model "$M" --out "$SCRATCH/out/missing/frame.png"

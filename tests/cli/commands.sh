@@ -16,9 +16,9 @@ check "scenes lists at least 3 scenes (got $scene_count)" test "$scene_count" -g
 run info "$MODELS/hierarchy.gltf"
 expect_status 0 "info hierarchy.gltf"
 for text in "meshes     1" "'Quad': 2 triangles, 4 vertices, POSITION, NORMAL, TEXCOORD_0" "triangles  2 drawn" \
-            "'Checker': base colour (1, 0.5, 0.25, 1) x texture 0, MASK cutoff 0.3, double-sided" \
+            "'Checker': base colour (1, 0.5, 0.25, 1) x texture 0, metallic 1 roughness 1, MASK cutoff 0.3, double-sided" \
             "'Glass':" "BLEND" "checker.png: 2x2, sRGB" "cameras    2" "0 'Lens': perspective, yfov 45.8°, aspect 1.5" \
-            "1 'OrthoNode': orthographic, xmag 2, ymag 1" "lights     2 (not used" "'Spot': spot" \
+            "1 'OrthoNode': orthographic, xmag 2, ymag 1" "lights     2 (KHR_lights_punctual" "'Spot': spot" \
             "bounds     (6, 0, 0) .. (8, 2, 0)" "warnings   0" "rasterkit renders:"; do
   expect_stdout_has "$text" "info hierarchy.gltf"
 done

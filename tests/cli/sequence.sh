@@ -40,9 +40,9 @@ check "scene frames 9 and 10 differ (the camera turns with time)" files_differ "
 # Patterns and ranges are checked before anything renders.
 expect_error 2 "a sequence needs '#'" "sequence without a pattern" render --frames 1-3 --out "$SCRATCH/out/f.png"
 expect_error 2 "give --frames A-B" "pattern without --frames" render --out "$SCRATCH/out/f_##.png"
-expect_error 2 "--frames 5-2: expected FIRST-LAST with 0 <= FIRST <= LAST" "reversed range" \
+expect_error 2 "--frames 5-2: expected N, A-B or A-BxSTEP items separated by commas, with 0 <= A <= B" "reversed range" \
   render --frames 5-2 --out "$SCRATCH/out/f_##.png"
-expect_error 2 "--frames 1-x: expected FIRST-LAST" "bad range" render --frames 1-x --out "$SCRATCH/out/f_##.png"
+expect_error 2 "--frames 1-x: expected N, A-B or A-BxSTEP" "bad range" render --frames 1-x --out "$SCRATCH/out/f_##.png"
 expect_error 2 "--time and --frames exclude each other" "--time with --frames" \
   render --frames 1-2 --time 3 --out "$SCRATCH/out/f_##.png"
 expect_error 2 "--fps must be a positive number" "fps 0" render --frames 1-2 --fps 0 --out "$SCRATCH/out/f_##.png"

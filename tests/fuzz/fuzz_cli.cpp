@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rk::cli::RenderArgs& a = cl.render_args;
     try {
         if (!a.size.empty()) rk::cli::parse_size(a.size);
-        if (!a.frames.empty()) rk::cli::parse_frame_range(a.frames);
+        if (!a.frames.empty()) rk::cli::parse_frame_list(a.frames);
         rk::cli::split_list(a.aov);
         if (!a.camera.eye.empty()) rk::cli::parse_vec3("--eye", a.camera.eye);
         for (const std::string& o : a.outputs)

@@ -206,6 +206,11 @@ Image2D<glm::vec4> studio_environment(int width, int height) {
     return img;
 }
 
+const PrefilteredEnvironment& default_studio_environment() {
+    static const PrefilteredEnvironment env = prefilter_environment(studio_environment());
+    return env;
+}
+
 glm::vec3 ibl_radiance(const PrefilteredEnvironment& env, const MetallicRoughness& m, glm::vec3 n, glm::vec3 v) {
     static const Sampler s = environment_sampler();
     const float nv = std::clamp(glm::dot(n, v), 1e-4f, 1.0f);

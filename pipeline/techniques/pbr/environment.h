@@ -71,6 +71,10 @@ PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int 
 // (peak 2) low on the right.
 Image2D<glm::vec4> studio_environment(int width = 256, int height = 128);
 
+// studio_environment() prefiltered, once per process (on first use; thread-safe): the image
+// light of a model rendered without --env.
+const PrefilteredEnvironment& default_studio_environment();
+
 // Split-sum shading: c_diff E(n)/π·(1 − (0.04 A + B))·(1 − metallic)
 //                    + prefiltered(R, roughness)·(F0 A + B).
 glm::vec3 ibl_radiance(const PrefilteredEnvironment& env, const MetallicRoughness& m, glm::vec3 n, glm::vec3 v);
