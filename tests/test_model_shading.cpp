@@ -5,6 +5,8 @@
 // normal texture with generated tangents.
 #include "pipeline/techniques/pbr/brdf.h"
 #include "pipeline/techniques/pbr/environment.h"
+#include "scenes/image_files/image_output.h"
+#include "scenes/model_environment.h"
 #include "scenes/model_renderer.h"
 #include "scenes/tangent_frames.h"
 
@@ -13,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace rk;
 
@@ -309,4 +312,32 @@ TEST_CASE("occlusion darkens the image light only: 1 + strength·(R − 1)") {
     model.textures.push_back(tex);
     // The furnace's 1 times 1 + 0.5·(0.2 − 1) = 0.6.
     check_rgb(render(model, furnace()).color.at(16, 16), glm::vec3(0.6f), 1e-5);
+}
+
+TEST_CASE("--env: an EXR environment read back through the module, halved to a bound, lights the furnace") {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rasterkit_test_env";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / "uniform.exr").string();
+    // 64×32 of radiance 1 except one brighter texel (to see that rows keep their order).
+    Image2D<glm::vec4> written(64, 32, glm::vec4(1.0f));
+    written.at(5, 30) = glm::vec4(4.0f, 2.0f, 1.0f, 1.0f);
+    write_exr(path, &written);
+    const Image2D<glm::vec4> env = read_environment(path);
+    REQUIRE(env.width == 64);
+    REQUIRE(env.height == 32);
+    CHECK(env.at(5, 30) == glm::vec4(4.0f, 2.0f, 1.0f, 1.0f));  // rows bottom first, as written
+    CHECK(env.at(5, 1) == glm::vec4(1.0f));
+    const Image2D<glm::vec4> half = bounded_environment(env, 32);
+    CHECK(half.width == 32);
+    CHECK(half.at(2, 15) == glm::vec4(1.75f, 1.25f, 1.0f, 1.0f));  // the 2×2 box average
+    // The uniform part: a furnace again (the bright texel is 1/2048 of the sphere's texels).
+    Image2D<glm::vec4> uniform(64, 32, glm::vec4(1.0f));
+    write_exr(path, &uniform);
+    const pbr::PrefilteredEnvironment prefiltered = pbr::prefilter_environment(read_environment(path));
+    ModelRenderOptions o;
+    o.environment = &prefiltered;
+    check_rgb(render(model_of(lit(glm::vec3(1.0f), 0.0f, 1.0f)), o).color.at(16, 16), glm::vec3(1.0f), 1.5e-5);
+    CHECK_THROWS_WITH_AS(read_environment((dir / "missing.exr").string()),
+                         doctest::Contains("cannot open the environment file"), std::runtime_error);
+    std::filesystem::remove_all(dir);
 }

@@ -108,9 +108,16 @@ float default_elevation_degrees() {
 }
 
 std::string camera_flags_text(const Camera& c) {
-    return "--eye " + text(c.eye) + " --target " + text(c.target) + " --up " + text(c.up) + " --fov " +
-           format_number(c.fov_y_degrees) + " --near " + format_number(c.near_plane) + " --far " +
-           format_number(c.far_plane);
+    // 9 significant digits: every float prints as a decimal that parses back to the same float,
+    // so the flags reproduce the camera bit for bit.
+    const auto num = [](float v) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.9g", double(v));
+        return std::string(buffer);
+    };
+    const auto vec = [&](const glm::vec3& v) { return num(v.x) + "," + num(v.y) + "," + num(v.z); };
+    return "--eye " + vec(c.eye) + " --target " + vec(c.target) + " --up " + vec(c.up) + " --fov " +
+           num(c.fov_y_degrees) + " --near " + num(c.near_plane) + " --far " + num(c.far_plane);
 }
 
 bool CameraFlags::any_look_at() const {

@@ -29,10 +29,13 @@ constexpr int default_height = 512;
 
 const char* const render_footer = R"(
 Input: a built-in scene (default: basic; see `rasterkit scenes`) or --model FILE (.gltf, .glb, .obj).
-Output: each --out is .png (sRGB 8-bit) or .exr (linear float RGBA + Z, the raw depth buffer).
+Output: each --out is .png, .jpg or .tif (sRGB 8-bit; models tone-mapped, --tonemap), .exr (linear
+float RGBA + Z, the raw depth buffer) or .hdr (linear). Models are lit by a built-in studio (--env)
+and their KHR_lights_punctual lights.
 A model is framed from its bounds unless --camera or --eye/--target place the camera; flags not
 given keep the automatic camera's values. Sequences: --frames A-B with '#' in --out for the frame
-number (padded to the number of #s); time = frame / fps; models orbit 30 degrees per second.
+number (padded to the number of #s); time = frame / fps; models turn 30 degrees per second unless
+a camera is given (--turntable-* set it).
 
 Examples:
   rasterkit render --out basic.png
@@ -40,7 +43,11 @@ Examples:
   rasterkit render --model helmet.glb --stage --out helmet.png --aov normal,depth
   rasterkit render --model scene.gltf --camera 0 --out view.exr --aov depth
   rasterkit render --model bunny.obj --eye 0,1,3 --target 0,0.5,0 --fov 35 --out bunny.png
-  rasterkit render --model bunny.obj --frames 1-48 --out frames/bunny_####.png)";
+  rasterkit render --model bunny.obj --frames 1-48 --out frames/bunny_####.png
+  rasterkit render --model helmet.glb --env studio.hdr --env-rotation 90 --tonemap agx --out helmet.png
+  rasterkit render --model part.obj --up-axis z --azimuth 45 --elevation 30 --zoom 1.5 --out part.png
+  rasterkit render --model helmet.glb --background none --out helmet.png --out helmet.exr
+  rasterkit render --model helmet.glb --turntable-frames 96 --frames 1-96x4 --skip-existing --out t/h_####.jpg)";
 
 // What the frames are rendered from: a built-in scene or a model file behind the same interface,
 // and the request each frame starts from (its time is set per frame).

@@ -33,9 +33,12 @@ int encode_exr(const RkExrImage* image, RkByteSink* sink, char* error, std::size
         spec.alpha_channel = image->alpha_channel;
         spec.z_channel = image->z_channel;
         spec.attribute("compression", image->compression ? image->compression : "zip");
-        // The EXR standard attributes worldToCamera / worldToNDC (OpenImageIO's names).
+        // The EXR standard attributes worldToCamera and worldToNDC (ImfStandardAttributes.h).
+        // OpenImageIO writes its "worldtocamera" as worldToCamera, but its "worldtoscreen" as
+        // worldToScreen, not the standard's name: worldToNDC is passed by that name, as a
+        // matrix attribute OpenImageIO writes as given.
         if (image->world_to_camera) spec.attribute("worldtocamera", OIIO::TypeMatrix44, image->world_to_camera);
-        if (image->world_to_ndc) spec.attribute("worldtoscreen", OIIO::TypeMatrix44, image->world_to_ndc);
+        if (image->world_to_ndc) spec.attribute("worldToNDC", OIIO::TypeMatrix44, image->world_to_ndc);
 
         std::vector<unsigned char> bytes;
         OIIO::Filesystem::IOVecOutput proxy(bytes);

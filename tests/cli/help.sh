@@ -11,7 +11,10 @@ done
 run render --help
 expect_status 0 "render --help"
 for flag in --scene --frame --model --stage --eye --target --up --fov --near --far --camera --out --size \
-            --aov --half --frames --fps --time --stats --threads "Examples:" "frames/bunny_####.png"; do
+            --aov --half --frames --fps --time --stats --threads "Examples:" "frames/bunny_####.png" \
+            --env --env-rotation --env-intensity --tonemap --exposure --background --up-axis --azimuth \
+            --elevation --distance --zoom --print-camera --turntable-speed --turntable-frames --turntable-axis \
+            --skip-existing --exr-compression; do
   expect_stdout_has "$flag" "render --help"
 done
 
