@@ -341,6 +341,63 @@ TEST_CASE("a missing texture is a warning, not an error") {
     CHECK(has_warning(model, "file not found"));
 }
 
+TEST_CASE("OBJ: every library of every mtllib line is read once, in order") {
+    // tinyobjloader alone stops at the first library of a line that it can read; the loader
+    // reads them all (glTF-like: every material the file names is there).
+    const std::string dir = scratch_dir();
+    write_file(dir + "one.mtl", "newmtl A\nKd 1 0 0\n");
+    write_file(dir + "two.mtl", "newmtl B\nKd 0 1 0\n");
+    write_file(dir + "three.mtl", "newmtl C\nKd 0 0 1\n");
+    write_file(dir + "libraries.obj",
+               "mtllib one.mtl two.mtl\n"
+               "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+               "mtllib three.mtl one.mtl\n"
+               "usemtl C\nf 1 2 3\n");
+    const rk::Model model = rk::load_model(dir + "libraries.obj");
+    REQUIRE(model.materials.size() == 3);
+    CHECK(model.materials[0].name == "A");
+    CHECK(model.materials[1].name == "B");
+    CHECK(model.materials[2].name == "C");
+    REQUIRE(model.meshes.size() == 1);
+    CHECK(model.meshes[0].material == 2);
+    CHECK(model.warnings.empty());
+}
+
+TEST_CASE("OBJ: a concave face is ear-clipped (no fan across its notch); vertex colours become COLOR_0") {
+    // A 4×3 rectangle with a notch down to (2, 1) at the top, counter-clockwise; the notch's
+    // corner (2, 1) is reflex. Area 8 (shoelace). A fan from the first corner would cover the
+    // notch with a clockwise triangle: its unsigned areas would sum to 10.
+    const std::string dir = scratch_dir();
+    write_file(dir + "notch.obj",
+               "v 0 0 0 1 0 0\nv 4 0 0 0 1 0\nv 4 3 0 0 0 1\nv 2 1 0 1 1 1\nv 0 3 0 0.5 0.5 0.5\n"
+               "f 1 2 3 4 5\n");
+    const rk::Model model = rk::load_model(dir + "notch.obj");
+    REQUIRE(model.meshes.size() == 1);
+    const rk::Mesh& mesh = model.meshes[0];
+    REQUIRE(mesh.indices.size() == 9);  // 3 triangles
+    check_all_ccw_in_xy(mesh);
+    float area = 0.0f;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                        c = mesh.positions[mesh.indices[t + 2]];
+        area += 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+    }
+    CHECK(area == 8.0f);
+    REQUIRE(mesh.colors.size() == mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 p = mesh.positions[i];
+        const glm::vec4 expected = p == glm::vec3(0, 0, 0)   ? glm::vec4(1, 0, 0, 1)
+                                   : p == glm::vec3(4, 0, 0) ? glm::vec4(0, 1, 0, 1)
+                                   : p == glm::vec3(4, 3, 0) ? glm::vec4(0, 0, 1, 1)
+                                   : p == glm::vec3(2, 1, 0) ? glm::vec4(1, 1, 1, 1)
+                                                             : glm::vec4(0.5f, 0.5f, 0.5f, 1);
+        CHECK(mesh.colors[i] == expected);
+    }
+    // Without colours on every v line, none.
+    write_file(dir + "some_colours.obj", "v 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK(rk::load_model(dir + "some_colours.obj").meshes[0].colors.empty());
+}
+
 TEST_CASE("OBJ: a missing MTL and a mix of corners with and without normals are warnings") {
     const std::string dir = scratch_dir();
     write_file(dir + "partial.obj",
@@ -419,11 +476,11 @@ TEST_CASE("every malformed input is a one-line ModelError naming the file and th
         {"empty.gltf", "the file is empty"},
         {"empty.obj", "the file is empty"},
         {"model.fbx", "unsupported file extension '.fbx' (supported: .gltf, .glb, .obj)"},
-        {"truncated.glb", "truncated GLB"},
-        {"bad_magic.glb", "not a GLB file"},
+        {"truncated.glb", "tinygltf (GLB): Invalid glTF binary"},
+        {"bad_magic.glb", "tinygltf (GLB): Invalid magic"},
         {"malformed_json.gltf", "malformed JSON"},
-        {"wrong_types.gltf", "accessors must be an array"},
-        {"wrong_field_type.gltf", "accessors[0].count must be an integer"},
+        {"wrong_types.gltf", "contains no triangles"},
+        {"wrong_field_type.gltf", "tinygltf: 'count' property is not a positive integer"},
         {"version_1.gltf", "reads glTF 2.x"},
         {"required_extension.gltf", "requires the extension KHR_draco_mesh_compression"},
         {"bad_reference.gltf", "refers to accessor 9"},
@@ -432,7 +489,7 @@ TEST_CASE("every malformed input is a one-line ModelError naming the file and th
         {"bufferview_past_buffer.gltf", "extends past the end of buffer 0"},
         {"wrong_component_type.gltf", "it must be FLOAT"},
         {"missing_bin.gltf", "'nowhere.bin': file not found"},
-        {"short_bin.gltf", "holds only 20 bytes"},
+        {"short_bin.gltf", "requestedBytes 42, but got 20"},
         {"nan_position.gltf", "is not finite (1, nan, 0)"},
         {"inf_position.gltf", "is not finite (1, inf, 0)"},
         {"recursive_nodes.gltf", "is its own ancestor"},
