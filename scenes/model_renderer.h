@@ -9,12 +9,15 @@
 //   [aovs]        normal, position and albedo in one pass of three render targets, replaying
 //                 the colour pass's opaque draws
 //
-// Materials follow glTF 2.0 §3.9: base = baseColorFactor × baseColorTexture (sRGB decoded,
-// trilinear from mipmaps) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below
+// Materials follow glTF 2.0 §3.9 and are shaded with Appendix B's BRDF under the file's
+// KHR_lights_punctual lights and the environment's image light (scenes/model_shaders.h,
+// docs/model-rendering.md): base = baseColorFactor × baseColorTexture (sRGB decoded, filtered
+// from mipmaps as the file's sampler says) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below
 // alphaCutoff, BLEND blends with straight alpha premultiplied in the shader (after decoding:
 // premultiplying sRGB bytes would be wrong); doubleSided turns culling off, otherwise back
 // faces are culled and mirrored instances (negative determinant) flip the front face to CW.
-// Meshes without normals get flat normals (each triangle its own three vertices).
+// Meshes without normals get flat normals (each triangle its own three vertices); meshes whose
+// material has a normal texture and no TANGENT get generated tangents (scenes/tangent_frames.h).
 #pragma once
 
 #include "pipeline/stats.h"
