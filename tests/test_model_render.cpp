@@ -263,6 +263,25 @@ TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     REQUIRE(f.passes.size() == 3);
     CHECK(f.passes[0].name == "shadow map");
     CHECK(f.passes[0].stats.triangles_submitted == 14);  // the box's 12 and the marker's 2
+
+    // A KHR_lights_punctual directional light shining downwards takes the sun's place: the
+    // shadow falls along its direction instead (here down and towards +x, −z).
+    Model lit_model = m;
+    ModelLight light;
+    light.type = ModelLight::Type::directional;
+    light.intensity = 3.5f;
+    light.direction = glm::normalize(glm::vec3(-0.6f, -1.0f, 0.3f));
+    lit_model.lights.push_back(light);
+    const RenderedFrame k = ModelRenderer(lit_model).render(top, size, size, options);
+    const glm::vec3 khr_shadow = glm::vec3(0, 1.5f, 0) + (1.5f / -light.direction.y) * light.direction;
+    const glm::ivec2 under = pixel_of(khr_shadow), away = pixel_of(glm::vec3(-khr_shadow.x, 0.0f, -khr_shadow.z));
+    CHECK(channel(k, "P.Y").at(under.x, under.y) == doctest::Approx(0.0f).epsilon(1e-4));
+    CHECK(channel(k, "P.Y").at(away.x, away.y) == doctest::Approx(0.0f).epsilon(1e-4));
+    const float khr_shadowed = k.color.at(under.x, under.y).g, khr_sunny = k.color.at(away.x, away.y).g;
+    INFO("KHR light: shadowed ", khr_shadowed, ", sunny ", khr_sunny);
+    CHECK(khr_shadowed < 0.6f * khr_sunny);
+    // ... and where the stage's own sun would have put the shadow, the ground is lit.
+    CHECK(k.color.at(in_shadow.x, in_shadow.y).g > 0.9f * khr_sunny);
 }
 
 TEST_CASE("a model is a Scene: the same frame as its renderer, turned by time, one report per pass") {
