@@ -97,10 +97,10 @@ struct TextureImage {
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;      // empty = none; the renderer computes flat normals
-    std::vector<glm::vec2> texcoords;    // TEXCOORD_0 / OBJ vt, origin top-left (see above)
-    std::vector<glm::vec2> texcoords1;   // TEXCOORD_1, same origin
-    std::vector<glm::vec4> colors;       // COLOR_0, linear RGBA (RGB inputs get alpha 1)
+    std::vector<glm::vec3> normals;     // empty = none; the renderer computes flat normals
+    std::vector<glm::vec2> texcoords;   // TEXCOORD_0 / OBJ vt, origin top-left (see above)
+    std::vector<glm::vec2> texcoords1;  // TEXCOORD_1, same origin
+    std::vector<glm::vec4> colors;      // COLOR_0, linear RGBA (RGB inputs get alpha 1)
     // TANGENT: xyz along +u, w = ±1 the bitangent's sign, B = w·(N × T) (glTF 2.0 §3.7.2.1).
     // Empty = none; the renderer generates them where a normal texture needs them.
     std::vector<glm::vec4> tangents;

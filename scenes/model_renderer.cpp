@@ -329,8 +329,8 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
         // On the stage the sun is the key light: the image light is halved so that its shadow reads.
         lighting.environment_intensity = opt.environment_intensity * (opt.stage ? 0.5f : 1.0f);
         // The environment turned by θ about +Y: a world direction d is found at R_y(−θ)·d in the image.
-        lighting.world_to_environment =
-            glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(-opt.environment_rotation_degrees), glm::vec3(0, 1, 0)));
+        lighting.world_to_environment = glm::mat3(
+            glm::rotate(glm::mat4(1.0f), glm::radians(-opt.environment_rotation_degrees), glm::vec3(0, 1, 0)));
     }
     std::vector<pbr::PunctualLight> lights = lights_;
     // (FrameDraws holds `lighting` by reference: the stage adds its sun below.)

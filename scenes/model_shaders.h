@@ -56,12 +56,12 @@ struct ModelVertex {
 };
 
 struct SurfaceVaryings {
-    glm::vec3 world;       // world-space position
-    glm::vec3 normal;      // world-space normal, normalised per fragment
-    glm::vec2 texcoord;    // TEXCOORD_0
-    glm::vec4 color;       // COLOR_0
-    glm::vec2 texcoord1;   // TEXCOORD_1
-    glm::vec4 tangent;     // world-space tangent (xyz) and the bitangent's sign (w)
+    glm::vec3 world;      // world-space position
+    glm::vec3 normal;     // world-space normal, normalised per fragment
+    glm::vec2 texcoord;   // TEXCOORD_0
+    glm::vec4 color;      // COLOR_0
+    glm::vec2 texcoord1;  // TEXCOORD_1
+    glm::vec4 tangent;    // world-space tangent (xyz) and the bitangent's sign (w)
 };
 
 // World position p = M·x, clip position = VP·p, normal = (M⁻¹)ᵀ·n: the inverse transpose keeps

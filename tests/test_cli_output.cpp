@@ -57,7 +57,8 @@ TEST_CASE("AOV names of channels, and what a frame offers") {
 
 TEST_CASE("a frame with AOVs: the PNG gets one file per AOV, the EXR one channel each") {
     const fs::path dir = fresh_dir("aovs");
-    const auto written = write_frame(small_frame(), {(dir / "f.png").string(), (dir / "f.exr").string()}, {"all"}, false);
+    const auto written =
+        write_frame(small_frame(), {(dir / "f.png").string(), (dir / "f.exr").string()}, {"all"}, false);
     CHECK(written.size() == 7);
     CHECK(listing(dir) == std::vector<std::string>{"f.albedo.png", "f.depth.png", "f.exr", "f.normal.png", "f.png",
                                                    "f.position.png", "f.shadow.png"});
@@ -90,8 +91,8 @@ TEST_CASE("output paths are checked before rendering: extension (usage) and fold
     for (const char* name : {"a.tif", "a.TIFF", "a.jpg", "a.jpeg", "a.hdr"})
         CHECK_NOTHROW(check_output_path((dir / name).string()));
     CHECK_THROWS_AS(check_output_path((dir / "a.bmp").string()), UsageError);
-    CHECK_THROWS_WITH_AS(check_output_path((dir / "no" / "a.png").string()),
-                         doctest::Contains("does not exist"), std::runtime_error);
+    CHECK_THROWS_WITH_AS(check_output_path((dir / "no" / "a.png").string()), doctest::Contains("does not exist"),
+                         std::runtime_error);
     CHECK_THROWS_WITH_AS(check_output_path(dir.string() + "/"), doctest::Contains("no file extension"), UsageError);
 }
 
@@ -139,7 +140,7 @@ TEST_CASE("frame-number patterns") {
     CHECK(has_frame_pattern("out/f_####.png"));
     CHECK_FALSE(has_frame_pattern("out/f.png"));
     CHECK(expand_frame_pattern("out/f_####.png", 7) == "out/f_0007.png");
-    CHECK(expand_frame_pattern("f_#.exr", 123) == "f_123.exr");       // never cut
+    CHECK(expand_frame_pattern("f_#.exr", 123) == "f_123.exr");        // never cut
     CHECK(expand_frame_pattern("##/f_###.png", 5) == "05/f_005.png");  // every run
 }
 
@@ -154,7 +155,8 @@ TEST_CASE("flag values") {
     CHECK(parse_frame_range("1-48").first == 1);
     CHECK(parse_frame_range("1-48").count() == 48);
     CHECK(parse_frame_range("7").count() == 1);
-    for (const char* bad : {"5-2", "-1-3", "a-b", "1-", "", "1--2"}) CHECK_THROWS_AS(parse_frame_range(bad), UsageError);
+    for (const char* bad : {"5-2", "-1-3", "a-b", "1-", "", "1--2"})
+        CHECK_THROWS_AS(parse_frame_range(bad), UsageError);
     CHECK(split_list("depth, normal,,depth ,albedo") == std::vector<std::string>{"depth", "normal", "albedo"});
 }
 

@@ -29,9 +29,9 @@ std::string text(const glm::vec3& v) {
 // from the automatic framing), so the user sees what to change.
 void check(const Camera& c) {
     if (const std::string problem = c.problem(); !problem.empty())
-        throw UsageError("invalid camera (--eye " + text(c.eye) + " --target " + text(c.target) + " --up " + text(c.up) +
-                         " --fov " + format_number(c.fov_y_degrees) + " --near " + format_number(c.near_plane) +
-                         " --far " + format_number(c.far_plane) + "): " + problem);
+        throw UsageError("invalid camera (--eye " + text(c.eye) + " --target " + text(c.target) + " --up " +
+                         text(c.up) + " --fov " + format_number(c.fov_y_degrees) + " --near " +
+                         format_number(c.near_plane) + " --far " + format_number(c.far_plane) + "): " + problem);
 }
 
 // What can be checked before the automatic framing uses them (a field of view of 0 would put
@@ -41,8 +41,7 @@ void check_flag_values(const CameraFlags& f) {
         throw UsageError("--fov " + format_number(*f.fov) + ": the vertical field of view must be in (0, 180) degrees");
     if (f.near_plane && !(*f.near_plane > 0.0f))
         throw UsageError("--near " + format_number(*f.near_plane) + ": the near plane must be > 0");
-    if (f.far_plane && !std::isfinite(*f.far_plane))
-        throw UsageError("--far: the far plane must be a finite distance");
+    if (f.far_plane && !std::isfinite(*f.far_plane)) throw UsageError("--far: the far plane must be a finite distance");
     if (f.near_plane && f.far_plane && !(*f.far_plane > *f.near_plane))
         throw UsageError("--far " + format_number(*f.far_plane) + ": the far plane must be beyond --near " +
                          format_number(*f.near_plane));
@@ -56,7 +55,8 @@ void check_orbit_values(const CameraFlags& f) {
     if (f.distance && !(*f.distance > 0.0f && std::isfinite(*f.distance)))
         throw UsageError("--distance must be a finite distance > 0");
     if (f.zoom && !(*f.zoom > 0.0f && std::isfinite(*f.zoom))) throw UsageError("--zoom must be a finite factor > 0");
-    if (f.distance && f.zoom) throw UsageError("--distance and --zoom exclude each other (--zoom scales the framing's distance)");
+    if (f.distance && f.zoom)
+        throw UsageError("--distance and --zoom exclude each other (--zoom scales the framing's distance)");
     if (!f.eye.empty() && (f.azimuth || f.elevation || f.distance || f.zoom))
         throw UsageError("--eye cannot be combined with --azimuth/--elevation/--distance/--zoom (they place the eye)");
 }
@@ -76,9 +76,14 @@ void CameraFlags::add_to(CLI::App& cmd) {
     cmd.add_option("--target", target, "point the camera looks at, x,y,z")->type_name("X,Y,Z")->group("Camera");
     cmd.add_option("--up", up, "up direction x,y,z (default 0,1,0)")->type_name("X,Y,Z")->group("Camera");
     cmd.add_option("--fov", fov, "vertical field of view in degrees, 0 < fov < 180 (default 45)")
-        ->type_name("DEGREES")->group("Camera");
-    cmd.add_option("--near", near_plane, "near plane distance > 0 (models: fitted to the bounds)")->type_name("N")->group("Camera");
-    cmd.add_option("--far", far_plane, "far plane distance > near (models: fitted to the bounds)")->type_name("F")->group("Camera");
+        ->type_name("DEGREES")
+        ->group("Camera");
+    cmd.add_option("--near", near_plane, "near plane distance > 0 (models: fitted to the bounds)")
+        ->type_name("N")
+        ->group("Camera");
+    cmd.add_option("--far", far_plane, "far plane distance > near (models: fitted to the bounds)")
+        ->type_name("F")
+        ->group("Camera");
     cmd.add_option("--camera", camera,
                    "a camera of the model (name or index, see `rasterkit info`)\n"
                    "or of the --scene (see `rasterkit scenes`)")

@@ -20,15 +20,15 @@ namespace rk::cli {
 struct CameraFlags {
     std::string eye, target, up;  // "x,y,z"; empty = not given
     std::optional<float> fov, near_plane, far_plane;
-    std::string camera;           // --camera: a model's camera name or index, or a scene's camera
+    std::string camera;  // --camera: a model's camera name or index, or a scene's camera
     // The orbit camera of a model: degrees about the up axis from +Z towards +X, degrees above
     // the horizon, the distance from the target, or a zoom factor on the framing's distance.
     std::optional<float> azimuth, elevation, distance, zoom;
-    bool print_camera = false;    // --print-camera: the flags that reproduce the camera, on stdout
+    bool print_camera = false;  // --print-camera: the flags that reproduce the camera, on stdout
 
     void add_to(CLI::App& command);
-    bool any_look_at() const;     // any of --eye … --far given
-    bool any_orbit() const;       // any of --azimuth … --zoom given
+    bool any_look_at() const;  // any of --eye … --far given
+    bool any_orbit() const;    // any of --azimuth … --zoom given
 };
 
 // The automatic camera's direction as orbit angles (framing_direction: azimuth 28.8°, elevation 21.5°).

@@ -69,10 +69,9 @@ glm::vec3 parse_vec3(const std::string& flag, const std::string& text) {
 FrameRange parse_frame_range(const std::string& text) {
     FrameRange r;
     const auto dash = text.find('-');
-    const bool ok = dash == std::string::npos
-                        ? parse_int(text, r.first) && (r.last = r.first, true)
-                        : parse_int(std::string_view(text).substr(0, dash), r.first) &&
-                              parse_int(std::string_view(text).substr(dash + 1), r.last);
+    const bool ok = dash == std::string::npos ? parse_int(text, r.first) && (r.last = r.first, true)
+                                              : parse_int(std::string_view(text).substr(0, dash), r.first) &&
+                                                    parse_int(std::string_view(text).substr(dash + 1), r.last);
     if (!ok || r.first < 0 || r.last < r.first)
         throw UsageError("--frames " + text + ": expected FIRST-LAST with 0 <= FIRST <= LAST, e.g. 1-48");
     return r;

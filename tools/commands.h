@@ -37,10 +37,10 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string exr_compression = "zip";
     std::string up_axis = "y";
-    std::string background;                  // empty = the renderer's dark grey
-    std::optional<float> turntable_speed;    // degrees per second
-    std::optional<int> turntable_frames;     // one revolution in N frames
-    std::string turntable_axis;              // "x,y,z"; empty = +Y
+    std::string background;                // empty = the renderer's dark grey
+    std::optional<float> turntable_speed;  // degrees per second
+    std::optional<int> turntable_frames;   // one revolution in N frames
+    std::string turntable_axis;            // "x,y,z"; empty = +Y
     bool skip_existing = false;
     CLI::Option* scene_option = nullptr;
     CLI::Option* time_option = nullptr;

@@ -91,7 +91,8 @@ std::vector<std::uint8_t> encode_data_png(const AovGroup& g, const Image2D<float
     Image2D<glm::vec4> image(x.width, x.height, glm::vec4(0.0f));
     for (std::size_t i = 0; i < image.texels.size(); ++i)
         for (int c = 0; c < 3 && depth.texels[i] < 1.0f; ++c)
-            image.texels[i][c] = srgb_to_linear(std::clamp(encode(c, g.channels[std::size_t(c)]->second.texels[i]), 0.0f, 1.0f));
+            image.texels[i][c] =
+                srgb_to_linear(std::clamp(encode(c, g.channels[std::size_t(c)]->second.texels[i]), 0.0f, 1.0f));
     return encode_png(image);
 }
 
@@ -135,7 +136,8 @@ void plan_aov_pngs(Plan& plan, const std::string& png, const RenderedFrame& fram
     } else if (aov == "position" && has_suffixes(g, "X", "Y", "Z")) {
         plan.push_back({aov_png_path(png, aov), [&g, &depth] {
                             std::pair<float, float> range[3];
-                            for (int c = 0; c < 3; ++c) range[c] = covered_range(g.channels[std::size_t(c)]->second, depth);
+                            for (int c = 0; c < 3; ++c)
+                                range[c] = covered_range(g.channels[std::size_t(c)]->second, depth);
                             return encode_data_png(g, depth, [&](int c, float v) {
                                 return (v - range[c].first) / (range[c].second - range[c].first);
                             });
@@ -265,8 +267,9 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
         } else if (has_extension(path, ".hdr")) {
             plan.push_back({path, [&frame, path] { return encode_plain_image(path, frame.color); }});
         } else {
-            plan.push_back(
-                {path, [&frame, &output, path] { return encode_plain_image(path, display_colour(frame.color, output)); }});
+            plan.push_back({path, [&frame, &output, path] {
+                                return encode_plain_image(path, display_colour(frame.color, output));
+                            }});
         }
     }
     std::vector<std::string> files;

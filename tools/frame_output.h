@@ -51,7 +51,7 @@ void check_distinct_files(const std::vector<std::string>& paths);
 struct OutputOptions {
     pbr::ToneMap tone_map = pbr::ToneMap::none;
     float exposure_ev = 0.0f;
-    ExrOptions exr;  // compression, worldToCamera / worldToNDC
+    ExrOptions exr;               // compression, worldToCamera / worldToNDC
     bool straight_alpha = false;  // PNG/TIFF with an alpha channel (--background none)
 };
 
@@ -68,8 +68,7 @@ Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputO
 // `aovs` (validated against the frame: an AOV it does not have is a UsageError). `half` writes
 // EXR colour and AOVs as half floats (Z stays float). Returns the files written.
 std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vector<std::string>& paths,
-                                     const std::vector<std::string>& aovs, bool half,
-                                     const OutputOptions& output = {});
+                                     const std::vector<std::string>& aovs, bool half, const OutputOptions& output = {});
 
 // The file an AOV of PNG output goes to: "out/f.png" + "depth" → "out/f.depth.png".
 std::string aov_png_path(const std::string& png_path, const std::string& suffix);

@@ -72,14 +72,15 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         throw UsageError("--camera " + a.camera.camera +
                          " cannot be combined with --eye/--target/--up/--fov/--near/--far or the orbit flags");
     if (!is_model) {
-        const char* model_only = a.camera.any_orbit()         ? "--azimuth/--elevation/--distance/--zoom"
-                                 : a.camera.print_camera      ? "--print-camera"
-                                 : a.up_axis != "y"           ? "--up-axis"
-                                 : !a.background.empty()      ? "--background"
+        const char* model_only = a.camera.any_orbit()    ? "--azimuth/--elevation/--distance/--zoom"
+                                 : a.camera.print_camera ? "--print-camera"
+                                 : a.up_axis != "y"      ? "--up-axis"
+                                 : !a.background.empty() ? "--background"
                                  : a.turntable_speed || a.turntable_frames || !a.turntable_axis.empty()
                                      ? "--turntable-*"
                                      : nullptr;
-        if (model_only) throw UsageError(std::string(model_only) + " applies to --model (a built-in scene has its own)");
+        if (model_only)
+            throw UsageError(std::string(model_only) + " applies to --model (a built-in scene has its own)");
     }
     if (a.turntable_speed && a.turntable_frames)
         throw UsageError("--turntable-speed and --turntable-frames exclude each other (both set the speed)");
@@ -94,7 +95,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         std::any_of(a.outputs.begin(), a.outputs.end(), [](const std::string& p) { return has_extension(p, ".exr"); });
     if (a.half && !any_exr) throw UsageError("--half applies to .exr output only (PNG is always 8-bit)");
     if (!is_model && (!a.env.empty() || a.env_rotation != 0.0f || a.env_intensity != 1.0f))
-        throw UsageError("--env, --env-rotation and --env-intensity light a --model (a built-in scene has its own lights)");
+        throw UsageError(
+            "--env, --env-rotation and --env-intensity light a --model (a built-in scene has its own lights)");
     if (!std::isfinite(a.env_rotation)) throw UsageError("--env-rotation must be a finite number of degrees");
     if (!(a.env_intensity >= 0.0f) || !std::isfinite(a.env_intensity))
         throw UsageError("--env-intensity must be a finite number >= 0");
@@ -106,7 +108,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         if (!a.frames.empty() && !has_frame_pattern(out))
             throw UsageError("--out " + out + ": a sequence needs '#' for the frame number, e.g. frames/f_####.png");
         if (!a.background.empty() && parse_background(a.background).a < 1.0f && has_extension(out, ".jpg"))
-            throw UsageError("--out " + out + ": JPEG has no alpha for a transparent --background (use .png, .tif or .exr)");
+            throw UsageError("--out " + out +
+                             ": JPEG has no alpha for a transparent --background (use .png, .tif or .exr)");
         if (a.frames.empty() && has_frame_pattern(out))
             throw UsageError("--out " + out +
                              ": '#' is a frame-number pattern; give --frames A-B to render a sequence");
@@ -159,8 +162,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     const BoundingSphere sphere = scene->renderer().bounds();
     const float reach = a.stage ? scene->renderer().stage_reach() : sphere.radius;
     Camera used;
-    const ModelView view =
-        model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height), &used);
+    const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height), &used);
     // After the flags were found usable, so that a usage error stays the only line on stderr.
     for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
     if (a.camera.print_camera)
@@ -276,8 +278,9 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     cmd->add_option("--exposure", a.exposure, "exposure in stops before the tone curve (PNG/JPEG/TIFF; default 0)")
         ->type_name("EV")
         ->group("Output");
-    cmd->add_option("--env", a.env, "models: equirectangular environment (.hdr, .exr) lighting the model\n"
-                                    "(default: a built-in neutral studio)")
+    cmd->add_option("--env", a.env,
+                    "models: equirectangular environment (.hdr, .exr) lighting the model\n"
+                    "(default: a built-in neutral studio)")
         ->type_name("FILE")
         ->group("Light");
     cmd->add_option("--env-rotation", a.env_rotation, "models: turn the environment about +Y (default 0)")
@@ -293,7 +296,8 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     cmd->add_option("--fps", a.fps, "frames per second of a sequence: frame n is at time n / fps (default 24)")
         ->type_name("FPS")
         ->group("Sequence");
-    cmd->add_flag("--skip-existing", a.skip_existing, "sequences: a frame whose outputs all exist is not rendered again")
+    cmd->add_flag("--skip-existing", a.skip_existing,
+                  "sequences: a frame whose outputs all exist is not rendered again")
         ->group("Sequence");
     cmd->add_option("--turntable-speed", a.turntable_speed,
                     "models: degrees per second the camera turns in a sequence (default 30; 0 when a camera is given)")
