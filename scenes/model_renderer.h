@@ -9,16 +9,21 @@
 //   [aovs]        normal, position and albedo in one pass of three render targets, replaying
 //                 the colour pass's opaque draws
 //
-// Materials follow glTF 2.0 §3.9: base = baseColorFactor × baseColorTexture (sRGB decoded,
-// trilinear from mipmaps) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below
+// Materials follow glTF 2.0 §3.9 and are shaded with Appendix B's BRDF under the file's
+// KHR_lights_punctual lights and the environment's image light (scenes/model_shaders.h,
+// docs/model-rendering.md): base = baseColorFactor × baseColorTexture (sRGB decoded, filtered
+// from mipmaps as the file's sampler says) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below
 // alphaCutoff, BLEND blends with straight alpha premultiplied in the shader (after decoding:
 // premultiplying sRGB bytes would be wrong); doubleSided turns culling off, otherwise back
 // faces are culled and mirrored instances (negative determinant) flip the front face to CW.
-// Meshes without normals get flat normals (each triangle its own three vertices).
+// Meshes without normals get flat normals (each triangle its own three vertices); meshes whose
+// material has a normal texture and no TANGENT get generated tangents (scenes/tangent_frames.h).
 #pragma once
 
 #include "pipeline/stats.h"
 #include "pipeline/techniques/light_pass_cache.h"
+#include "pipeline/techniques/pbr/environment.h"
+#include "pipeline/techniques/pbr/punctual_light.h"
 #include "raster/texture.h"
 #include "scenes/model.h"
 #include "scenes/model_framing.h"
@@ -46,7 +51,13 @@ struct ModelRenderOptions {
     bool position_aov = false;                  // P.X, P.Y, P.Z
     bool albedo_aov = false;                    // albedo.R, albedo.G, albedo.B
     int threads = 0;                            // 0 = one per hardware thread
-    glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear; the frame's clear colour (alpha 1)
+    glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear, straight; the frame's clear colour
+    float background_alpha = 1.0f;              // 0: transparent (the colour's alpha is the coverage)
+    // Image-based lighting: the environment (null = pbr::default_studio_environment()), scaled
+    // by the intensity (0 = no image light), turned by the rotation about +Y.
+    const pbr::PrefilteredEnvironment* environment = nullptr;
+    float environment_intensity = 1.0f;
+    float environment_rotation_degrees = 0.0f;
 };
 
 class ModelRenderer {
@@ -75,7 +86,10 @@ public:
     };
 
 private:
+    SurfaceMaterial surface_material(const Material& m) const;
+
     std::vector<PreparedMesh> meshes_;
+    std::vector<pbr::PunctualLight> lights_;  // the file's KHR_lights_punctual, world space
     std::vector<MeshInstance> instances_;
     std::vector<Material> materials_;  // the model's, then the default material
     std::vector<PreparedTexture> textures_;

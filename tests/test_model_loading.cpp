@@ -363,6 +363,41 @@ TEST_CASE("OBJ: every library of every mtllib line is read once, in order") {
     CHECK(model.warnings.empty());
 }
 
+TEST_CASE("OBJ: a concave face is ear-clipped (no fan across its notch); vertex colours become COLOR_0") {
+    // A 4×3 rectangle with a notch down to (2, 1) at the top, counter-clockwise; the notch's
+    // corner (2, 1) is reflex. Area 8 (shoelace). A fan from the first corner would cover the
+    // notch with a clockwise triangle: its unsigned areas would sum to 10.
+    const std::string dir = scratch_dir();
+    write_file(dir + "notch.obj",
+               "v 0 0 0 1 0 0\nv 4 0 0 0 1 0\nv 4 3 0 0 0 1\nv 2 1 0 1 1 1\nv 0 3 0 0.5 0.5 0.5\n"
+               "f 1 2 3 4 5\n");
+    const rk::Model model = rk::load_model(dir + "notch.obj");
+    REQUIRE(model.meshes.size() == 1);
+    const rk::Mesh& mesh = model.meshes[0];
+    REQUIRE(mesh.indices.size() == 9);  // 3 triangles
+    check_all_ccw_in_xy(mesh);
+    float area = 0.0f;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                        c = mesh.positions[mesh.indices[t + 2]];
+        area += 0.5f * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+    }
+    CHECK(area == 8.0f);
+    REQUIRE(mesh.colors.size() == mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 p = mesh.positions[i];
+        const glm::vec4 expected = p == glm::vec3(0, 0, 0)   ? glm::vec4(1, 0, 0, 1)
+                                   : p == glm::vec3(4, 0, 0) ? glm::vec4(0, 1, 0, 1)
+                                   : p == glm::vec3(4, 3, 0) ? glm::vec4(0, 0, 1, 1)
+                                   : p == glm::vec3(2, 1, 0) ? glm::vec4(1, 1, 1, 1)
+                                                             : glm::vec4(0.5f, 0.5f, 0.5f, 1);
+        CHECK(mesh.colors[i] == expected);
+    }
+    // Without colours on every v line, none.
+    write_file(dir + "some_colours.obj", "v 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    CHECK(rk::load_model(dir + "some_colours.obj").meshes[0].colors.empty());
+}
+
 TEST_CASE("OBJ: a missing MTL and a mix of corners with and without normals are warnings") {
     const std::string dir = scratch_dir();
     write_file(dir + "partial.obj",

@@ -129,11 +129,15 @@ private:
             fail("asset.minVersion is '" + one_line(m_.asset.minVersion, 20) +
                  "'; rasterkit reads glTF 2.0 (glTF 2.0 §3.2)");
         // glTF 2.0 §3.12: an asset that requires an extension must not be loaded without it.
-        static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_volume"};
+        static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_volume",
+                                                        "KHR_materials_emissive_strength", "KHR_materials_unlit",
+                                                        "KHR_texture_transform"};
+        std::string list;
+        for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
         for (const std::string& name : m_.extensionsRequired)
             if (!supported.count(name))
-                fail("requires the extension " + one_line(name, 80) +
-                     ", which rasterkit does not support (supported: KHR_lights_punctual, KHR_materials_volume)");
+                fail("requires the extension " + one_line(name, 80) + ", which rasterkit does not support (supported: " +
+                     list + ")");
         for (const std::string& name : m_.extensionsUsed)
             if (!supported.count(name))
                 warn("the extension " + one_line(name, 80) + " is not supported; what it adds is ignored");
@@ -200,6 +204,15 @@ private:
                     wrap != TINYGLTF_TEXTURE_WRAP_REPEAT)
                     fail(at("samplers", i) + ": wrap mode " + std::to_string(wrap) +
                          " must be one of 33071, 33648, 10497 (glTF 2.0 §5.26)");
+        for (std::size_t i = 0; i < m_.samplers.size(); ++i) {
+            const int mag = m_.samplers[i].magFilter, min = m_.samplers[i].minFilter;
+            if (mag != -1 && mag != 9728 && mag != 9729)
+                fail(at("samplers", i) + ".magFilter " + std::to_string(mag) +
+                     " must be 9728 or 9729 (glTF 2.0 §5.26)");
+            if (min != -1 && (min < 9728 || (min > 9729 && min < 9984) || min > 9987))
+                fail(at("samplers", i) + ".minFilter " + std::to_string(min) +
+                     " must be one of 9728, 9729, 9984 .. 9987 (glTF 2.0 §5.26)");
+        }
         for (std::size_t i = 0; i < m_.textures.size(); ++i) {
             index(m_.textures[i].source, at("textures", i) + ".source", m_.images.size(), "image");
             index(m_.textures[i].sampler, at("textures", i) + ".sampler", m_.samplers.size(), "sampler");
@@ -212,9 +225,42 @@ private:
             const std::string where = at("materials", i);
             const std::string pbr = where + ".pbrMetallicRoughness";
             numbers(material.pbrMetallicRoughness.baseColorFactor, pbr + ".baseColorFactor", {4}, 0.0, 1.0);
-            const tinygltf::TextureInfo& base = material.pbrMetallicRoughness.baseColorTexture;
-            index(base.index, pbr + ".baseColorTexture.index", m_.textures.size(), "texture");
-            if (base.index >= 0 && base.texCoord < 0) fail(pbr + ".baseColorTexture.texCoord must not be negative");
+            const auto texture_info = [&](const auto& info, const std::string& info_where) {
+                index(info.index, info_where + ".index", m_.textures.size(), "texture");
+                if (info.index >= 0 && info.texCoord < 0) fail(info_where + ".texCoord must not be negative");
+                const auto t = info.extensions.find("KHR_texture_transform");
+                if (t == info.extensions.end()) return;
+                const std::string t_where = info_where + ".extensions.KHR_texture_transform";
+                if (!t->second.IsObject()) fail(t_where + " must be an object");
+                for (const char* key : {"offset", "scale"})
+                    if (const tinygltf::Value& v = t->second.Get(key); v.Type() != tinygltf::NULL_TYPE) {
+                        std::vector<double> values;
+                        for (std::size_t k = 0; v.IsArray() && k < v.ArrayLen(); ++k)
+                            values.push_back(v.Get(int(k)).IsNumber() ? v.Get(int(k)).GetNumberAsDouble() : NAN);
+                        numbers(values, t_where + "." + key, {2});
+                    }
+                if (const tinygltf::Value& r = t->second.Get("rotation"); r.Type() != tinygltf::NULL_TYPE)
+                    in_range(r.IsNumber() ? r.GetNumberAsDouble() : NAN, t_where + ".rotation", -inf, inf);
+                if (const tinygltf::Value& c = t->second.Get("texCoord"); c.Type() != tinygltf::NULL_TYPE)
+                    in_range(c.IsNumber() ? c.GetNumberAsDouble() : NAN, t_where + ".texCoord", 0.0, 1 << 20);
+            };
+            texture_info(material.pbrMetallicRoughness.baseColorTexture, pbr + ".baseColorTexture");
+            texture_info(material.pbrMetallicRoughness.metallicRoughnessTexture, pbr + ".metallicRoughnessTexture");
+            texture_info(material.normalTexture, where + ".normalTexture");
+            texture_info(material.occlusionTexture, where + ".occlusionTexture");
+            texture_info(material.emissiveTexture, where + ".emissiveTexture");
+            in_range(material.pbrMetallicRoughness.metallicFactor, pbr + ".metallicFactor", 0.0, 1.0);
+            in_range(material.pbrMetallicRoughness.roughnessFactor, pbr + ".roughnessFactor", 0.0, 1.0);
+            in_range(material.normalTexture.scale, where + ".normalTexture.scale", -inf, inf);
+            in_range(material.occlusionTexture.strength, where + ".occlusionTexture.strength", 0.0, 1.0);
+            numbers(material.emissiveFactor, where + ".emissiveFactor", {3}, 0.0, 1.0);
+            if (const auto e = material.extensions.find("KHR_materials_emissive_strength");
+                e != material.extensions.end()) {
+                const std::string e_where = where + ".extensions.KHR_materials_emissive_strength";
+                if (!e->second.IsObject()) fail(e_where + " must be an object");
+                if (const tinygltf::Value& v = e->second.Get("emissiveStrength"); v.Type() != tinygltf::NULL_TYPE)
+                    in_range(v.IsNumber() ? v.GetNumberAsDouble() : NAN, e_where + ".emissiveStrength", 0.0, inf);
+            }
             if (material.alphaMode != "OPAQUE" && material.alphaMode != "MASK" && material.alphaMode != "BLEND")
                 fail(where + ".alphaMode must be one of OPAQUE, MASK, BLEND, not '" + one_line(material.alphaMode, 40) +
                      "'");

@@ -95,11 +95,33 @@ public:
         }
     }
 
-    // The Model::textures index for glTF texture `t`, decoding its image on first use;
-    // -1 with a warning when the image cannot be had.
-    int texture_for(int t, const std::string& user) {
-        if (auto it = texture_map_.find(t); it != texture_map_.end()) return it->second;
-        int& slot = texture_map_[t];
+    // GL's filter enums (glTF 2.0 §3.8.4.2: 9728 NEAREST, 9729 LINEAR, 9984..9987 the mipmapped
+    // ones); tinygltf's -1 (absent) leaves the renderer's choice.
+    static Filter filter_mode(int gl, Filter fallback) {
+        switch (gl) {
+            case 9728:
+                return Filter::nearest;
+            case 9729:
+                return Filter::linear;
+            case 9984:
+                return Filter::nearest_mipmap_nearest;
+            case 9985:
+                return Filter::linear_mipmap_nearest;
+            case 9986:
+                return Filter::nearest_mipmap_linear;
+            case 9987:
+                return Filter::linear_mipmap_linear;
+            default:
+                return fallback;
+        }
+    }
+
+    // The Model::textures index for glTF texture `t` decoded as sRGB colour or as linear data,
+    // decoding its image on first use; -1 with a warning when the image cannot be had.
+    int texture_for(int t, const std::string& user, bool srgb = true) {
+        const std::pair<int, bool> key{t, srgb};
+        if (auto it = texture_map_.find(key); it != texture_map_.end()) return it->second;
+        int& slot = texture_map_[key];
         slot = -1;
         const tinygltf::Texture& texture = doc_.textures[std::size_t(t)];
         if (texture.source < 0) {
@@ -124,18 +146,52 @@ public:
         const std::vector<std::uint8_t>& encoded = image.image;
         if (ok) ok = decode_image(encoded, result, error);
         if (!ok) {
-            warn(image_label + " cannot be used: " + error + "; " + user + " is drawn without its base colour texture");
+            warn(image_label + " cannot be used: " + error + "; " + user + " is drawn without it");
             return -1;
         }
         if (texture.sampler >= 0) {
             const tinygltf::Sampler& sampler = doc_.samplers[std::size_t(texture.sampler)];
             result.wrap_s = wrap_mode(sampler.wrapS);
             result.wrap_t = wrap_mode(sampler.wrapT);
+            result.min_filter = filter_mode(sampler.minFilter, Filter::linear_mipmap_linear);
+            result.mag_filter = filter_mode(sampler.magFilter, Filter::linear);
         }
-        result.srgb = true;  // only base colour textures are loaded (glTF 2.0 §3.9.2)
+        result.srgb = srgb;  // colour (base colour, emissive) or data (glTF 2.0 §3.9.2, §3.9.3)
         model_.textures.push_back(std::move(result));
         slot = int(model_.textures.size()) - 1;
         return slot;
+    }
+
+    // A textureInfo (glTF 2.0 §5.22): the texture, its texCoord set and KHR_texture_transform,
+    //   uv' = T(offset)·R(rotation)·S(scale)·uv,  R = [cos r, sin r; −sin r, cos r]  (rows; glm is column-major)
+    // whose own texCoord, when given, overrides the textureInfo's. Sets beyond TEXCOORD_1 are
+    // not loaded: a warning, and TEXCOORD_0. (The rotation's sense is the one of the extension's
+    // worked example; docs/model-rendering.md.)
+    int texture_reference(int index, int texcoord, const tinygltf::ExtensionMap& extensions, const std::string& user,
+                          const char* slot, bool srgb, TextureTransform& uv) {
+        uv.texcoord = texcoord;
+        if (const auto ext = extensions.find("KHR_texture_transform"); ext != extensions.end()) {
+            const tinygltf::Value& t = ext->second;  // checked: an object of numbers
+            const auto number = [&](const tinygltf::Value& v, int k, double fallback) {
+                return v.IsArray() && v.ArrayLen() > std::size_t(k) ? v.Get(k).GetNumberAsDouble() : fallback;
+            };
+            const tinygltf::Value& offset = t.Get("offset");
+            const tinygltf::Value& scale = t.Get("scale");
+            const double r = t.Get("rotation").IsNumber() ? t.Get("rotation").GetNumberAsDouble() : 0.0;
+            const float c = float(std::cos(r)), s = float(std::sin(r));
+            const glm::mat3 translation(1, 0, 0, 0, 1, 0, float(number(offset, 0, 0.0)), float(number(offset, 1, 0.0)),
+                                        1);
+            const glm::mat3 rotation(c, -s, 0, s, c, 0, 0, 0, 1);
+            const glm::mat3 scaling(float(number(scale, 0, 1.0)), 0, 0, 0, float(number(scale, 1, 1.0)), 0, 0, 0, 1);
+            uv.matrix = translation * rotation * scaling;
+            if (const tinygltf::Value& set = t.Get("texCoord"); set.IsNumber()) uv.texcoord = set.GetNumberAsInt();
+        }
+        if (uv.texcoord > 1) {
+            warn(user + " samples its " + slot + " with TEXCOORD_" + std::to_string(uv.texcoord) +
+                 "; only TEXCOORD_0 and TEXCOORD_1 are loaded, so it uses TEXCOORD_0");
+            uv.texcoord = 0;
+        }
+        return texture_for(index, user, srgb);
     }
 
     void convert_materials() {
@@ -150,13 +206,31 @@ public:
             material.base_color_factor =
                 glm::vec4(float(factor[0]), float(factor[1]), float(factor[2]), float(factor[3]));
             const std::string user = "material " + quoted_name(material.name);
-            if (pbr.baseColorTexture.index >= 0) {
-                const tinygltf::TextureInfo& base = pbr.baseColorTexture;
-                if (const int texcoord = base.texCoord; texcoord != 0)
-                    warn(user + " samples its base colour with TEXCOORD_" + std::to_string(texcoord) +
-                         "; only TEXCOORD_0 is loaded, so it uses TEXCOORD_0");
-                material.base_color_texture = texture_for(base.index, user);
-            }
+            const auto reference = [&](const auto& info, const char* slot, bool srgb, TextureTransform& uv) {
+                return info.index >= 0
+                           ? texture_reference(info.index, info.texCoord, info.extensions, user, slot, srgb, uv)
+                           : -1;
+            };
+            material.base_color_texture =
+                reference(pbr.baseColorTexture, "baseColorTexture", true, material.base_color_uv);
+            material.metallic_factor = float(pbr.metallicFactor);
+            material.roughness_factor = float(pbr.roughnessFactor);
+            material.metallic_roughness_texture = reference(pbr.metallicRoughnessTexture, "metallicRoughnessTexture",
+                                                            false, material.metallic_roughness_uv);
+            material.normal_texture = reference(source.normalTexture, "normalTexture", false, material.normal_uv);
+            material.normal_scale = float(source.normalTexture.scale);
+            material.occlusion_texture =
+                reference(source.occlusionTexture, "occlusionTexture", false, material.occlusion_uv);
+            material.occlusion_strength = float(source.occlusionTexture.strength);
+            material.emissive_texture = reference(source.emissiveTexture, "emissiveTexture", true, material.emissive_uv);
+            if (source.emissiveFactor.size() == 3)
+                material.emissive_factor = glm::vec3(float(source.emissiveFactor[0]), float(source.emissiveFactor[1]),
+                                                     float(source.emissiveFactor[2]));
+            if (const auto ext = source.extensions.find("KHR_materials_emissive_strength");
+                ext != source.extensions.end())
+                if (const tinygltf::Value& e = ext->second.Get("emissiveStrength"); e.IsNumber())
+                    material.emissive_strength = float(e.GetNumberAsDouble());
+            material.unlit = source.extensions.count("KHR_materials_unlit") != 0;
             const std::string& alpha_mode = source.alphaMode;
             material.alpha_mode = alpha_mode == "MASK"    ? Material::AlphaMode::mask
                                   : alpha_mode == "BLEND" ? Material::AlphaMode::blend
@@ -298,6 +372,24 @@ public:
             const std::vector<float> values = accessors.finite_floats(view);
             mesh.texcoords.resize(vertex_count);
             std::memcpy(mesh.texcoords.data(), values.data(), values.size() * sizeof(float));
+        }
+        if (const int texcoord = attribute("TEXCOORD_1"); texcoord >= 0) {
+            const AccessorView view = accessors.view(texcoord, "TEXCOORD_1" + of);
+            accessors.expect_format(view, {TINYGLTF_TYPE_VEC2},
+                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, true);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.texcoords1.resize(vertex_count);
+            std::memcpy(mesh.texcoords1.data(), values.data(), values.size() * sizeof(float));
+        }
+        if (const int tangent = attribute("TANGENT"); tangent >= 0) {
+            const AccessorView view = accessors.view(tangent, "TANGENT" + of);
+            accessors.expect_format(view, {TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+            same_count(view);
+            const std::vector<float> values = accessors.finite_floats(view);
+            mesh.tangents.resize(vertex_count);
+            std::memcpy(mesh.tangents.data(), values.data(), values.size() * sizeof(float));
         }
         if (const int color = attribute("COLOR_0"); color >= 0) {
             const AccessorView view = accessors.view(color, "COLOR_0" + of);
@@ -530,7 +622,7 @@ public:
     Diagnostics diagnostics_;
     tinygltf::Model doc_;
     std::vector<std::vector<int>> mesh_map_;  // glTF mesh → indices into model_.meshes
-    std::map<int, int> texture_map_;          // glTF texture → index into model_.textures
+    std::map<std::pair<int, bool>, int> texture_map_;  // (glTF texture, sRGB) → index into model_.textures
     std::vector<int> parent_;
 };
 

@@ -4,7 +4,10 @@
 // turn into 0), and a face index out of range is only a warning. The file is read once:
 // tinyobjloader pulls its lines through a stream buffer that checks each line as it hands it
 // over, so that malformed numbers, non-finite values and bad face indices are errors that name
-// the line; tinyobjloader parses and triangulates the lines that pass. Its callback interface
+// the line; tinyobjloader parses and triangulates the lines that pass. Its triangulation of a
+// polygon with more than four corners is ear clipping in the polygon's dominant plane (Debian's
+// build, without the optional earcut), so concave faces come out right, not as a fan that
+// would cover their notches (tested with a concave face in test_model_loading). Its callback interface
 // would not do: the callbacks receive numbers already parsed (and "abc" already 0).
 //
 // OBJ is right-handed and y-up like glTF, with counter-clockwise front faces, so positions and
@@ -438,6 +441,11 @@ private:
         } else {
             mesh.texcoords.emplace_back(0.0f);
         }
+        // Vertex colours, the common extension "v x y z r g b": tinyobjloader keeps them only
+        // when every v line has them (then colors matches vertices), so they are all or nothing.
+        // They become COLOR_0, taken as linear RGB with alpha 1 as glTF's COLOR_0 is.
+        if (attrib.colors.size() == attrib.vertices.size())
+            mesh.colors.emplace_back(attrib.colors[3 * v], attrib.colors[3 * v + 1], attrib.colors[3 * v + 2], 1.0f);
         return it->second;
     }
 
