@@ -21,24 +21,39 @@ void ThreadPool::start_workers() {
     for (int w = 1; w < threads_; ++w) workers_.emplace_back(&ThreadPool::worker_loop, this, w);
 }
 
-void ThreadPool::take_tasks(int worker) {
-    for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < count_;) fn_(task_, i, worker);
+void ThreadPool::take_tasks(std::uint32_t generation, int count, Erased fn, void* task, int worker) {
+    std::uint64_t t = ticket_.load(std::memory_order_acquire);
+    for (;;) {
+        if (std::uint32_t(t >> 32) != generation) return;
+        const int i = static_cast<int>(t & 0xffffffffu);
+        if (i >= count) return;
+        if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel)) continue;
+        fn(task, i, worker);
+        if (completed_.fetch_add(1, std::memory_order_acq_rel) + 1 == count) {
+            std::lock_guard lock(mutex_);  // the caller checks completed_ under it
+            done_.notify_one();
+        }
+        t = ticket_.load(std::memory_order_acquire);
+    }
 }
 
 void ThreadPool::worker_loop(int worker) {
-    std::uint64_t seen = 0;
+    std::uint32_t seen = 0;
     for (;;) {
+        std::uint32_t generation;
+        Erased fn;
+        void* task;
+        int count;
         {
             std::unique_lock lock(mutex_);
             wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
             if (stop_) return;
-            seen = generation_;
+            seen = generation = generation_;
+            fn = fn_;
+            task = task_;
+            count = count_;
         }
-        take_tasks(worker);
-        {
-            std::lock_guard lock(mutex_);
-            if (--busy_ == 0) done_.notify_one();
-        }
+        take_tasks(generation, count, fn, task, worker);
     }
 }
 
@@ -50,19 +65,20 @@ void ThreadPool::run_erased(int count, Erased fn, void* task) {
     }
     std::lock_guard run_lock(run_mutex_);
     if (workers_.empty()) start_workers();
+    std::uint32_t generation;
     {
         std::lock_guard lock(mutex_);
+        generation = ++generation_;
         fn_ = fn;
         task_ = task;
         count_ = count;
-        next_.store(0, std::memory_order_relaxed);
-        busy_ = static_cast<int>(workers_.size());
-        ++generation_;
+        completed_.store(0, std::memory_order_relaxed);
+        ticket_.store(std::uint64_t(generation) << 32, std::memory_order_release);
     }
     wake_.notify_all();
-    take_tasks(0);
+    take_tasks(generation, count, fn, task, 0);
     std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    done_.wait(lock, [&] { return completed_.load(std::memory_order_acquire) == count; });
 }
 
 }  // namespace rk

@@ -38,20 +38,25 @@ private:
     void run_erased(int count, Erased fn, void* task);
     void start_workers();
     void worker_loop(int worker);
-    void take_tasks(int worker);
+    // Takes and runs tasks of run `generation` until none is left (or a newer run began).
+    void take_tasks(std::uint32_t generation, int count, Erased fn, void* task, int worker);
 
     int threads_;
     std::vector<std::thread> workers_;
     std::mutex run_mutex_;  // one run at a time (passes on different threads may share a pool)
     std::mutex mutex_;
     std::condition_variable wake_, done_;
-    std::uint64_t generation_ = 0;
     bool stop_ = false;
-    int busy_ = 0;  // workers still inside the current run
+    // The current run, read by a waking worker under mutex_.
+    std::uint32_t generation_ = 0;
     Erased fn_ = nullptr;
     void* task_ = nullptr;
     int count_ = 0;
-    std::atomic<int> next_{0};
+    // The next task as (generation << 32 | index): a worker that wakes after its run ended
+    // sees another generation and takes nothing, so a run never waits for a worker the
+    // scheduler has not woken yet (on a loaded machine that can take milliseconds).
+    std::atomic<std::uint64_t> ticket_{0};
+    std::atomic<int> completed_{0};  // tasks of the current run finished
 };
 
 }  // namespace rk
