@@ -3,16 +3,29 @@
 //   shader allows) → fragment shading → late depth test → blend unit → colour attachments.
 // Templated on the varyings and the fragment shader, so the shader is inlined into the loop.
 // Each stage below is one function; rasterize_tile only strings them together.
+//
+// Lane-generic shaders (pipeline/shader.h) and depth-only passes take the lane path instead:
+// one function, shade_lanes<L>, written once for a lane type L. With L = float it shades one
+// fragment at a time — the readable reference; with L = Pack it shades eight (two rows of a 4×4
+// block) at once — the path that runs. Both evaluate the same IEEE operations per fragment, so
+// their frames are bit-identical (tests/test_lane_paths.cpp renders every scene both ways);
+// `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes draws
+// recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
+// shading them in any order, or together, leaves the same framebuffer.
 #pragma once
 
 #include "pipeline/binned_draw.h"
 #include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
+#include "raster/pack_pixels.h"
 #include "raster/blend.h"
 #include "raster/coverage.h"
 #include "raster/depth.h"
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cstdlib>
 #include <cstring>
 #include <type_traits>
 
@@ -45,6 +58,7 @@ struct FragmentContext {
     float zmin, zmax;
     bool write_color;  // attachment 0 and the extra ones are written at all
     int extra_color;   // extra colour attachment slots in use (multiple render targets)
+    int width, height; // the framebuffer's size
 };
 
 // GL §17.3.5: with the depth test disabled (or no depth buffer) the test passes and the depth
@@ -61,7 +75,9 @@ FragmentContext make_context(const Framebuffer& fb, const RenderState& st) {
                            std::min(st.raster.viewport.depth_near, st.raster.viewport.depth_far),
                            std::max(st.raster.viewport.depth_near, st.raster.viewport.depth_far),
                            any_color && !std::is_same_v<FS, DepthOnly> && (m.r || m.g || m.b || m.a),
-                           fb.extra_color_count()};
+                           fb.extra_color_count(),
+                           fb.width(),
+                           fb.height()};
 }
 
 // One 2×2 quad of a 4×4 block: its lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1).
@@ -182,6 +198,240 @@ inline void shade_fragments(const FS& fs, const FragmentContext& c, const Triang
     }
 }
 
+// ---- The lane path ------------------------------------------------------------------------------
+
+// Plane::at for lanes: a0 + dadx·dx + dady·dy, in that order.
+template <class L>
+[[gnu::always_inline]] inline L plane_at(const Plane& p, L dx, L dy) {
+    return L(p.a0) + L(p.dadx) * dx + L(p.dady) * dy;
+}
+
+// std::clamp(v, lo, hi) = v < lo ? lo : hi < v ? hi : v, per lane.
+template <class L>
+[[gnu::always_inline]] inline L clamp_lanes(L v, float lo, float hi) {
+    return select(v < L(lo), L(lo), select(L(hi) < v, L(hi), v));
+}
+
+// depth_compare per lane (glDepthFunc, §17.3.5).
+template <class L>
+[[gnu::always_inline]] inline Mask<L> depth_compare_lanes(CompareFunc f, L incoming, L stored) {
+    switch (f) {
+        case CompareFunc::never: return mask_from_bits<L>(0);
+        case CompareFunc::less: return incoming < stored;
+        case CompareFunc::equal: return incoming == stored;
+        case CompareFunc::lequal: return incoming <= stored;
+        case CompareFunc::greater: return incoming > stored;
+        case CompareFunc::notequal: return incoming != stored;
+        case CompareFunc::gequal: return incoming >= stored;
+        case CompareFunc::always: return mask_from_bits<L>(~0u);
+    }
+    return mask_from_bits<L>(0);
+}
+
+// The pixels of lane group g of the 4×4 block at (bx, by): 16 groups of one pixel (row-major)
+// for L = float, 2 groups of two rows for L = Pack. Lane i of the group is block pixel
+// p = g·width + i, at (bx + p mod 4, by + p div 4) — bit p of the block's coverage mask.
+template <class L>
+struct LaneGroup {
+    static constexpr int width = lane_width<L>;
+    static constexpr int count = 16 / width;
+    int bx, by, g;
+    int x(int i) const { return bx + ((g * width + i) & 3); }
+    int y(int i) const { return by + ((g * width + i) >> 2); }
+    unsigned bits(std::uint16_t mask) const { return (mask >> (g * width)) & ((1u << width) - 1u); }
+    // Pixel centres x + ½, y + ½ per lane.
+    L centre_x() const {
+        if constexpr (width == 1)
+            return float(x(0)) + 0.5f;
+        else
+            return (L(float(bx)) + select(lane_index() < L(4.0f), lane_index(), lane_index() - L(4.0f))) + L(0.5f);
+    }
+    L centre_y() const {
+        if constexpr (width == 1)
+            return float(y(0)) + 0.5f;
+        else
+            return (L(float(by + 2 * g)) + select(lane_index() < L(4.0f), L(0.0f), L(1.0f))) + L(0.5f);
+    }
+    template <class T>
+    T* row_at(Image2D<T>& image, int row) const {
+        return image.row(by + width / 4 * g + row) + bx;
+    }
+    // A depth-buffer value per lane, and its write where `m` is set.
+    L load(Image2D<float>& image) const {
+        if constexpr (width == 1)
+            return image.at(x(0), y(0));
+        else
+            return Pack::load_rows(row_at(image, 0), row_at(image, 1));
+    }
+    void store(Image2D<float>& image, Mask<L> m, L v, L old) const {
+        if constexpr (width == 1) {
+            if (m) image.at(x(0), y(0)) = v;
+        } else {
+            if (any(m)) select(m, v, old).store_rows(row_at(image, 0), row_at(image, 1));
+        }
+    }
+};
+
+// One lane of a LaneOut as a FragmentOut, for the per-fragment colour output.
+template <class L>
+FragmentOut fragment_out(const LaneOut<L>& out, int i) {
+    FragmentOut o;
+    o.color0 = lane(out.color0, i);
+    o.color1 = lane(out.color1, i);
+    for (int k = 0; k < max_extra_draw_buffers; ++k) o.extra_color[k] = lane(out.extra_color[k], i);
+    return o;
+}
+
+// The blend path's expression for lanes (blend_float_path for a specialised path, GL's
+// equation with the state's factors written out).
+template <BlendPath P, class V4, class L>
+[[gnu::always_inline]] inline V4 blend_lanes(const V4& s, const V4& d) {
+    if constexpr (P == BlendPath::replace)
+        return s;
+    else if constexpr (P == BlendPath::additive)
+        return s * L(1.0f) + d * L(1.0f);
+    else if constexpr (P == BlendPath::premultiplied_over)
+        return s * L(1.0f) + d * (L(1.0f) - s.w);
+    else
+        return s * s.w + d * (L(1.0f) - s.w);
+}
+
+// Whether eight lanes can write their colour through the packs: a specialised blend path into a
+// float or RGBA8 target, no extra draw buffers. Decided once per tile (packed_output below).
+template <BlendPath P>
+bool packed_output(const FragmentContext& c) {
+    return P != BlendPath::general && c.extra_color == 0 && (c.fb.color || (c.fb.color8 && !c.fb.srgb8));
+}
+
+// Stage: colour output of the live lanes (`bits`) of a group: through the packs when `Packed`
+// (packed_output holds), else lane by lane with write_color, the one-fragment stage. The two are
+// separate instantiations so that the packed one keeps the lanes' outputs in registers.
+template <BlendPath P, bool Packed, class L>
+[[gnu::always_inline]] inline void write_color_lanes(const FragmentContext& c, const LaneGroup<L>& grp, unsigned bits,
+                                                     const LaneOut<L>& out) {
+    if constexpr (std::is_same_v<L, Pack> && P != BlendPath::general && Packed) {
+        {
+            const PackMask live = PackMask::from_bits(bits);
+            if (c.fb.color) {
+                glm::vec4* r0 = grp.row_at(*c.fb.color, 0);
+                glm::vec4* r1 = grp.row_at(*c.fb.color, 1);
+                const PackRgba d = load_rgba_rows(r0, r1);
+                const PackRgba v = blend_lanes<P, PackRgba, Pack>(out.color0, d);
+                store_rgba_rows(r0, r1, bits == 0xffu ? v : select<Pack>(live, v, d));
+            } else {
+                Rgba8* r0 = grp.row_at(*c.fb.color8, 0);
+                Rgba8* r1 = grp.row_at(*c.fb.color8, 1);
+                // blend_unorm8_path: clamp the source to [0, 1] (glm::clamp: min(max(x, 0), 1)),
+                // decode the destination, blend, encode.
+                const auto clamp01 = [](Pack x) { return min(max(x, Pack(0.0f)), Pack(1.0f)); };
+                const PackRgba s(clamp01(out.color0.x), clamp01(out.color0.y), clamp01(out.color0.z),
+                                 clamp01(out.color0.w));
+                const PackRgba d = load_rgba8_rows(r0, r1);
+                const PackRgba v = P == BlendPath::replace ? s : blend_lanes<P, PackRgba, Pack>(s, d);
+                store_rgba8_rows(r0, r1, bits == 0xffu ? v : select<Pack>(live, v, d));
+            }
+            return;
+        }
+    }
+    for (unsigned b = bits; b; b &= b - 1) {
+        const int i = std::countr_zero(b);
+        write_color<P>(c, grp.x(i), grp.y(i), fragment_out(out, i));
+    }
+}
+
+// One group of lanes of a block through the whole fragment stage: position and depth, early
+// depth test (when the shader allows), interpolation, shading, discard, late depth test, colour.
+// Each step is the one-fragment stage's, per lane.
+template <class V, class FS, BlendPath P, bool Packed, class L>
+[[gnu::always_inline]] inline void shade_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
+                                               const Plane* planes, const LaneGroup<L>& grp, unsigned bits,
+                                               PassStats& stats) {
+    constexpr bool depth_only = std::is_same_v<FS, DepthOnly>;
+    constexpr bool late_depth = !depth_only && (may_discard<FS>() || writes_depth<FS>());
+    Mask<L> live = mask_from_bits<L>(bits);
+    const L cx = grp.centre_x(), cy = grp.centre_y();
+    const L dx = cx - L(t.ref_x), dy = cy - L(t.ref_y);
+    // TriangleSetup::depth_at, then the clamp to the depth range.
+    const L d = plane_at(t.z, dx, dy);
+    L z = clamp_lanes(select(d < L(t.z_min), L(t.z_min), select(d > L(t.z_max), L(t.z_max), d)) + L(t.z_offset),
+                      c.zmin, c.zmax);
+    if constexpr (!late_depth) {
+        if (c.depth_test) {
+            const L stored = grp.load(*c.fb.depth);
+            const Mask<L> pass = live & depth_compare_lanes(c.state.depth.func, z, stored);
+            if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
+            const unsigned passed = mask_bits(pass);
+            stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
+            bits = passed;
+            live = pass;
+            if (!bits) return;
+        }
+    }
+    if constexpr (depth_only) {
+        return;
+    } else {
+        Lanes<V, L> in;
+        const L inv_w = plane_at(t.inv_w, dx, dy);
+        if constexpr (0 < varying_count<V>) {
+            using LV = LaneVaryings<V, L>;
+            static_assert(sizeof(LV) == varying_count<V> * sizeof(L), "lane varyings must be the floats of V as L");
+            const L w = L(1.0f) / inv_w;
+            L f[varying_count<V>];
+            for (int k = 0; k < varying_count<V>; ++k) {
+                f[k] = plane_at(planes[k], dx, dy);
+                if (interpolation_of<V>(k) == Interpolation::smooth) f[k] = f[k] * w;
+            }
+            std::memcpy(static_cast<void*>(&in.v), f, sizeof(LV));
+        }
+        in.frag_coord = Vec4<L>(cx, cy, z, inv_w);
+        in.front_facing = t.front_facing;
+        LaneOut<L> out;
+        out.depth = z;
+        fs(in, out);
+        stats.fragments_shaded += static_cast<unsigned>(std::popcount(bits));
+        if constexpr (may_discard<FS>()) {
+            live = live & !out.discarded;
+            bits = mask_bits(live);
+            if (!bits) return;
+        }
+        if constexpr (late_depth) {
+            if constexpr (writes_depth<FS>()) z = clamp_lanes(out.depth, c.zmin, c.zmax);
+            if (c.depth_test) {
+                const L stored = grp.load(*c.fb.depth);
+                const Mask<L> pass = live & depth_compare_lanes(c.state.depth.func, z, stored);
+                if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
+                const unsigned passed = mask_bits(pass);
+                stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
+                bits = passed;
+                if (!bits) return;
+            }
+        }
+        if (!c.write_color) return;
+        write_color_lanes<P, Packed, L>(c, grp, bits, out);
+        stats.fragments_written += static_cast<unsigned>(std::popcount(bits));
+    }
+}
+
+// A covered 4×4 block through the lane path. The wide instantiation needs the whole block inside
+// the framebuffer (it reads and writes two rows of four); a block on a framebuffer edge that is
+// not a multiple of 4 takes the reference instantiation, which gives the same result.
+template <class V, class FS, BlendPath P, bool Packed, class L>
+inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
+                              int bx, int by, std::uint16_t mask, PassStats& stats) {
+    if constexpr (!std::is_same_v<L, float>) {
+        if (bx + block_size > c.width || by + block_size > c.height) {
+            shade_block_lanes<V, FS, P, false, float>(fs, c, t, planes, bx, by, mask, stats);
+            return;
+        }
+    }
+    for (int g = 0; g < LaneGroup<L>::count; ++g) {
+        const LaneGroup<L> grp{bx, by, g};
+        const unsigned bits = grp.bits(mask);
+        if (bits) shade_lanes<V, FS, P, Packed, L>(fs, c, t, planes, grp, bits, stats);
+    }
+}
+
+
 // A covered 4×4 block (coverage `mask`, bit 4·row + column) as four 2×2 quads.
 template <class V, class FS, BlendPath P>
 inline void shade_block(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes, int bx,
@@ -209,7 +459,21 @@ inline void shade_block(const FS& fs, const FragmentContext& c, const TriangleSe
 
 }  // namespace detail
 
-template <class V, class FS, BlendPath P = BlendPath::general>
+// Whether draws recorded from now on take the reference (one-fragment) instantiation of the lane
+// path; false unless RASTERKIT_REFERENCE_LANES=1 is set in the environment.
+inline std::atomic<bool>& reference_lanes_flag() {
+    static std::atomic<bool> flag{[] {
+        const char* e = std::getenv("RASTERKIT_REFERENCE_LANES");
+        return e && e[0] == '1';
+    }()};
+    return flag;
+}
+inline void set_reference_lanes(bool on) { reference_lanes_flag().store(on); }
+inline bool reference_lanes() { return reference_lanes_flag().load(); }
+
+// The tile function of a draw. L is the lane type of the lane path (used when FS is lane-generic
+// or DepthOnly): Pack runs, float is the reference.
+template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack>
 void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRect& tile,
                     const std::uint32_t* triangle_ids, std::size_t count, PassStats& stats) {
     const FS& fs = *static_cast<const FS*>(draw.fragment_shader.get());
@@ -217,14 +481,43 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
     // Counted on this function's stack and added once at the end, so the counters can live in
     // registers in the loops below.
     PassStats local;
-    for (std::size_t n = 0; n < count; ++n) {
-        const TriangleSetup& t = draw.triangles[triangle_ids[n]];
-        const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
-        rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
-            detail::shade_block<V, FS, P>(fs, ctx, t, planes, bx, by, mask, local);
-        });
-    }
+    const auto run = [&](auto packed) {
+        for (std::size_t n = 0; n < count; ++n) {
+            const TriangleSetup& t = draw.triangles[triangle_ids[n]];
+            const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
+            rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
+                if constexpr (LaneShader<FS, V> || std::is_same_v<FS, DepthOnly>)
+                    detail::shade_block_lanes<V, FS, P, decltype(packed)::value, L>(fs, ctx, t, planes, bx, by, mask,
+                                                                                   local);
+                else
+                    detail::shade_block<V, FS, P>(fs, ctx, t, planes, bx, by, mask, local);
+            });
+        }
+    };
+    if (std::is_same_v<L, Pack> && detail::packed_output<P>(ctx))
+        run(std::true_type{});
+    else
+        run(std::false_type{});
     stats += local;
+}
+
+// The tile function for a draw with blend path `path`, chosen once per draw: the wide lane
+// path, or its reference instantiation when reference_lanes() is set.
+template <class V, class FS, BlendPath P>
+BinnedDraw::TileFunction tile_function_for() {
+    if (reference_lanes()) return &rasterize_tile<V, FS, P, float>;
+    return &rasterize_tile<V, FS, P, Pack>;
+}
+template <class V, class FS>
+BinnedDraw::TileFunction tile_function(BlendPath path) {
+    switch (path) {
+        case BlendPath::replace: return tile_function_for<V, FS, BlendPath::replace>();
+        case BlendPath::additive: return tile_function_for<V, FS, BlendPath::additive>();
+        case BlendPath::premultiplied_over: return tile_function_for<V, FS, BlendPath::premultiplied_over>();
+        case BlendPath::alpha_over: return tile_function_for<V, FS, BlendPath::alpha_over>();
+        case BlendPath::general: break;
+    }
+    return tile_function_for<V, FS, BlendPath::general>();
 }
 
 }  // namespace rk

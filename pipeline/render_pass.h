@@ -79,16 +79,8 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     d->state = resolve(state);
     d->varying_count = varying_count<V>;
     d->fragment_shader = std::make_shared<const FS>(fs);
-    // One fragment stage per blend path, picked here once for the whole draw.
-    switch (fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general) {
-        case BlendPath::replace: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::replace>; break;
-        case BlendPath::additive: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::additive>; break;
-        case BlendPath::premultiplied_over:
-            d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::premultiplied_over>;
-            break;
-        case BlendPath::alpha_over: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::alpha_over>; break;
-        case BlendPath::general: d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::general>; break;
-    }
+    // One fragment stage per blend path (and lane type), picked here once for the whole draw.
+    d->rasterize_tile = tile_function<V, FS>(fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general);
     run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), *d,
                        stats_);
     bin_triangles(*d, tiles_x_, tiles_y_);

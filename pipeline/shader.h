@@ -22,19 +22,27 @@
 //     static constexpr bool may_discard = true;   // it may call out.discard()
 //     static constexpr bool writes_depth = true;  // it sets out.depth (gl_FragDepth)
 //
-// Lane-generic shaders (the decided interface for the SIMD fragment paths, docs/performance.md;
-// the two forms above stay supported unchanged, so shaders written today keep working):
+// Lane-generic shaders (the SIMD fragment paths, docs/performance.md; the two forms above stay
+// supported unchanged, so shaders written before keep working through the one-fragment path):
 //     template <class L>  // L = float: one fragment, the readable reference; L = rk::Pack: 8 lanes
 //     void operator()(const Lanes<V, L>& in, LaneOut<L>& out) const;
-// Lanes<V, L> has every varying float as an L (in.v.color.r is an L), frag_coord as Vec4<L> and
-// front_facing; LaneOut<L> has color0, color1, extra_color[i] as Vec4<L>, depth as L and
-// discard(Mask<L>). Porting a per-fragment shader is mechanical: float → L, glm::vec3 → Vec3<L>
-// (dot, normalize, max, min, mix, clamp, sampling functions exist for both), a branch on a
-// per-fragment value → select(mask, a, b). Both instantiations do the same IEEE operations in
-// the same order (no contraction), so tests compare them bit for bit.
+// Their varyings are a class template instantiated on float,
+//     template <class L> struct ColorVaryingsOf { Vec3<L> color; };
+//     using ColorVaryings = ColorVaryingsOf<float>;            // Vec3<float> is glm::vec3
+// so that Lanes<V, L>::v is the same struct with every float an L (in.v.color.x is an L).
+// Lanes<V, L> also has frag_coord as Vec4<L> and front_facing; LaneOut<L> has color0, color1,
+// extra_color[i] as Vec4<L>, depth as L and discard(Mask<L>). Porting a per-fragment shader is
+// mechanical: float → L, glm::vec3 → Vec3<L> (dot, normalize, max, min, mix, clamp and the
+// samplers exist for both; for L = float they are glm's own), a branch on a per-fragment value
+// → select(mask, a, b). Both instantiations do the same IEEE operations in the same order (no
+// contraction), so they agree bit for bit (tests/test_lane_paths.cpp). The wide one runs the
+// shader on all eight lanes of two block rows, also on lanes that are not covered (their results
+// are dropped), so a lane shader must not have side effects.
 #pragma once
 
 #include "raster/clip.h"
+#include "raster/lane_vector.h"
+#include "raster/pack.h"
 
 #include <glm/glm.hpp>
 
@@ -148,6 +156,49 @@ constexpr bool writes_depth() {
     if constexpr (requires { FS::writes_depth; }) return FS::writes_depth;
     return false;
 }
+
+// ---- Lane-generic shaders ------------------------------------------------------------------------
+
+// V's varyings with every float an L: V = T<float> gives T<L>; NoVaryings stays empty.
+template <class V, class L>
+struct RebindVaryings {};
+template <template <class> class T, class L>
+struct RebindVaryings<T<float>, L> {
+    using type = T<L>;
+};
+template <class L>
+struct RebindVaryings<NoVaryings, L> {
+    using type = NoVaryings;
+};
+template <class V, class L>
+using LaneVaryings = typename RebindVaryings<V, L>::type;
+
+template <class V, class L>
+struct Lanes {
+    LaneVaryings<V, L> v;
+    Vec4<L> frag_coord;  // gl_FragCoord per lane: (x + ½, y + ½, z_w, 1/w_clip)
+    bool front_facing;   // gl_FrontFacing (one triangle per call)
+};
+
+template <class L>
+struct LaneOut {
+    Vec4<L> color0 = Vec4<L>(L(0.0f));
+    Vec4<L> color1 = Vec4<L>(L(0.0f));
+    Vec4<L> extra_color[max_extra_draw_buffers] = {Vec4<L>(L(0.0f)), Vec4<L>(L(0.0f)), Vec4<L>(L(0.0f))};
+    L depth = L(0.0f);  // gl_FragDepth, initialised to gl_FragCoord.z
+    Mask<L> discarded = mask_from_bits<L>(0);
+    void discard(Mask<L> m) { discarded = discarded | m; }
+};
+
+// A fragment shader is lane-generic when both instantiations can be called.
+template <class V>
+concept RebindableVaryings = requires { typename LaneVaryings<V, float>; };
+template <class FS, class V>
+concept LaneShader = RebindableVaryings<V> && requires(const FS& fs, const Lanes<V, float>& in1, LaneOut<float>& out1,
+                              const Lanes<V, Pack>& in8, LaneOut<Pack>& out8) {
+    fs(in1, out1);
+    fs(in8, out8);
+};
 
 // The fragment shader of depth-only passes (shadow maps). With it the pipeline does not
 // interpolate varyings or run any shading at all — only coverage and the depth test/write —

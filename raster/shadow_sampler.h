@@ -20,9 +20,12 @@
 
 #include "raster/depth.h"
 #include "raster/image.h"
+#include "raster/pack.h"
 #include "raster/texture.h"
 
 #include <glm/glm.hpp>
+
+#include <cstring>
 
 namespace rk {
 
@@ -58,6 +61,105 @@ inline float texture_shadow(const Image2D<float>& map, const ShadowSampler& s, g
     float r = 0.0f;
     for (int k = 0; k < 4; ++k) r += f.weight[k] * shadow_compare(s.compare_func, str.z, fetch_texel(map, f.texel[k], s.border_depth));
     return r;
+}
+
+// ---- The sampler compiled for one state (as llvmpipe compiles its samplers) ----------------------
+
+// A ShadowSampler whose filter, wraps and compare function are template arguments: a shader
+// that holds one gets texture_shadow with no run-time switch on the state (only the border
+// depth stays a value). Its lookups equal texture_shadow with runtime() bit for bit.
+template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
+struct FixedShadowSampler {
+    static_assert(F == Filter::nearest || F == Filter::linear, "a shadow map has one level");
+    float border_depth = 1.0f;
+    ShadowSampler runtime() const { return ShadowSampler{F, WrapS, WrapT, Func, border_depth}; }
+};
+
+// One fragment: texture_shadow with the constant state (the switches fold away when inlined).
+template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
+[[gnu::always_inline]] inline float texture_shadow(const Image2D<float>& map,
+                                                   const FixedShadowSampler<F, WrapS, WrapT, Func>& s, float u,
+                                                   float v, float d_ref) {
+    return texture_shadow(map, s.runtime(), glm::vec3(u, v, d_ref));
+}
+
+namespace detail {
+
+// texel_floor per lane: ⌊u⌋, clamped to ±2^30 (NaN → −2^30).
+inline PackInt texel_floor(Pack u) {
+    constexpr float limit = 1073741824.0f;
+    const Pack f = floor(u);
+    return select(f >= Pack(limit), PackInt(1 << 30), select(f > Pack(-limit), to_int(f), PackInt(-(1 << 30))));
+}
+
+// wrap_texel per lane; the clamps in int lanes, the modular wraps lane by lane.
+template <Wrap W>
+inline PackInt wrap_texel(PackInt i, int size) {
+    if constexpr (W == Wrap::clamp_to_edge) {
+        return min(max(i, PackInt(0)), PackInt(size - 1));
+    } else if constexpr (W == Wrap::clamp_to_border) {
+        return min(max(i, PackInt(-1)), PackInt(size));
+    } else {
+        alignas(32) int t[pack_width];
+        for (int k = 0; k < pack_width; ++k) t[k] = rk::wrap_texel(W, i[k], size);
+        PackInt r;
+        std::memcpy(&r, t, sizeof r);
+        return r;
+    }
+}
+
+// fetch_texel per lane: the texel at (i, j), or the border depth outside the level.
+template <Wrap WrapS, Wrap WrapT>
+inline Pack fetch_texel(const Image2D<float>& map, PackInt i, PackInt j, float border) {
+    if constexpr (WrapS == Wrap::clamp_to_border || WrapT == Wrap::clamp_to_border) {
+        const PackMask inside = !(i < PackInt(0)) & !(j < PackInt(0)) & (i < PackInt(map.width)) &
+                                (j < PackInt(map.height));
+        const PackInt index = select(inside, j * PackInt(map.width) + i, PackInt(0));
+        return gather(map.texels.data(), index, inside, Pack(border));
+    } else {
+        return gather(map.texels.data(), j * PackInt(map.width) + i, PackMask::from_bits(0xffu), Pack(border));
+    }
+}
+
+}  // namespace detail
+
+// Eight fragments: texture_shadow's arithmetic per lane, the state fixed at compile time.
+template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
+inline Pack texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, WrapS, WrapT, Func>& s, Pack u,
+                           Pack v, Pack d_ref) {
+    const auto compare = [&](Pack d_t) {
+        if constexpr (Func == CompareFunc::never) return Pack(0.0f);
+        else if constexpr (Func == CompareFunc::always) return Pack(1.0f);
+        else {
+            PackMask m;
+            if constexpr (Func == CompareFunc::less) m = d_ref < d_t;
+            if constexpr (Func == CompareFunc::equal) m = d_ref == d_t;
+            if constexpr (Func == CompareFunc::lequal) m = d_ref <= d_t;
+            if constexpr (Func == CompareFunc::greater) m = d_ref > d_t;
+            if constexpr (Func == CompareFunc::notequal) m = d_ref != d_t;
+            if constexpr (Func == CompareFunc::gequal) m = d_ref >= d_t;
+            return select(m, Pack(1.0f), Pack(0.0f));
+        }
+    };
+    const Pack w(static_cast<float>(map.width)), h(static_cast<float>(map.height));
+    if constexpr (F == Filter::nearest) {
+        const PackInt i = detail::wrap_texel<WrapS>(detail::texel_floor(u * w), map.width);
+        const PackInt j = detail::wrap_texel<WrapT>(detail::texel_floor(v * h), map.height);
+        return compare(detail::fetch_texel<WrapS, WrapT>(map, i, j, s.border_depth));
+    } else {
+        const Pack x = u * w - Pack(0.5f), y = v * h - Pack(0.5f);
+        const PackInt iu = detail::texel_floor(x), iv = detail::texel_floor(y);
+        const Pack alpha = x - floor(x), beta = y - floor(y);
+        const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width), i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
+        const PackInt j0 = detail::wrap_texel<WrapT>(iv, map.height), j1 = detail::wrap_texel<WrapT>(iv + 1, map.height);
+        const Pack one(1.0f);
+        Pack r(0.0f);
+        r = r + ((one - alpha) * (one - beta)) * compare(detail::fetch_texel<WrapS, WrapT>(map, i0, j0, s.border_depth));
+        r = r + (alpha * (one - beta)) * compare(detail::fetch_texel<WrapS, WrapT>(map, i1, j0, s.border_depth));
+        r = r + ((one - alpha) * beta) * compare(detail::fetch_texel<WrapS, WrapT>(map, i0, j1, s.border_depth));
+        r = r + (alpha * beta) * compare(detail::fetch_texel<WrapS, WrapT>(map, i1, j1, s.border_depth));
+        return r;
+    }
 }
 
 // Percentage-closer filtering (Reeves, Salesin & Cook 1987) with an n×n kernel: the fraction of

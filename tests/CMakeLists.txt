@@ -35,10 +35,12 @@ foreach(script ${CLI_TESTS})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# Coverage is checked on the benchmark's W3 triangles against GL.
-if(TARGET test_coverage)
-  target_link_libraries(test_coverage PRIVATE rasterkit_bench)
-endif()
+# Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads.
+foreach(t test_coverage test_lane_paths)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE rasterkit_bench)
+  endif()
+endforeach()
 # The CLI's depth-oracle test runs the real executable.
 if(TARGET test_cli_depth_oracle)
   target_compile_definitions(test_cli_depth_oracle PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")

@@ -1,8 +1,8 @@
 #include "bench/workloads.h"
 
 #include "bench/workload_geometry.h"
+#include "bench/workload_shaders.h"
 #include "pipeline/render_pass.h"
-#include "raster/shadow_sampler.h"
 
 #include <cmath>
 #include <cstdio>
@@ -97,14 +97,7 @@ std::vector<Measurement> make_w0(int threads) {
 }
 
 // ---- W1: 16 full-screen premultiplied quads, dst = src + dst·(1 − src.a).
-struct FullScreenVS {
-    using Varyings = NoVaryings;
-    void operator()(const glm::vec2& p, VertexOut<NoVaryings>& out) const { out.position = glm::vec4(p, 0.0f, 1.0f); }
-};
-struct ConstantColorFS {
-    glm::vec4 color;
-    void operator()(const NoVaryings&, const FragmentIn&, FragmentOut& out) const { out.color0 = color; }
-};
+
 
 template <class Texel>
 std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_mean) {
@@ -140,22 +133,7 @@ std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_me
 }
 
 // ---- W2 and W3: identity-MVP colour triangles, depth LESS with writes.
-struct ColorVaryings {
-    glm::vec3 color;
-};
-struct MvpColorVS {
-    using Varyings = ColorVaryings;
-    glm::mat4 mvp{1.0f};  // identity, but a real 4×4 transform per vertex
-    void operator()(const ColorVertex& v, VertexOut<ColorVaryings>& out) const {
-        out.position = mvp * glm::vec4(v.position, 1.0f);
-        out.varyings.color = v.color;
-    }
-};
-struct ColorFS {
-    void operator()(const ColorVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        out.color0 = glm::vec4(in.color, 1.0f);
-    }
-};
+
 
 RenderState depth_less() {
     RenderState s;
@@ -194,40 +172,7 @@ std::vector<Measurement> make_triangles(int threads, const char* id, std::shared
 }
 
 // ---- W4: shadow pass into a 2048² depth texture, then the lit, shadowed camera pass.
-struct LightVS {
-    using Varyings = NoVaryings;
-    glm::mat4 light;
-    void operator()(const TerrainVertex& v, VertexOut<NoVaryings>& out) const {
-        out.position = light * glm::vec4(v.position, 1.0f);
-    }
-};
-struct TerrainVaryings {
-    glm::vec3 normal;
-    glm::vec3 shadow;  // the light's window coordinates (s, t, depth)
-};
-struct TerrainVS {
-    using Varyings = TerrainVaryings;
-    glm::mat4 camera, light;
-    void operator()(const TerrainVertex& v, VertexOut<TerrainVaryings>& out) const {
-        const glm::vec4 p(v.position, 1.0f);
-        const glm::vec4 lc = light * p;
-        out.varyings.normal = v.normal;
-        out.varyings.shadow = glm::vec3(lc) / lc.w * 0.5f + 0.5f;
-        out.position = camera * p;
-    }
-};
-struct TerrainFS {
-    const Image2D<float>* map;
-    ShadowSampler sampler;
-    glm::vec3 light_dir;
-    void operator()(const TerrainVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        const glm::vec3 n = glm::normalize(in.normal);
-        const float ndl = std::max(glm::dot(n, light_dir), 0.0f);
-        const float lit =
-            texture_shadow(*map, sampler, glm::vec3(in.shadow.x, in.shadow.y, in.shadow.z - w4_shadow_bias));
-        out.color0 = glm::vec4(glm::vec3(0.55f, 0.70f, 0.40f) * (0.15f + 0.85f * ndl * lit), 1.0f);
-    }
-};
+
 
 std::vector<Measurement> make_w4(int threads) {
     auto terrain = std::make_shared<Terrain>(w4_terrain());
@@ -236,7 +181,7 @@ std::vector<Measurement> make_w4(int threads) {
     auto light_pass = std::make_shared<RenderPass>(Framebuffer{nullptr, map.get()}, threads);
     auto camera_pass = std::make_shared<RenderPass>(target->fb(), threads);
     const double triangles = double(terrain->indices.size() / 3);
-    constexpr std::uint64_t camera_fragments = 1774909;
+    static constexpr std::uint64_t camera_fragments = 1774909;
 
     const auto shadow_frame = [light_pass, terrain] {
         light_pass->clear_depth(1.0f);
@@ -248,12 +193,7 @@ std::vector<Measurement> make_w4(int threads) {
     std::vector<Measurement> out;
     const char* names[2] = {"pcf2x2", "nearest"};
     const glm::dvec4 want_means[2] = {{0.21789, 0.27732, 0.15847, 0.85596}, {0.21793, 0.27736, 0.15849, 0.85596}};
-    for (int f = 0; f < 2; ++f) {
-        ShadowSampler sampler;
-        sampler.filter = f == 0 ? Filter::linear : Filter::nearest;
-        sampler.wrap_s = sampler.wrap_t = Wrap::clamp_to_edge;
-        sampler.compare_func = CompareFunc::lequal;
-        const TerrainFS fs{map.get(), sampler, terrain->light_dir};
+    const auto add = [&](int f, const auto& fs) {
         const auto camera_frame = [camera_pass, terrain, fs] {
             camera_pass->clear(glm::vec4(0.0f), 1.0f);
             camera_pass->draw(
@@ -304,7 +244,9 @@ std::vector<Measurement> make_w4(int threads) {
         out.push_back(both);
         out.push_back(shadow);
         out.push_back(camera);
-    }
+    };
+    add(0, TerrainFS<TerrainShadowSampler<Filter::linear>>{map.get(), {}, terrain->light_dir});
+    add(1, TerrainFS<TerrainShadowSampler<Filter::nearest>>{map.get(), {}, terrain->light_dir});
     return out;
 }
 

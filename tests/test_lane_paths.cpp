@@ -1,0 +1,177 @@
+// The wide lane path (eight fragments per Pack) against its reference instantiation (one
+// fragment per call): every built-in scene's every named frame, the loaded models and the
+// benchmark workloads rendered both ways (set_reference_lanes), every channel compared bit for
+// bit. Sizes that are not multiples of 4 put blocks on the framebuffer's edge, which the wide
+// path hands to the reference one.
+#include "bench/workload_shaders.h"
+#include "pipeline/render_pass.h"
+#include "scenes/model.h"
+#include "scenes/model_scene.h"
+#include "scenes/scene.h"
+
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <functional>
+#include <string>
+
+using namespace rk;
+using namespace rk::bench;
+
+namespace {
+
+template <class T>
+bool same_bits(const Image2D<T>& a, const Image2D<T>& b) {
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.texels.data(), b.texels.data(), a.texels.size() * sizeof(T)) == 0;
+}
+
+// Renders with the reference instantiation and with the wide one (the flag is read when a draw
+// is recorded) and restores the default.
+template <class F>
+auto both_ways(F render) {
+    set_reference_lanes(true);
+    auto reference = render();
+    set_reference_lanes(false);
+    auto wide = render();
+    return std::make_pair(std::move(reference), std::move(wide));
+}
+
+void check_frames_equal(const RenderedFrame& reference, const RenderedFrame& wide) {
+    CHECK(same_bits(reference.color, wide.color));
+    CHECK(same_bits(reference.depth, wide.depth));
+    REQUIRE(reference.aovs.size() == wide.aovs.size());
+    for (std::size_t i = 0; i < reference.aovs.size(); ++i) {
+        INFO("AOV " << reference.aovs[i].first);
+        CHECK(reference.aovs[i].first == wide.aovs[i].first);
+        CHECK(same_bits(reference.aovs[i].second, wide.aovs[i].second));
+    }
+    CHECK(reference.total().fragments_shaded == wide.total().fragments_shaded);
+    CHECK(reference.total().fragments_written == wide.total().fragments_written);
+    CHECK(reference.total().fragments_depth_rejected == wide.total().fragments_depth_rejected);
+}
+
+}  // namespace
+
+TEST_CASE("the switch selects different instantiations") {
+    set_reference_lanes(true);
+    const auto reference = tile_function<ColorVaryings, ColorFS>(BlendPath::replace);
+    set_reference_lanes(false);
+    const auto wide = tile_function<ColorVaryings, ColorFS>(BlendPath::replace);
+    CHECK((reference != wide));
+    CHECK(!reference_lanes());
+}
+
+TEST_CASE("every built-in scene's frames: wide lanes equal the reference bit for bit") {
+    for (const auto& scene : builtin_scenes()) {
+        for (const NamedItem& frame : scene->frames()) {
+            for (const auto [w, h] : {std::pair{130, 98}, std::pair{256, 256}}) {
+                INFO(scene->name() << " " << frame.name << " " << w << "x" << h);
+                FrameRequest request;
+                request.frame = frame.name;
+                request.width = w, request.height = h;
+                request.threads = 2;
+                const auto [reference, wide] = both_ways([&] { return scene->render(request); });
+                check_frames_equal(reference, wide);
+            }
+        }
+    }
+}
+
+TEST_CASE("loaded models: wide lanes equal the reference bit for bit") {
+    for (const char* file : {"hierarchy.gltf", "primitives.gltf", "textured.glb", "panel.obj"}) {
+        INFO(file);
+        const Model model = load_model(std::string(RASTERKIT_SOURCE_DIR) + "/tests/data/models/" + file);
+        ModelRenderOptions options;
+        options.albedo_aov = true;
+        const ModelScene scene(model, options);
+        FrameRequest request;
+        request.width = 130, request.height = 98;
+        const auto [reference, wide] = both_ways([&] { return scene.render(request); });
+        check_frames_equal(reference, wide);
+    }
+}
+
+namespace {
+
+// The benchmark's W1: 16 premultiplied quads, at any size, into RGBA32F or RGBA8.
+template <class Texel>
+Image2D<Texel> render_w1(int w, int h) {
+    Image2D<Texel> image(w, h, Texel{});
+    Framebuffer fb;
+    if constexpr (std::is_same_v<Texel, Rgba8>)
+        fb.color8 = &image;
+    else
+        fb.color = &image;
+    RenderPass pass(fb, 2);
+    const std::vector<glm::vec2> quad = w1_quad();
+    RenderState state;
+    state.blend.enabled = true;
+    state.blend.src_factor_rgb = state.blend.src_factor_alpha = BlendFactor::one;
+    state.blend.dst_factor_rgb = state.blend.dst_factor_alpha = BlendFactor::one_minus_src_alpha;
+    for (int i = 0; i < 16; ++i)
+        pass.draw(std::span<const glm::vec2>(quad), {}, FullScreenVS{}, ConstantColorFS{w1_color(i)}, state);
+    pass.finish();
+    return image;
+}
+
+RenderState depth_less() {
+    RenderState s;
+    s.depth.test = true;
+    s.depth.func = CompareFunc::less;
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("benchmark W1 (RGBA32F, RGBA8): wide lanes equal the reference") {
+    for (const auto [w, h] : {std::pair{1920, 1080}, std::pair{130, 98}}) {
+        INFO(w << "x" << h);
+        const auto [ref32, wide32] = both_ways([&] { return render_w1<glm::vec4>(w, h); });
+        CHECK(same_bits(ref32, wide32));
+        const auto [ref8, wide8] = both_ways([&] { return render_w1<Rgba8>(w, h); });
+        CHECK(same_bits(ref8, wide8));
+    }
+}
+
+TEST_CASE("benchmark W3 (colour triangles, depth LESS): wide lanes equal the reference") {
+    const std::vector<ColorVertex> triangles = w3_triangles();
+    const auto [reference, wide] = both_ways([&] {
+        auto target = std::make_unique<RenderTarget>(frame_width, frame_height);
+        RenderPass pass(target->fb(), 2);
+        pass.draw(std::span<const ColorVertex>(triangles), {}, MvpColorVS{}, ColorFS{}, depth_less());
+        pass.finish();
+        return target;
+    });
+    CHECK(same_bits(reference->color, wide->color));
+    CHECK(same_bits(reference->depth, wide->depth));
+}
+
+TEST_CASE("benchmark W4 (shadow pass, PCF and nearest camera passes): wide lanes equal the reference") {
+    const Terrain terrain = w4_terrain();
+    const auto render = [&](auto fs_template, int w, int h) {
+        auto map = std::make_unique<Image2D<float>>(w4_shadow_map_size / 4, w4_shadow_map_size / 4, 1.0f);
+        RenderPass light(Framebuffer{nullptr, map.get()}, 2);
+        light.draw(std::span<const TerrainVertex>(terrain.vertices), std::span<const std::uint32_t>(terrain.indices),
+                   LightVS{terrain.light_view_projection}, DepthOnly{}, depth_less());
+        light.finish();
+        auto target = std::make_unique<RenderTarget>(w, h);
+        RenderPass camera(target->fb(), 2);
+        decltype(fs_template) fs{map.get(), {}, terrain.light_dir};
+        camera.draw(std::span<const TerrainVertex>(terrain.vertices), std::span<const std::uint32_t>(terrain.indices),
+                    TerrainVS{terrain.camera_view_projection, terrain.light_view_projection}, fs, depth_less());
+        camera.finish();
+        return std::make_pair(std::move(map), std::move(target));
+    };
+    for (const auto [w, h] : {std::pair{480, 270}, std::pair{130, 98}}) {
+        INFO(w << "x" << h);
+        const auto [ref_pcf, wide_pcf] =
+            both_ways([&] { return render(TerrainFS<TerrainShadowSampler<Filter::linear>>{}, w, h); });
+        CHECK(same_bits(*ref_pcf.first, *wide_pcf.first));
+        CHECK(same_bits(ref_pcf.second->color, wide_pcf.second->color));
+        CHECK(same_bits(ref_pcf.second->depth, wide_pcf.second->depth));
+        const auto [ref_near, wide_near] =
+            both_ways([&] { return render(TerrainFS<TerrainShadowSampler<Filter::nearest>>{}, w, h); });
+        CHECK(same_bits(ref_near.second->color, wide_near.second->color));
+    }
+}
