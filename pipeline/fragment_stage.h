@@ -236,34 +236,34 @@ struct LaneGroup {
     static constexpr int width = lane_width<L>;
     static constexpr int count = 16 / width;
     int bx, by, g;
-    int x(int i) const { return bx + ((g * width + i) & 3); }
-    int y(int i) const { return by + ((g * width + i) >> 2); }
-    unsigned bits(std::uint16_t mask) const { return (mask >> (g * width)) & ((1u << width) - 1u); }
+    [[gnu::always_inline]] int x(int i) const { return bx + ((g * width + i) & 3); }
+    [[gnu::always_inline]] int y(int i) const { return by + ((g * width + i) >> 2); }
+    [[gnu::always_inline]] unsigned bits(std::uint16_t mask) const { return (mask >> (g * width)) & ((1u << width) - 1u); }
     // Pixel centres x + ½, y + ½ per lane.
-    L centre_x() const {
+    [[gnu::always_inline]] L centre_x() const {
         if constexpr (width == 1)
             return float(x(0)) + 0.5f;
         else
             return (L(float(bx)) + select(lane_index() < L(4.0f), lane_index(), lane_index() - L(4.0f))) + L(0.5f);
     }
-    L centre_y() const {
+    [[gnu::always_inline]] L centre_y() const {
         if constexpr (width == 1)
             return float(y(0)) + 0.5f;
         else
             return (L(float(by + 2 * g)) + select(lane_index() < L(4.0f), L(0.0f), L(1.0f))) + L(0.5f);
     }
     template <class T>
-    T* row_at(Image2D<T>& image, int row) const {
+    [[gnu::always_inline]] T* row_at(Image2D<T>& image, int row) const {
         return image.row(by + width / 4 * g + row) + bx;
     }
     // A depth-buffer value per lane, and its write where `m` is set.
-    L load(Image2D<float>& image) const {
+    [[gnu::always_inline]] L load(Image2D<float>& image) const {
         if constexpr (width == 1)
             return image.at(x(0), y(0));
         else
             return Pack::load_rows(row_at(image, 0), row_at(image, 1));
     }
-    void store(Image2D<float>& image, Mask<L> m, L v, L old) const {
+    [[gnu::always_inline]] void store(Image2D<float>& image, Mask<L> m, L v, L old) const {
         if constexpr (width == 1) {
             if (m) image.at(x(0), y(0)) = v;
         } else {
@@ -415,8 +415,10 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
 // A covered 4×4 block through the lane path. The wide instantiation needs the whole block inside
 // the framebuffer (it reads and writes two rows of four); a block on a framebuffer edge that is
 // not a multiple of 4 takes the reference instantiation, which gives the same result.
+// Flattened: the shader, its samplers and the pixel I/O are inlined into one loop body, so the
+// lanes' values stay in registers.
 template <class V, class FS, BlendPath P, bool Packed, class L>
-inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
+[[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
                               int bx, int by, std::uint16_t mask, PassStats& stats) {
     if constexpr (!std::is_same_v<L, float>) {
         if (bx + block_size > c.width || by + block_size > c.height) {

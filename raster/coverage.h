@@ -22,7 +22,7 @@ inline constexpr int block_size = 4;
 inline constexpr std::uint16_t full_block_mask = 0xffff;
 
 // The mask of pixels of the 4×4 block at (bx, by) that lie inside `rect`.
-inline std::uint16_t rect_mask(int bx, int by, const PixelRect& rect) {
+[[gnu::always_inline]] inline std::uint16_t rect_mask(int bx, int by, const PixelRect& rect) {
     const int cx0 = std::max(rect.x0 - bx, 0), cx1 = std::min(rect.x1 - bx, block_size);
     const int cy0 = std::max(rect.y0 - by, 0), cy1 = std::min(rect.y1 - by, block_size);
     if (cx0 >= cx1 || cy0 >= cy1) return 0;
@@ -35,7 +35,7 @@ inline std::uint16_t rect_mask(int bx, int by, const PixelRect& rect) {
 enum class BlockClass { outside, partial, inside };
 
 // Classifies the size×size block of pixels starting at (x, y) against the three edges.
-inline BlockClass classify_block(const TriangleSetup& t, int x, int y, int size) {
+[[gnu::always_inline]] inline BlockClass classify_block(const TriangleSetup& t, int x, int y, int size) {
     bool inside = true;
     for (const EdgeFunction& e : t.edge) {
         const int hi_x = e.dx > 0 ? x + size - 1 : x, hi_y = e.dy > 0 ? y + size - 1 : y;
@@ -47,7 +47,7 @@ inline BlockClass classify_block(const TriangleSetup& t, int x, int y, int size)
 }
 
 // Pixel-exact coverage of the 4×4 block at (x, y).
-inline std::uint16_t block_coverage(const TriangleSetup& t, int x, int y) {
+[[gnu::always_inline]] inline std::uint16_t block_coverage(const TriangleSetup& t, int x, int y) {
     std::uint16_t mask = 0;
     const std::int64_t e0 = t.edge[0].at(x, y), e1 = t.edge[1].at(x, y), e2 = t.edge[2].at(x, y);
     for (int j = 0; j < block_size; ++j)

@@ -18,9 +18,11 @@ struct ColoredVertex {
     glm::vec3 color;
 };
 
-struct ColorVaryings {
-    glm::vec3 color;
+template <class L>
+struct ColorVaryingsOf {
+    Vec3<L> color;
 };
+using ColorVaryings = ColorVaryingsOf<float>;
 
 // Gouraud shading: a directional light plus ambient, evaluated per vertex.
 struct LitVertexShader {
@@ -35,8 +37,9 @@ struct LitVertexShader {
 };
 
 struct ColorFragmentShader {
-    void operator()(const ColorVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        out.color0 = glm::vec4(in.color, 1.0f);
+    template <class L>
+    void operator()(const Lanes<ColorVaryings, L>& in, LaneOut<L>& out) const {
+        out.color0 = Vec4<L>(in.v.color, L(1.0f));
     }
 };
 

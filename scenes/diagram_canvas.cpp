@@ -8,9 +8,11 @@ namespace rk {
 
 namespace {
 
-struct ColorVaryings {
-    glm::vec4 color;
+template <class L>
+struct ColorVaryingsOf {
+    Vec4<L> color;
 };
+using ColorVaryings = ColorVaryingsOf<float>;
 
 // Diagram units to clip space: the viewport maps NDC [−1, 1]² onto it (GL §13.8), so the
 // diagram rectangle is mapped linearly onto [−1, 1]², with w = 1 (no perspective).
@@ -26,7 +28,10 @@ struct DiagramVertexShader {
 };
 
 struct ColorShader {
-    void operator()(const ColorVaryings& in, const FragmentIn&, FragmentOut& out) const { out.color0 = in.color; }
+    template <class L>
+    void operator()(const Lanes<ColorVaryings, L>& in, LaneOut<L>& out) const {
+        out.color0 = in.v.color;
+    }
 };
 
 }  // namespace

@@ -81,9 +81,11 @@ struct FlatVertex {
     glm::vec4 color;
 };
 
-struct FlatVaryings {
-    glm::vec4 color;
+template <class L>
+struct FlatVaryingsOf {
+    Vec4<L> color;
 };
+using FlatVaryings = FlatVaryingsOf<float>;
 
 // Window coordinates of a `w`×`h` framebuffer to clip space (inverse of GL §13.8's viewport map).
 struct WindowVertexShader {
@@ -96,7 +98,10 @@ struct WindowVertexShader {
 };
 
 struct FlatShader {
-    void operator()(const FlatVaryings& in, const FragmentIn&, FragmentOut& out) const { out.color0 = in.color; }
+    template <class L>
+    void operator()(const Lanes<FlatVaryings, L>& in, LaneOut<L>& out) const {
+        out.color0 = in.v.color;
+    }
 };
 
 void add_triangle(std::vector<FlatVertex>& v, glm::vec2 a, glm::vec2 b, glm::vec2 c, glm::vec4 color) {

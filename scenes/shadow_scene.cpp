@@ -176,7 +176,10 @@ struct WireVertexShader {
     void operator()(const WireVertex& in, VertexOut<Varyings>& out) const { out.position = in.clip; }
 };
 struct WhiteShader {
-    void operator()(const NoVaryings&, const FragmentIn&, FragmentOut& out) const { out.color0 = glm::vec4(1.0f); }
+    template <class L>
+    void operator()(const Lanes<NoVaryings, L>&, LaneOut<L>& out) const {
+        out.color0 = Vec4<L>(L(1.0f));
+    }
 };
 
 // The frustum's near face with the shadow map on it.
