@@ -247,6 +247,27 @@ TEST_CASE("projected lookup: a point's shadow-map coordinate is its pixel centre
 
 // ---- Shadow acne, measured -------------------------------------------------------------------------
 
+TEST_CASE("bias rules: each DepthBias mode is its formula of N·L") {
+    ShadowBias b;
+    b.constant = 0.004f;
+    b.slope_scale = 0.01f;
+    b.slope_min = 0.001f;
+    b.grazing_scale = 3.0f;
+    b.depth = DepthBias::none;
+    CHECK(shadow_bias(b, 0.3f) == 0.0f);
+    b.depth = DepthBias::constant;
+    CHECK(shadow_bias(b, 0.3f) == 0.004f);
+    b.depth = DepthBias::slope_scaled;  // max(k·(1 − N·L), b_min)
+    CHECK(shadow_bias(b, 1.0f) == 0.001f);
+    CHECK(shadow_bias(b, 0.0f) == 0.01f);
+    CHECK(shadow_bias(b, -0.5f) == 0.01f);  // N·L clamped to [0, 1]
+    b.depth = DepthBias::grazing_scaled;    // b·(1 + s·(1 − N·L)): b facing the light, (1 + s)·b grazing
+    CHECK(shadow_bias(b, 1.0f) == 0.004f);
+    CHECK(shadow_bias(b, 0.0f) == 0.004f * 4.0f);
+    CHECK(shadow_bias(b, 0.5f) == doctest::Approx(0.004 * 2.5).epsilon(1e-6));
+    CHECK(shadow_bias(b, 2.0f) == 0.004f);  // clamped
+}
+
 TEST_CASE("acne: a plane under a grazing light shadows itself without bias, not with the course's 0.003") {
     // The course's light frustum (n = 10, f = 65, 45°) 8 units above a plane, its axis 30° below
     // the horizon: the rays inside it meet the plane between 37.5° and 82.5° from its normal.

@@ -11,6 +11,9 @@
 //                 ("peter-panning") because casters close to a receiver no longer occlude it.
 //   slope-scaled  D_ref − max(k·(1 − N·L), b_min): more bias where the light grazes the surface
 //                 (the depth slope is largest there), little where it faces the light.
+//   grazing-scaled  D_ref − b·(1 + s·(1 − N·L)): the constant b where the light faces the
+//                 surface, growing to (1 + s)·b where it grazes it (the landscape's terrain,
+//                 whose slopes range from flat lake shores to cliffs).
 //   polygon offset  in the light pass: glPolygonOffset(factor, units) pushes every stored depth
 //                 back by factor·max|∂z/∂x, ∂z/∂y| + units·r (GL 4.5 §14.6.5, raster/depth.h) —
 //                 the rasterizer's own slope, exactly per caster triangle.
@@ -29,20 +32,22 @@
 
 namespace rk {
 
-enum class DepthBias : std::uint8_t { none, constant, slope_scaled };
+enum class DepthBias : std::uint8_t { none, constant, slope_scaled, grazing_scaled };
 
 struct ShadowBias {
     DepthBias depth = DepthBias::constant;
     float constant = 0.003f;            // b (window depth), the course's shadow_bias
     float slope_scale = 0.0f;           // k of max(k·(1 − N·L), b_min) (window depth)
     float slope_min = 0.0f;             // b_min
+    float grazing_scale = 0.0f;         // s of b·(1 + s·(1 − N·L)) (dimensionless)
     PolygonOffset polygon_offset;       // for the light pass (pipeline/techniques/shadow_pass.h)
     float normal_offset_texels = 0.0f;  // k of p + k·w_texel·N; 0 = off
 };
 
 // The depth bias subtracted from the receiver's reference depth D_ref before the comparison
 // (the course adds it to the stored depth instead, docs/course.md: D_ref ≤ D_t + b is the same test):
-//     none: 0,   constant: b,   slope-scaled: max(k·(1 − N·L), b_min)
+//     none: 0,   constant: b,   slope-scaled: max(k·(1 − N·L), b_min),
+//     grazing-scaled: b·(1 + s·(1 − N·L))
 // n_dot_l is clamped to [0, 1] (a surface facing away is unlit anyway).
 inline float shadow_bias(const ShadowBias& b, float n_dot_l) {
     switch (b.depth) {
@@ -52,6 +57,8 @@ inline float shadow_bias(const ShadowBias& b, float n_dot_l) {
             return b.constant;
         case DepthBias::slope_scaled:
             return std::max(b.slope_scale * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)), b.slope_min);
+        case DepthBias::grazing_scaled:
+            return b.constant * (1.0f + b.grazing_scale * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)));
     }
     return 0.0f;
 }

@@ -429,7 +429,10 @@ private:
         fs.sampler = terrain_sampler();
         fs.shadow = &shadow;
         fs.shadow_sampler = ShadowSampler{};
-        fs.shadow_bias = 3.0f / (shadow.light.far_plane - shadow.light.near_plane);  // 3 units
+        // 3 units where the sun faces the ground, up to 12 where it grazes it.
+        fs.bias.depth = DepthBias::grazing_scaled;
+        fs.bias.constant = 3.0f / (shadow.light.far_plane - shadow.light.near_plane);
+        fs.bias.grazing_scale = 3.0f;
         fs.sun = scene_sun(setup_);
         fs.water_height = setup_.water_height;
         fs.eye = v.real_eye;

@@ -90,7 +90,7 @@ struct TerrainShader {
     Sampler sampler;
     const ShadowMap* shadow;
     ShadowSampler shadow_sampler;
-    float shadow_bias;
+    ShadowBias bias;  // the receiver's depth bias (pipeline/techniques/shadow_bias.h)
     SunLight sun;
     float water_height;
     float min_rock = 0.5f, rock_margin = 0.25f;  // sin θ where rock starts, and the blend width
@@ -133,9 +133,8 @@ struct TerrainShader {
             const glm::vec3 albedo = glm::mix(sand, glm::mix(grass, rock, rockiness), land);
 
             const float n_dot_l = glm::dot(n, -sun.direction);
-            // Slope-scaled: the bias grows where the sun grazes the surface (shadow_bias.h).
-            const float bias = shadow_bias * (1.0f + 3.0f * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)));
-            const float visibility = shadow_visibility(shadow->depth, shadow_sampler, 2, in.shadow_coord, bias);
+            const float visibility =
+                shadow_visibility(shadow->depth, shadow_sampler, 2, in.shadow_coord, shadow_bias(bias, n_dot_l));
             const glm::vec3 light =
                 sun.irradiance * (std::max(n_dot_l, 0.0f) * visibility) + sun.ambient * (0.5f + 0.5f * n.y);
             const glm::vec3 lit = albedo * light;
