@@ -218,22 +218,6 @@ template <class L>
     return select(v < L(lo), L(lo), select(L(hi) < v, L(hi), v));
 }
 
-// depth_compare per lane (glDepthFunc, §17.3.5).
-template <class L>
-[[gnu::always_inline]] inline Mask<L> depth_compare_lanes(CompareFunc f, L incoming, L stored) {
-    switch (f) {
-        case CompareFunc::never: return mask_from_bits<L>(0);
-        case CompareFunc::less: return incoming < stored;
-        case CompareFunc::equal: return incoming == stored;
-        case CompareFunc::lequal: return incoming <= stored;
-        case CompareFunc::greater: return incoming > stored;
-        case CompareFunc::notequal: return incoming != stored;
-        case CompareFunc::gequal: return incoming >= stored;
-        case CompareFunc::always: return mask_from_bits<L>(~0u);
-    }
-    return mask_from_bits<L>(0);
-}
-
 // The pixels of lane group g of the 4×4 block at (bx, by): 16 groups of one pixel (row-major)
 // for L = float, 2 groups of two rows for L = Pack. Lane i of the group is block pixel
 // p = g·width + i, at (bx + p mod 4, by + p div 4) — bit p of the block's coverage mask.
@@ -364,7 +348,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
     if constexpr (!late_depth) {
         if (c.depth_test) {
             const L stored = grp.load(*c.fb.depth);
-            const Mask<L> pass = live & depth_compare_lanes(c.state.depth.func, z, stored);
+            const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
             if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
             const unsigned passed = mask_bits(pass);
             stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
@@ -404,7 +388,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
             if constexpr (writes_depth<FS>()) z = clamp_lanes(out.depth, c.zmin, c.zmax);
             if (c.depth_test) {
                 const L stored = grp.load(*c.fb.depth);
-                const Mask<L> pass = live & depth_compare_lanes(c.state.depth.func, z, stored);
+                const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
                 if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
                 const unsigned passed = mask_bits(pass);
                 stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));

@@ -4,6 +4,7 @@
 // offset has its own file (raster/polygon_offset.h).
 #pragma once
 
+#include "raster/pack.h"
 #include "raster/polygon_offset.h"
 
 #include <cstdint>
@@ -19,18 +20,21 @@ struct DepthState {
     bool write = true;               // glDepthMask
 };
 
-inline bool depth_compare(CompareFunc f, float incoming, float stored) {
+// One comparison for one fragment (L = float, the reference) and for eight lanes at once
+// (L = Pack, raster/pack.h: each operator is the float comparison per lane, NaN included).
+template <class L>
+[[gnu::always_inline]] inline Mask<L> depth_compare(CompareFunc f, L incoming, L stored) {
     switch (f) {
-        case CompareFunc::never: return false;
+        case CompareFunc::never: return mask_from_bits<L>(0);
         case CompareFunc::less: return incoming < stored;
         case CompareFunc::equal: return incoming == stored;
         case CompareFunc::lequal: return incoming <= stored;
         case CompareFunc::greater: return incoming > stored;
         case CompareFunc::notequal: return incoming != stored;
         case CompareFunc::gequal: return incoming >= stored;
-        case CompareFunc::always: return true;
+        case CompareFunc::always: return mask_from_bits<L>(~0u);
     }
-    return false;
+    return mask_from_bits<L>(0);
 }
 
 // The depth test of one fragment at depth z against the stored value, and the depth write

@@ -127,20 +127,8 @@ inline Pack fetch_texel(const Image2D<float>& map, PackInt i, PackInt j, float b
 template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
 inline Pack texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, WrapS, WrapT, Func>& s, Pack u,
                            Pack v, Pack d_ref) {
-    const auto compare = [&](Pack d_t) {
-        if constexpr (Func == CompareFunc::never) return Pack(0.0f);
-        else if constexpr (Func == CompareFunc::always) return Pack(1.0f);
-        else {
-            PackMask m;
-            if constexpr (Func == CompareFunc::less) m = d_ref < d_t;
-            if constexpr (Func == CompareFunc::equal) m = d_ref == d_t;
-            if constexpr (Func == CompareFunc::lequal) m = d_ref <= d_t;
-            if constexpr (Func == CompareFunc::greater) m = d_ref > d_t;
-            if constexpr (Func == CompareFunc::notequal) m = d_ref != d_t;
-            if constexpr (Func == CompareFunc::gequal) m = d_ref >= d_t;
-            return select(m, Pack(1.0f), Pack(0.0f));
-        }
-    };
+    // The comparison of raster/depth.h per lane; Func is a constant, so its switch folds away.
+    const auto compare = [&](Pack d_t) { return select(depth_compare<Pack>(Func, d_ref, d_t), Pack(1.0f), Pack(0.0f)); };
     const Pack w(static_cast<float>(map.width)), h(static_cast<float>(map.height));
     if constexpr (F == Filter::nearest) {
         const PackInt i = detail::wrap_texel<WrapS>(detail::texel_floor(u * w), map.width);
