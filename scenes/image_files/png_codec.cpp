@@ -17,6 +17,10 @@
 #define STBI_NO_STDIO
 #define STBI_FAILURE_USERMSG  // "Corrupt PNG" rather than "bad IHDR len"
 #define STBI_MAX_DIMENSIONS 16384
+// stb's internal consistency asserts (e.g. its JPEG Huffman decoder's, which corrupt data trips
+// in Debian's stb 2.27) are off in every build, as in the release build (NDEBUG): a corrupt file
+// must end in a decode error, not an abort. Memory errors are still caught by the sanitizers.
+#define STBI_ASSERT(x) ((void)0)
 #include <stb/stb_image.h>
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
