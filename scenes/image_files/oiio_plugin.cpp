@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -75,15 +76,18 @@ int alpha_channel_of(const OIIO::ImageSpec& spec) {
     return -1;
 }
 
-int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, int max_side, RkPixelSink* sink,
-                 char* error, std::size_t error_size) {
+// Decodes an image held in memory to RGBA of T (unsigned char: the values as encoded, sRGB; float:
+// linear), through the sink's allocate. Grey is spread to RGB; a missing alpha is opaque. With
+// `straight_alpha` OpenImageIO is told not to premultiply (textures hold straight alpha).
+template <class T, class Sink>
+int decode_rgba(const unsigned char* data, std::size_t size, const char* name, int max_side, Sink* sink,
+                bool straight_alpha, char* error, std::size_t error_size) {
     try {
         OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
-        // Textures hold straight alpha; OpenImageIO would premultiply unless told not to.
         // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
         // "oiio:ioproxy" attribute is honoured either way.)
         OIIO::ImageSpec config;
-        config.attribute("oiio:UnassociatedAlpha", 1);
+        if (straight_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
         OIIO::Filesystem::IOProxy* proxy = &reader;
         config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
         auto in = OIIO::ImageInput::open(name, &config);
@@ -101,25 +105,27 @@ int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, 
         }
         const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
         const int channels = spec.nchannels;
-        std::vector<unsigned char> raw(pixels * std::size_t(channels));
-        // OpenImageIO converts any stored type to 8 bits; the values stay as encoded (sRGB).
-        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, raw.data())) {
+        std::vector<T> raw(pixels * std::size_t(channels));
+        // OpenImageIO converts any stored type to T.
+        const OIIO::TypeDesc type = std::is_same_v<T, float> ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+        if (!in->read_image(0, 0, 0, channels, type, raw.data())) {
             set_error(error, error_size, in->geterror());
             return 0;
         }
         in->close();
-        unsigned char* out = sink->allocate(sink->context, spec.width, spec.height);
+        T* out = sink->allocate(sink->context, spec.width, spec.height);
         if (!out) {
             set_error(error, error_size, "out of memory");
             return 0;
         }
+        const T opaque = std::is_same_v<T, float> ? T(1) : T(255);
         const int alpha = alpha_channel_of(spec);
         const bool gray = channels <= 2;
         for (std::size_t i = 0; i < pixels; ++i) {
-            const unsigned char* src = &raw[i * std::size_t(channels)];
-            unsigned char* dst = out + i * 4;
+            const T* src = &raw[i * std::size_t(channels)];
+            T* dst = out + i * 4;
             for (int c = 0; c < 3; ++c) dst[c] = gray ? src[0] : src[std::min(c, channels - 1)];
-            dst[3] = alpha >= 0 ? src[alpha] : 255;
+            dst[3] = alpha >= 0 ? src[alpha] : opaque;
         }
         return 1;
     } catch (const std::exception& e) {
@@ -128,52 +134,14 @@ int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, 
     }
 }
 
+int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, int max_side, RkPixelSink* sink,
+                 char* error, std::size_t error_size) {
+    return decode_rgba<unsigned char>(data, size, name, max_side, sink, true, error, error_size);
+}
+
 int decode_rgba_float(const unsigned char* data, std::size_t size, const char* name, int max_side, RkFloatSink* sink,
                       char* error, std::size_t error_size) {
-    try {
-        OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
-        OIIO::ImageSpec config;
-        OIIO::Filesystem::IOProxy* proxy = &reader;
-        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-        auto in = OIIO::ImageInput::open(name, &config);
-        if (!in) {
-            set_error(error, error_size, OIIO::geterror());
-            return 0;
-        }
-        const OIIO::ImageSpec spec = in->spec();
-        if (spec.width <= 0 || spec.height <= 0 || spec.width > max_side || spec.height > max_side ||
-            spec.nchannels <= 0 || spec.nchannels > 64) {
-            set_error(error, error_size,
-                      "unsupported image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                          " with " + std::to_string(spec.nchannels) + " channels");
-            return 0;
-        }
-        const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-        const int channels = spec.nchannels;
-        std::vector<float> raw(pixels * std::size_t(channels));
-        if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) {
-            set_error(error, error_size, in->geterror());
-            return 0;
-        }
-        in->close();
-        float* out = sink->allocate(sink->context, spec.width, spec.height);
-        if (!out) {
-            set_error(error, error_size, "out of memory");
-            return 0;
-        }
-        const int alpha = alpha_channel_of(spec);
-        const bool gray = channels <= 2;
-        for (std::size_t i = 0; i < pixels; ++i) {
-            const float* src = &raw[i * std::size_t(channels)];
-            float* dst = out + i * 4;
-            for (int c = 0; c < 3; ++c) dst[c] = gray ? src[0] : src[std::min(c, channels - 1)];
-            dst[3] = alpha >= 0 ? src[alpha] : 1.0f;
-        }
-        return 1;
-    } catch (const std::exception& e) {
-        set_error(error, error_size, e.what());
-        return 0;
-    }
+    return decode_rgba<float>(data, size, name, max_side, sink, false, error, error_size);
 }
 
 int encode_image(const RkPlainImage* image, const char* name, RkByteSink* sink, char* error, std::size_t error_size) {
