@@ -20,6 +20,7 @@
 #include <cstring>
 
 #include "mirror_draw.h"  // the oracle, gl() and the GL enum mappings
+#include "random_draws.h"
 
 #include <algorithm>
 #include <array>
@@ -344,7 +345,7 @@ TEST_CASE("RGBA8 and SRGB8_ALPHA8 targets: every equation x every factor pair, e
     std::mt19937 rng(1234);
     std::uniform_real_distribution<float> value(-0.25f, 1.25f);
     std::uniform_int_distribution<int> byte(0, 255);
-    const auto rnd4 = [&] { return glm::vec4(value(rng), value(rng), value(rng), value(rng)); };
+    const auto rnd4 = [&] { return random_vec<4>(value, rng); };
     for (int k = 0; k < 6; ++k)
         cases.push_back({rnd4(), rnd4(),
                          Rgba8{static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),

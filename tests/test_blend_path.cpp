@@ -1,5 +1,6 @@
 // The specialised blend paths must be bit-identical to the general blend unit.
 #include "pipeline/blend_path.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -7,6 +8,7 @@
 #include <random>
 
 using namespace rk;
+using rk::test::random_vec;
 
 namespace {
 
@@ -16,8 +18,7 @@ void check_path(const BlendState& state) {
     std::mt19937 rng(17);
     std::uniform_real_distribution<float> u(-0.5f, 2.0f);
     for (int i = 0; i < 20000; ++i) {
-        const glm::vec4 s0(u(rng), u(rng), u(rng), u(rng)), s1(u(rng), u(rng), u(rng), u(rng)),
-            d(u(rng), u(rng), u(rng), u(rng));
+        const glm::vec4 s0 = random_vec<4>(u, rng), s1 = random_vec<4>(u, rng), d = random_vec<4>(u, rng);
         const glm::vec4 general = blend_float_path<BlendPath::general>(state, s0, s1, d);
         const glm::vec4 fast = blend_float_path<P>(state, s0, s1, d);
         REQUIRE(std::memcmp(&general, &fast, sizeof(glm::vec4)) == 0);
@@ -33,7 +34,7 @@ void check_unorm8_path(const BlendState& state) {
     std::uniform_int_distribution<int> byte(0, 255);
     int differ = 0;
     for (int i = 0; i < 20000; ++i) {
-        const glm::vec4 s0(u(rng), u(rng), u(rng), u(rng)), s1(u(rng), u(rng), u(rng), u(rng));
+        const glm::vec4 s0 = random_vec<4>(u, rng), s1 = random_vec<4>(u, rng);
         const std::uint8_t c = static_cast<std::uint8_t>(i % 256);  // every byte in every channel
         const Rgba8 d{c, static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(255 - c),
                       static_cast<std::uint8_t>(byte(rng))};

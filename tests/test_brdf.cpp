@@ -2,6 +2,7 @@
 // energy bound by numerical integration over the hemisphere, reciprocity, the limits, and the
 // float code against independent double-precision formulas (Smith G written through Î›).
 #include "pipeline/techniques/pbr/brdf.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -9,6 +10,7 @@
 #include <random>
 
 using namespace rk::pbr;
+using rk::test::random_vec;
 
 namespace {
 
@@ -101,8 +103,9 @@ TEST_CASE("the float BRDF matches independent double formulas (Smith G through Î
     double worst = 0;
     for (int k = 0; k < 4000; ++k) {
         const double c = u(rng), metallic = u(rng), roughness = 0.05 + 0.95 * u(rng);
-        const glm::dvec3 v = glm::dvec3(dir(0.02 + 0.98 * u(rng), 2 * dpi * u(rng)));
-        const glm::dvec3 l = glm::dvec3(dir(0.02 + 0.98 * u(rng), 2 * dpi * u(rng)));
+        const glm::dvec2 rv = random_vec<2>(u, rng), rl = random_vec<2>(u, rng);
+        const glm::dvec3 v = glm::dvec3(dir(0.02 + 0.98 * rv.x, 2 * dpi * rv.y));
+        const glm::dvec3 l = glm::dvec3(dir(0.02 + 0.98 * rl.x, 2 * dpi * rl.y));
         const MetallicRoughness m{glm::vec3(float(c)), float(metallic), float(roughness)};
         const double ref = ref_f(float(c), float(metallic), float(roughness), {0, 0, 1}, v, l);
         const double got = gltf_brdf(m, {0, 0, 1}, glm::vec3(v), glm::vec3(l)).x;
@@ -158,10 +161,11 @@ TEST_CASE("reciprocity f(l, v) = f(v, l)") {
     std::uniform_real_distribution<double> u(0, 1);
     double worst = 0;
     for (int k = 0; k < 2000; ++k) {
-        const MetallicRoughness m{glm::vec3(float(u(rng)), float(u(rng)), float(u(rng))), float(u(rng)),
+        const MetallicRoughness m{glm::vec3(random_vec<3>(u, rng)), float(u(rng)),
                                   float(0.05 + 0.95 * u(rng))};
-        const glm::vec3 v = dir(0.05 + 0.95 * u(rng), 2 * dpi * u(rng));
-        const glm::vec3 l = dir(0.05 + 0.95 * u(rng), 2 * dpi * u(rng));
+        const glm::dvec2 rv = random_vec<2>(u, rng), rl = random_vec<2>(u, rng);
+        const glm::vec3 v = dir(0.05 + 0.95 * rv.x, 2 * dpi * rv.y);
+        const glm::vec3 l = dir(0.05 + 0.95 * rl.x, 2 * dpi * rl.y);
         const glm::vec3 a = gltf_brdf(m, {0, 0, 1}, v, l), b = gltf_brdf(m, {0, 0, 1}, l, v);
         for (int i = 0; i < 3; ++i) worst = std::max(worst, double(std::abs(a[i] - b[i]) / std::max(a[i], 1e-3f)));
     }

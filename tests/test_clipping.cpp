@@ -5,6 +5,7 @@
 #include "analytic.h"
 #include "mirror_draw.h"
 #include "raster/clip.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -79,7 +80,7 @@ TEST_CASE("triangles with one, two or three vertices outside each clip plane") {
                 for (int tri = 0; tri < 4; ++tri)
                     for (int k = 0; k < 3; ++k) {
                         const float w = wdist(rng);
-                        glm::vec4 p(inside(rng) * w, inside(rng) * w, inside(rng) * w, w);
+                        glm::vec4 p(random_vec<3>(inside, rng) * w, w);
                         if (k < outside) p[plane / 2] = (plane % 2 ? 1.0f : -1.0f) * far * w * (1.0f + 0.1f * tri);
                         d.vertices.push_back(tagged(p, random_color(rng), tri));
                     }
@@ -157,7 +158,8 @@ TEST_CASE("user clip planes (gl_ClipDistance)") {
         for (int tri = 0; tri < 3; ++tri)
             for (int k = 0; k < 3; ++k) {
                 const float w = 1.0f + 0.5f * k;
-                GlVertex v = tagged({u(rng) * w, u(rng) * w, u(rng) * 0.5f * w, w}, random_color(rng), tri);
+                const glm::vec3 color = random_color(rng);  // drawn before the position (random_draws.h)
+                GlVertex v = tagged({u(rng) * w, u(rng) * w, u(rng) * 0.5f * w, w}, color, tri);
                 for (int i = 0; i < planes; ++i) v.clip_distance[i] = glm::dot(eq[i], v.position);
                 d.vertices.push_back(v);
             }

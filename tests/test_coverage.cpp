@@ -3,6 +3,7 @@
 // identical frames; additive blending turns each frame into a per-pixel hit count.
 #include "bench/workload_geometry.h"
 #include "mirror_draw.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -100,10 +101,11 @@ TEST_CASE("1000 random triangles on the 1/256 grid match GL exactly") {
             // g sums distinct dyadic ids: exact in float, so any wrong pixel shows.
             const glm::vec4 c(1.0f, float(t + 1) / 1024.0f, 0.0f, 0.0f);
             const double size = t % 3 == 0 ? 40.0 : t % 3 == 1 ? 8.0 : 2.0;
-            const glm::dvec2 o(grid(rng, 0, 64 - size), grid(rng, 0, 64 - size));
-            add_triangle(d, 64, 64, o + glm::dvec2(grid(rng, 0, size), grid(rng, 0, size)),
-                         o + glm::dvec2(grid(rng, 0, size), grid(rng, 0, size)),
-                         o + glm::dvec2(grid(rng, 0, size), grid(rng, 0, size)), c);
+            const glm::dvec2 o = random_vec<2>([&] { return grid(rng, 0, 64 - size); });
+            // The last vertex drawn first (random_draws.h).
+            const auto corner = [&] { return random_vec<2>([&] { return grid(rng, 0, size); }); };
+            const glm::dvec2 c2 = corner(), c1 = corner(), c0 = corner();
+            add_triangle(d, 64, 64, o + c0, o + c1, o + c2, c);
         }
         const GlFrame g = gl().render(spec, {d});
         const GlFrame r = render_rk(spec, {d});
@@ -120,7 +122,7 @@ TEST_CASE("triangle fans around random points cover every pixel exactly once") {
     const GlFrameSpec spec{64, 64};
     for (int fan = 0; fan < 20; ++fan) {
         GlDraw d = additive_draw();
-        const glm::dvec2 centre(grid(rng, 1, 63), grid(rng, 1, 63));
+        const glm::dvec2 centre = random_vec<2>([&] { return grid(rng, 1, 63); });
         // Rim points on a circle around the centre; radius 120 px reaches past the viewport, so
         // the fans are clipped too; the angles are random but increasing (counter-clockwise).
         std::vector<double> angles;

@@ -2,6 +2,7 @@
 // range, and the depth values themselves (within 2^-20 of GL's).
 #include "analytic.h"
 #include "mirror_draw.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -29,10 +30,10 @@ std::vector<GlVertex> perspective_cloud(std::mt19937& rng, int count) {
     std::uniform_real_distribution<float> u(-3.0f, 3.0f), s(-1.0f, 1.0f), c(0.0f, 1.0f);
     std::vector<GlVertex> v;
     for (int t = 0; t < count; ++t) {
-        const glm::vec3 centre(u(rng), u(rng), u(rng) * 2.0f);
-        const glm::vec4 color(c(rng), c(rng), c(rng), 1.0f);
+        const glm::vec3 centre = random_vec<3>(u, rng) * glm::vec3(1.0f, 1.0f, 2.0f);
+        const glm::vec4 color(random_vec<3>(c, rng), 1.0f);
         for (int k = 0; k < 3; ++k)
-            v.push_back(vertex(vp * glm::vec4(centre + glm::vec3(s(rng), s(rng), s(rng)) * 1.5f, 1.0f), color));
+            v.push_back(vertex(vp * glm::vec4(centre + random_vec<3>(s, rng) * 1.5f, 1.0f), color));
     }
     return v;
 }

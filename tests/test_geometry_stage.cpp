@@ -6,12 +6,14 @@
 //   - the tile-level reject drops only tiles without a covered pixel, and drops some;
 //   - a bad index is reported for the first bad triangle in submission order.
 #include "pipeline/render_pass.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
 #include <random>
 
 using namespace rk;
+using rk::test::random_vec;
 
 namespace {
 
@@ -43,11 +45,11 @@ std::vector<Vtx> scattered_triangles(int triangles, unsigned seed) {
     std::uniform_real_distribution<float> centre(-1.5f, 1.5f), offset(-1.0f, 1.0f), w(0.5f, 1.5f), c(0.0f, 1.0f);
     std::vector<Vtx> v;
     for (int t = 0; t < triangles; ++t) {
-        const glm::vec3 m(centre(rng), centre(rng), centre(rng) * 0.8f);
-        const glm::vec4 col(c(rng), c(rng), c(rng), 0.5f);
+        const glm::vec3 m = random_vec<3>(centre, rng) * glm::vec3(1.0f, 1.0f, 0.8f);
+        const glm::vec4 col(random_vec<3>(c, rng), 0.5f);
         for (int k = 0; k < 3; ++k) {
             const float wk = w(rng);
-            const glm::vec3 p = m + glm::vec3(offset(rng), offset(rng), offset(rng)) * 0.6f;
+            const glm::vec3 p = m + random_vec<3>(offset, rng) * 0.6f;
             v.push_back({glm::vec4(p * wk, wk), col});
         }
     }

@@ -2,6 +2,7 @@
 // closed-form values and against OpenGL (llvmpipe).
 #include "analytic.h"
 #include "mirror_draw.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -120,7 +121,8 @@ TEST_CASE("smooth colours of random triangles agree with GL within 1e-5") {
     for (int t = 0; t < 60; ++t)
         for (int k = 0; k < 3; ++k) {
             const float w = wd(rng);
-            d.vertices.push_back(vertex({u(rng) * w, u(rng) * w, 0.0f, w}, {c(rng), c(rng), c(rng), 1}));
+            const glm::vec4 color{c(rng), c(rng), c(rng), 1};  // drawn before the position (random_draws.h)
+            d.vertices.push_back(vertex({u(rng) * w, u(rng) * w, 0.0f, w}, color));
         }
     const GlFrame r = render_rk(GlFrameSpec{96, 96}, {d});
     const GlFrame g = gl().render(GlFrameSpec{96, 96}, {d});

@@ -5,6 +5,7 @@
 #include "mirror_draw.h"
 #include "pipeline/techniques/oblique_projection.h"
 #include "pipeline/techniques/planar_reflection.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -27,7 +28,7 @@ struct Setup {
 glm::vec3 random_unit(std::mt19937& rng) {
     std::normal_distribution<float> g(0.0f, 1.0f);
     for (;;) {
-        const glm::vec3 v(g(rng), g(rng), g(rng));
+        const glm::vec3 v = random_vec<3>(g, rng);
         if (glm::length(v) > 1e-3f) return glm::normalize(v);
     }
 }
@@ -48,7 +49,7 @@ Setup random_setup(std::mt19937& rng, bool off_centre = false) {
         s.projection =
             glm::frustum(-hw + ox * hw, hw + ox * hw, -ht + oy * ht, ht + oy * ht, s.near_plane, s.far_plane);
     }
-    s.eye = (glm::vec3(u(rng), u(rng), u(rng)) - 0.5f) * 200.0f;
+    s.eye = (random_vec<3>(u, rng) - 0.5f) * 200.0f;
     const glm::vec3 dir = random_unit(rng);
     s.view = glm::lookAt(s.eye, s.eye + dir, std::abs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
     // The plane through a point on the view axis between 5 % and 60 % of the way to the far plane,
@@ -80,7 +81,7 @@ TEST_CASE("oblique near plane: the plane maps to z_ndc = −1, behind it is clip
             const glm::mat4 inv_p = glm::inverse(s.projection);
             for (int k = 0; k < 200; ++k) {
                 // A view ray through a random point of the image and where it meets the plane.
-                const glm::vec4 far_point = inv_p * glm::vec4(u(rng), u(rng), 1.0f, 1.0f);
+                const glm::vec4 far_point = inv_p * glm::vec4(random_vec<2>(u, rng), 1.0f, 1.0f);
                 const glm::vec3 ray = glm::vec3(far_point) / far_point.w;  // view space, on the far plane
                 const float hit = -s.view_plane.w / glm::dot(glm::vec3(s.view_plane), ray);  // fraction of ray
                 // x, y and w are the standard projection's, bit for bit (their rows are untouched).
@@ -130,7 +131,7 @@ TEST_CASE("oblique near plane: depth order along every view ray is preserved") {
         const Setup s = random_setup(rng);
         const glm::mat4 inv_p = glm::inverse(s.projection);
         for (int k = 0; k < 50; ++k) {
-            const glm::vec4 far_point = inv_p * glm::vec4(u(rng), u(rng), 1.0f, 1.0f);
+            const glm::vec4 far_point = inv_p * glm::vec4(random_vec<2>(u, rng), 1.0f, 1.0f);
             const glm::vec3 ray = glm::vec3(far_point) / far_point.w;
             // 64 points from the near plane to the far plane, in double so that the matrix is what
             // is tested: z_ndc must grow strictly with the distance, as the standard one does.
@@ -208,7 +209,7 @@ Scene random_scene(std::mt19937& rng, int triangles) {
         const glm::mat4 inv_p = glm::inverse(sc.s.projection), inv_v = glm::inverse(sc.s.view);
         sc.world.clear();
         for (int tries = 0; tries < 20 * triangles && int(sc.world.size()) < 3 * triangles; ++tries) {
-            const glm::vec4 f = inv_p * glm::vec4(0.8f * u(rng), 0.8f * u(rng), 1.0f, 1.0f);
+            const glm::vec4 f = inv_p * glm::vec4(0.8f * random_vec<2>(u, rng), 1.0f, 1.0f);
             const glm::vec3 ray = glm::vec3(f) / f.w;
             const float hit = -sc.s.view_plane.w / glm::dot(glm::vec3(sc.s.view_plane), ray);
             const float t = hit * (1.0f + 0.1f * u(rng));
@@ -216,7 +217,7 @@ Scene random_scene(std::mt19937& rng, int triangles) {
             if (!(dist > 2.0f * sc.s.near_plane && dist < 0.5f * sc.s.far_plane)) continue;
             const glm::vec3 centre = ray * t;
             for (int k = 0; k < 3; ++k) {
-                const glm::vec3 off(u(rng), u(rng), u(rng));
+                const glm::vec3 off = random_vec<3>(u, rng);
                 sc.world.push_back(glm::vec3(inv_v * glm::vec4(centre + off * (0.2f * dist), 1.0f)));
             }
         }
@@ -539,7 +540,7 @@ TEST_CASE("oblique near plane: depth resolution as the header derives it") {
                 d_q = std::max(d_q, glm::dot(cv, corner / corner.w));
             }
         const double d = -cv.w, n = s.near_plane, f = s.far_plane;
-        const glm::dvec4 fp = inv_p * glm::dvec4(u(rng), u(rng), 1.0, 1.0);
+        const glm::dvec4 fp = inv_p * glm::dvec4(random_vec<2>(u, rng), 1.0, 1.0);
         const glm::dvec3 ray = glm::normalize(glm::dvec3(fp) / fp.w);
         const double k = -ray.z;
         const auto measured_b = [&](const glm::dmat4& m) {

@@ -6,6 +6,7 @@
 #include "pipeline/techniques/oblique_projection.h"
 #include "pipeline/techniques/planar_reflection.h"
 #include "pipeline/techniques/texture_space.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -45,7 +46,7 @@ TEST_CASE("the inverse-transpose plane transform keeps dot(plane, point) under a
         const glm::vec4 p = random_plane(rng);
         const glm::vec4 q = transform_plane(m, p);
         for (int k = 0; k < 10; ++k) {
-            const glm::vec4 x(u(rng), u(rng), u(rng), 1.0f);
+            const glm::vec4 x(random_vec<3>(u, rng), 1.0f);
             const double before = glm::dot(glm::dvec4(p), glm::dvec4(x));
             const double after = glm::dot(glm::dvec4(q), glm::dvec4(m * x));
             // Relative to the size of the terms, |n|·|x| + |w| (float rounding of the inverse).
@@ -71,7 +72,7 @@ TEST_CASE("the reflection matrix mirrors points, is an involution and has determ
         const glm::vec4 p = random_plane(rng);
         if (glm::length(glm::vec3(p)) < 0.2f) continue;
         const glm::mat4 r = reflection_matrix(p);
-        const glm::vec3 x(u(rng), u(rng), u(rng));
+        const glm::vec3 x = random_vec<3>(u, rng);
         const glm::vec3 y(r * glm::vec4(x, 1.0f));
         const glm::vec3 n = glm::normalize(glm::vec3(p));
         const double size = 50.0 + std::abs(p.w) / glm::length(glm::vec3(p));
@@ -159,9 +160,13 @@ TEST_CASE("the mirrored pass keeps front faces front with the clockwise front fa
     std::vector<glm::vec3> pos;
     std::vector<glm::vec4> col;
     for (int i = 0; i < 6; ++i) {
+        // The axis first, then the angle, then the position (random_draws.h).
+        const glm::vec2 axis = random_vec<2>(u, rng);
+        const float angle = 3.0f * u(rng);
+        const glm::vec3 r = random_vec<3>(u, rng);
         const glm::mat4 model = glm::scale(
-            glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(8 * u(rng), 36 + 3 * u(rng), -20 + 6 * u(rng))),
-                        3.0f * u(rng), glm::vec3(u(rng), u(rng), 1.0f)),
+            glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(8 * r.x, 36 + 3 * r.y, -20 + 6 * r.z)), angle,
+                        glm::vec3(axis, 1.0f)),
             glm::vec3(2.0f));
         add_cube(pos, col, model, i);
     }

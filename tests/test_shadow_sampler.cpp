@@ -7,6 +7,7 @@
 #include "raster/shadow_sampler.h"
 
 #include "mirror_draw.h"  // compare_from_gl, gl()
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -215,8 +216,10 @@ TEST_CASE("shadow sampler vs GL: random lookups, every wrap mode, NEAREST and LI
                 CAPTURE(func);
                 const DepthTexture t = depth_texture(8, 8, texels, filter, wrap, func, 0.75f);
                 std::vector<GlSample> lookups;
-                for (int n = 0; n < 300; ++n)
-                    lookups.push_back(shadow_lookup({coord(rng) / 256.0f, coord(rng) / 256.0f}, ref(rng) / 64.0f));
+                for (int n = 0; n < 300; ++n) {
+                    const float r = ref(rng) / 64.0f;  // drawn before the coordinates (random_draws.h)
+                    lookups.push_back(shadow_lookup({coord(rng) / 256.0f, coord(rng) / 256.0f}, r));
+                }
                 CHECK(count_mismatches(t, lookups) == 0);
             }
 }
@@ -229,7 +232,8 @@ TEST_CASE("PCF: 1 is one NEAREST compare, 2 one LINEAR compare, n ≥ 3 the mean
     ShadowSampler s;  // LEQUAL, border 1
     std::uniform_real_distribution<float> coord(-0.1f, 1.1f), ref(0.0f, 1.0f);
     for (int n = 0; n < 500; ++n) {
-        const glm::vec3 str(coord(rng), coord(rng), ref(rng));
+        const float r = ref(rng);  // drawn before the coordinates (random_draws.h)
+        const glm::vec3 str(random_vec<2>(coord, rng), r);
         ShadowSampler nearest = s, linear = s;
         nearest.filter = Filter::nearest;
         linear.filter = Filter::linear;

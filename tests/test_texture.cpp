@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 
 #include "mirror_draw.h"  // the oracle, gl() and the GL enum mappings
+#include "random_draws.h"
 
 #include <cmath>
 #include <cstdint>
@@ -436,7 +437,7 @@ TEST_CASE("texture_proj_lod equals texture_lod at st = stq.xy / q") {
     std::uniform_real_distribution<float> coord(-3.0f, 3.0f), q(0.25f, 4.0f), lod(-1.0f, 3.0f);
     for (int n = 0; n < 500; ++n) {
         const float qq = (n % 2 ? 1.0f : -1.0f) * q(rng);
-        const glm::vec3 stq(coord(rng), coord(rng), qq);
+        const glm::vec3 stq(random_vec<2>(coord, rng), qq);
         const float l = lod(rng);
         const glm::vec4 a = texture_proj_lod(tex, s, stq, l);
         const glm::vec4 b = texture_lod(tex, s, {stq.x / stq.z, stq.y / stq.z}, l);

@@ -3,6 +3,7 @@
 // against OpenGL on an RGBA32F target.
 #include "mirror_draw.h"
 #include "pipeline/techniques/fresnel.h"
+#include "random_draws.h"
 
 #include <doctest/doctest.h>
 
@@ -57,10 +58,10 @@ TEST_CASE("dual-source water blend (ONE, SRC1_COLOR) against GL, float-exact on 
             const float x0 = -1.0f + 2.0f * i / n, y0 = -1.0f + 2.0f * j / n, x1 = x0 + 2.0f / n, y1 = y0 + 2.0f / n;
             const glm::vec4 q[4] = {{x0, y0, 0, 1}, {x1, y0, 0, 1}, {x1, y1, 0, 1}, {x0, y1, 0, 1}};
             Cell c;
-            c.dst = glm::vec4(k(hdr(rng), 256), k(hdr(rng), 256), k(hdr(rng), 256), 1.0f);  // HDR terrain
+            c.dst = glm::vec4(random_vec<3>([&] { return k(hdr(rng), 256); }), 1.0f);  // HDR terrain
             const float R = k(r64(rng), 64);
-            const glm::vec3 reflected(k(hdr(rng), 256), k(hdr(rng), 256), k(hdr(rng), 256));
-            const glm::vec3 transmission(k(c256(rng), 256), k(c256(rng), 256), k(c256(rng), 256));
+            const glm::vec3 reflected = random_vec<3>([&] { return k(hdr(rng), 256); });
+            const glm::vec3 transmission = random_vec<3>([&] { return k(c256(rng), 256); });
             c.add = glm::vec4(R * reflected, 0.0f);
             c.mul = glm::vec4((1.0f - R) * transmission, 1.0f);  // alpha: keep the destination's
             cells.push_back(c);

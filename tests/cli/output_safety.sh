@@ -141,7 +141,9 @@ RASTERKIT_OIIO_MODULE=/nonexistent/rk.so run render --size 8x8 --out "$O/m.png"
 expect_status 0 "PNG without the module"
 
 # ---- A frame that would not fit in memory is refused, naming the size ----------------------
-if ldd "$RK" | grep -qE 'lib(a|t)san'; then
+# A sanitized executable is recognised by its runtime's entry point: g++ links libasan/libtsan
+# dynamically (ldd would show them), clang links the runtime into the executable.
+if grep -qaE '__(asan|tsan)_init' "$RK"; then
   echo "note: a sanitized build reserves terabytes of address space: the ulimit -v check is skipped"
 else
   checks=$((checks + 1))
