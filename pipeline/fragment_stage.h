@@ -463,6 +463,13 @@ inline std::atomic<bool>& reference_lanes_flag() {
 inline void set_reference_lanes(bool on) { reference_lanes_flag().store(on); }
 inline bool reference_lanes() { return reference_lanes_flag().load(); }
 
+// Whether draws of shader FS go through the lane path (lane-generic shaders and depth-only
+// passes); the others shade quads or single fragments, whatever L is.
+template <class V, class FS>
+constexpr bool uses_lane_path() {
+    return LaneShader<FS, V> || std::is_same_v<FS, DepthOnly>;
+}
+
 // The tile function of a draw. L is the lane type of the lane path (used when FS is lane-generic
 // or DepthOnly): Pack runs, float is the reference.
 template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack>
@@ -478,7 +485,7 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             const TriangleSetup& t = draw.triangles[triangle_ids[n]];
             const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
             rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
-                if constexpr (LaneShader<FS, V> || std::is_same_v<FS, DepthOnly>)
+                if constexpr (uses_lane_path<V, FS>())
                     detail::shade_block_lanes<V, FS, P, decltype(packed)::value, L>(fs, ctx, t, planes, bx, by, mask,
                                                                                    local);
                 else
@@ -486,10 +493,16 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             });
         }
     };
-    if (std::is_same_v<L, Pack> && detail::packed_output<P>(ctx))
-        run(std::true_type{});
-    else
-        run(std::false_type{});
+    // The packed instantiation exists only where it can run (eight lanes, a specialised blend
+    // path): the reference lanes and the general path compile one loop, not two equal ones.
+    if constexpr (uses_lane_path<V, FS>() && std::is_same_v<L, Pack> && P != BlendPath::general) {
+        if (detail::packed_output<P>(ctx)) {
+            run(std::true_type{});
+            stats += local;
+            return;
+        }
+    }
+    run(std::false_type{});
     stats += local;
 }
 
@@ -497,7 +510,9 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
 // path, or its reference instantiation when reference_lanes() is set.
 template <class V, class FS, BlendPath P>
 BinnedDraw::TileFunction tile_function_for() {
-    if (reference_lanes()) return &rasterize_tile<V, FS, P, float>;
+    // Only the lane path has a reference instantiation (for the others L changes nothing).
+    if constexpr (uses_lane_path<V, FS>())
+        if (reference_lanes()) return &rasterize_tile<V, FS, P, float>;
     return &rasterize_tile<V, FS, P, Pack>;
 }
 template <class V, class FS>
