@@ -16,8 +16,10 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} $<TARGET_OBJECTS:rasterkit_doctest_main>)
-  # OpenImageIO directly: the tests read back the EXRs the module writes.
-  target_link_libraries(${name} PRIVATE rasterkit_cli rasterkit_oracle doctest::doctest
+  # OpenImageIO directly: the tests read back the EXRs the module writes. The command line's
+  # library (tools/) only where a test calls it (below), so a tree that builds a few tests
+  # alone (the TSan one) does not compile it.
+  target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_image_files rasterkit_oracle doctest::doctest
                         OpenImageIO::OpenImageIO)
   target_include_directories(${name} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   add_dependencies(${name} rasterkit_oiio)
@@ -35,6 +37,8 @@ foreach(script ${CLI_TESTS})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
+target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
+
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads.
 foreach(t test_coverage test_lane_paths)
   if(TARGET ${t})
@@ -46,3 +50,17 @@ if(TARGET test_cli_depth_oracle)
   target_compile_definitions(test_cli_depth_oracle PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
   add_dependencies(test_cli_depth_oracle rasterkit)
 endif()
+
+# The longest tests start first under `ctest -j` (COST: higher starts earlier), so that no long
+# test runs alone at the end. A fresh tree has no timing data of its own (Testing/Temporary/
+# CTestCostData.txt), hence these: seconds under ASan + UBSan -O1, the slowest tree (CI log of
+# 17 Dec 2026, 2 cores, two tests at a time). Tests not listed take under 10 s there.
+set(RASTERKIT_TEST_COSTS
+    test_lane_paths 137 test_landscape 70 cli_model_look 66 cli_commands 40 test_fireplace 27 cli_bad_flags 21
+    cli_bad_models 20 cli_output_safety 18 test_adversarial 15 test_shadow 14 test_model_loading 13)
+while(RASTERKIT_TEST_COSTS)
+  list(POP_FRONT RASTERKIT_TEST_COSTS name cost)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+  endif()
+endwhile()

@@ -3,7 +3,7 @@
 # A no-op when everything is present. Run as root (or with sudo available).
 set -euo pipefail
 packages=(
-  g++ cmake make pkg-config
+  g++ cmake make ninja-build pkg-config
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
   libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
   fonts-dejavu-core

@@ -21,11 +21,33 @@ supp=$PWD/tests/sanitizers
 # The tests that render with several threads (frames must not depend on the thread count).
 threaded_tests=(test_coverage test_model_render test_fireplace)
 
-timed() {  # timed NAME COMMAND...: runs, then prints how long it took
-  local name=$1 start=$SECONDS
+# Ninja when it is installed (tools/setup.sh installs it): it keeps both cores busy across
+# targets (a target's objects do not wait for the libraries it links, as with Makefiles). A tree
+# configured before keeps its generator.
+configure() {  # configure DIR CMAKE_ARGS...
+  local dir=$1 generator=()
+  shift
+  if [ ! -f "$dir/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+  cmake "${generator[@]}" -S . -B "$dir" "$@" >/dev/null
+}
+
+cpu_file=$(mktemp)
+trap 'rm -f "$cpu_file"' EXIT
+cpu_seconds() {  # sets cpu to the user + sys CPU seconds of this shell's finished child processes
+  times >"$cpu_file"  # in this shell: a subshell would count only its own children
+  cpu=$(tail -1 "$cpu_file" | awk '{ t = 0; for (i = 1; i <= 2; ++i) { split($i, a, "m"); t += a[1] * 60 + a[2] }
+                                     printf "%d", t }')
+}
+
+timed() {  # timed NAME COMMAND...: runs, then prints how long it took (wall, and CPU of all its processes)
+  local name=$1 start=$SECONDS start_cpu
+  cpu_seconds
+  start_cpu=$cpu
   shift
   "$@"
-  echo "test.sh: $name took $((SECONDS - start)) s"
+  cpu_seconds
+  echo "test.sh: $name took $((SECONDS - start)) s (CPU $((cpu - start_cpu)) s user+sys," \
+    "load average $(cut -d' ' -f1-3 /proc/loadavg))"
 }
 
 release() {
@@ -35,8 +57,8 @@ release() {
 
 asan() {
   # -O1: the sanitizers' recommended level; the frames are not compared here, the checks are.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-    -DRASTERKIT_SANITIZE=address,undefined >/dev/null
+  configure build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DRASTERKIT_SANITIZE=address,undefined
   cmake --build build-asan -j"$jobs"
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
     LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0 \
@@ -45,8 +67,8 @@ asan() {
 }
 
 tsan() {
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-    -DRASTERKIT_SANITIZE=thread >/dev/null
+  configure build-tsan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DRASTERKIT_SANITIZE=thread
   cmake --build build-tsan -j"$jobs" --target "${threaded_tests[@]}"
   local regex
   regex="^($(IFS='|'; echo "${threaded_tests[*]}"))\$"
@@ -61,8 +83,8 @@ fuzz() {
   fi
   # -O1 -g1 and no NDEBUG, as the ASan build: assertions are checked, and it compiles faster
   # than -O2 -g (RelWithDebInfo).
-  CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-    -DRASTERKIT_FUZZ=ON -DRASTERKIT_TESTS=OFF >/dev/null
+  CC=clang-14 CXX=clang++-14 configure build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+    -DRASTERKIT_FUZZ=ON -DRASTERKIT_TESTS=OFF
   cmake --build build-fuzz -j"$jobs" --target fuzz_all
   rm -rf build-fuzz/ci
   # The regression pass: every committed input (seeds, and each crash found before) once; any
@@ -93,4 +115,5 @@ for part in "${parts[@]}"; do
     *) echo "test.sh: unknown part '$part' (parts: release asan tsan fuzz)" >&2; exit 2 ;;
   esac
 done
-echo "test.sh: all parts took $((SECONDS - total)) s"
+cpu_seconds
+echo "test.sh: all parts took $((SECONDS - total)) s (CPU $cpu s user+sys)"
