@@ -1,6 +1,7 @@
 #include "scenes/model_renderer.h"
 
 #include "pipeline/render_pass.h"
+#include "pipeline/techniques/cube_shadow.h"
 #include "pipeline/techniques/shadow_pass.h"
 #include "raster/blend.h"
 #include "raster/color.h"
@@ -146,7 +147,15 @@ Bounds shadow_bounds(const glm::vec3& lo, const glm::vec3& hi, const Stage& stag
     return b;
 }
 
-constexpr int shadow_map_size = 2048;
+constexpr int shadow_map_size = 2048;  // the directional light's (the sun's)
+// A spot light's map and each face of a point light's cube: 1024² (4 MiB of float depth each).
+constexpr int point_shadow_map_size = 1024;
+// The maps are widened by this many texels beyond the cone or the cube face (cube_shadow.h), so
+// that the 3×3 PCF taps (1 texel) and the normal offset (1 texel) stay inside, with one to spare.
+constexpr float shadow_margin_texels = 3.0f;
+// A spot cone wider than 60° from its axis is shadowed with the cube: one perspective map of a
+// wider cone spends its texels unevenly (tan(fov/2) grows without bound towards 90°).
+constexpr float max_spot_map_cone = 1.0471975512f;
 
 // The stage's sun when the file has no directional light: 3.5 lux, so that a white Lambertian
 // surface facing it reflects 3.5/π ≈ 1.1 — about three times what the (halved) studio light
@@ -338,77 +347,122 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     // (FrameDraws holds `lighting` by reference: the stage adds its sun below.)
     const FrameDraws draws{meshes_, instances_, materials_, surfaces, lighting, vp};
 
-    // ---- Shadow map (stage only): of the file's first directional light, else of the stage's sun ----
+    // ---- Shadow maps (stage only): of the file's first directional light that shines downwards,
+    // else of the stage's sun, and of the file's first point and spot lights (ModelRenderOptions).
     Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
-    std::shared_ptr<const ShadowMap> map;
+    std::vector<std::shared_ptr<const ShadowMap>> maps;  // kept alive for the frame
+    std::vector<LightShadow> shadows;
     if (opt.stage) {
         const auto directional = std::find_if(lights.begin(), lights.end(), [](const pbr::PunctualLight& l) {
             return l.type == pbr::PunctualType::directional && l.direction.y < -1e-3f;
         });
+        LightShadow sun;
         if (directional == lights.end()) {
-            pbr::PunctualLight sun;
-            sun.type = pbr::PunctualType::directional;
-            sun.direction = stage.sun_direction;
-            sun.intensity = stage_sun_illuminance;
-            lights.push_back(sun);
-            lighting.shadow.light = int(lights.size()) - 1;
+            pbr::PunctualLight stage_sun;
+            stage_sun.type = pbr::PunctualType::directional;
+            stage_sun.direction = stage.sun_direction;
+            stage_sun.intensity = stage_sun_illuminance;
+            lights.push_back(stage_sun);
+            sun.light = int(lights.size()) - 1;
         } else {
             // (A light that does not shine downwards cannot cast a shadow onto the ground.)
             stage.sun_direction = directional->direction;
-            lighting.shadow.light = int(directional - lights.begin());
+            sun.light = int(directional - lights.begin());
         }
-        const LightMatrices light =
-            directional_light_matrices(stage.sun_direction, shadow_bounds(bounds_min_, bounds_max_, stage));
-        // The map depends on the light and on the casters only: a sequence whose camera moves
-        // (a turntable) reuses it (pipeline/techniques/light_pass_cache.h).
-        LightPassKey key;
-        key.size = shadow_map_size;
-        key.view = light.view;
-        key.projection = light.projection;
+        // The casters, the same for every map: OPAQUE and MASK instances (BLEND surfaces cast no
+        // shadow: a shadow map holds one opaque depth per texel).
+        LightPassKey casters;
         for (const MeshInstance& inst : instances_) {
             const Material::AlphaMode mode = draws.mode_of(inst);
             if (mode == Material::AlphaMode::blend) continue;
             const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
-            key.add_caster(std::span<const ModelVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices),
-                           inst.world, mode == Material::AlphaMode::opaque ? -1 : draws.material_of(inst));
+            casters.add_caster(std::span<const ModelVertex>(mesh.vertices),
+                               std::span<const std::uint32_t>(mesh.indices), inst.world,
+                               mode == Material::AlphaMode::opaque ? -1 : draws.material_of(inst));
         }
-        PassStats stats;
-        bool reused = false;
-        map = shadow_cache_->find_or_render(
-            key,
-            [&] {
-                ShadowMap m = make_shadow_map(shadow_map_size, light);
-                {
-                    ShadowPass pass(m, {}, CullFace::none, opt.threads);
-                    for (const MeshInstance& inst : instances_)
-                        if (draws.mode_of(inst) == Material::AlphaMode::opaque) {
-                            const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
-                            pass.draw(std::span<const ModelVertex>(mesh.vertices),
-                                      std::span<const std::uint32_t>(mesh.indices), inst.world);
-                        }
-                    pass.finish();
-                    stats += pass.stats();
-                }
-                // MASK casters need their cut-outs: drawn with the surface shader (which discards)
-                // into the same depth attachment, no colour — ShadowPass's DepthOnly cannot discard.
-                // BLEND surfaces cast no shadow (a shadow map holds one opaque depth per texel).
-                {
-                    RenderPass pass(Framebuffer{nullptr, &m.depth}, opt.threads);
-                    for (const MeshInstance& inst : instances_)
-                        if (draws.mode_of(inst) == Material::AlphaMode::mask)
-                            draws.draw<SurfaceOutput::albedo>(pass, inst, meshes_[std::size_t(inst.mesh)].indices,
-                                                              m.view_projection(), true);
-                    pass.finish();
-                    stats += pass.stats();
-                }
-                return m;
-            },
-            &reused);
-        // A reused map did no work this frame: its row says so (and counts nothing).
-        f.passes.push_back({reused ? "shadow reused" : "shadow map", stats});
-        lighting.shadow.map = map.get();
-        lighting.shadow.world_to_shadow = map->world_to_texture();
-        lighting.shadow.texel_world_size = shadow_texel_world_size(*map, sphere_.centre);
+        // One map of `size`² from `light`, or the cached one when light and casters are unchanged:
+        // a sequence whose camera moves (a turntable) reuses it (pipeline/techniques/light_pass_cache.h).
+        const auto shadow_map = [&](const LightMatrices& light, int size, LightPassCache& cache, PassStats& stats,
+                                    bool& all_reused) {
+            LightPassKey key = casters;
+            key.size = size;
+            key.view = light.view;
+            key.projection = light.projection;
+            bool reused = false;
+            std::shared_ptr<const ShadowMap> map = cache.find_or_render(
+                key,
+                [&] {
+                    ShadowMap m = make_shadow_map(size, light);
+                    {
+                        ShadowPass pass(m, {}, CullFace::none, opt.threads);
+                        for (const MeshInstance& inst : instances_)
+                            if (draws.mode_of(inst) == Material::AlphaMode::opaque) {
+                                const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
+                                pass.draw(std::span<const ModelVertex>(mesh.vertices),
+                                          std::span<const std::uint32_t>(mesh.indices), inst.world);
+                            }
+                        pass.finish();
+                        stats += pass.stats();
+                    }
+                    // MASK casters need their cut-outs: drawn with the surface shader (which discards)
+                    // into the same depth attachment, no colour — ShadowPass's DepthOnly cannot discard.
+                    {
+                        RenderPass pass(Framebuffer{nullptr, &m.depth}, opt.threads);
+                        for (const MeshInstance& inst : instances_)
+                            if (draws.mode_of(inst) == Material::AlphaMode::mask)
+                                draws.draw<SurfaceOutput::albedo>(pass, inst, meshes_[std::size_t(inst.mesh)].indices,
+                                                                  m.view_projection(), true);
+                        pass.finish();
+                        stats += pass.stats();
+                    }
+                    return m;
+                },
+                &reused);
+            all_reused = all_reused && reused;
+            maps.push_back(map);
+            return map;
+        };
+        {
+            PassStats stats;
+            bool reused = true;
+            const auto map = shadow_map(directional_light_matrices(stage.sun_direction,
+                                                                   shadow_bounds(bounds_min_, bounds_max_, stage)),
+                                        shadow_map_size, (*shadow_caches_)[0], stats, reused);
+            // A reused map did no work this frame: its row says so (and counts nothing).
+            f.passes.push_back({reused ? "shadow reused" : "shadow map", stats});
+            sun.maps[0] = map.get();
+            sun.world_to_shadow[0] = map->world_to_texture();
+            sun.texel_world_size = shadow_texel_world_size(*map, sphere_.centre);
+            shadows.push_back(sun);
+        }
+        for (int i = 0; i < int(lights.size()) && int(shadows.size()) <= max_shadowed_point_lights; ++i) {
+            const pbr::PunctualLight& l = lights[std::size_t(i)];
+            if (l.type == pbr::PunctualType::directional) continue;
+            float n = 0.0f, fp = 0.0f;
+            if (!point_light_depth_range(l.position, sphere_.centre, sphere_.radius, l.range, n, fp)) continue;
+            // A spot light whose cone is too wide for one perspective map is shadowed as a point light.
+            const bool cube = l.type == pbr::PunctualType::point || l.outer_cone_angle > max_spot_map_cone;
+            LightShadow s;
+            s.light = i;
+            s.faces = cube ? 6 : 1;
+            s.position = l.position;
+            PassStats stats;
+            bool reused = true;
+            for (int face = 0; face < s.faces; ++face) {
+                const LightMatrices m =
+                    cube ? cube_face_matrices(l.position, face, n, fp, point_shadow_map_size, shadow_margin_texels)
+                         : spot_shadow_matrices(l.position, l.direction, l.outer_cone_angle, n, fp,
+                                                point_shadow_map_size, shadow_margin_texels);
+                const auto map = shadow_map(m, point_shadow_map_size,
+                                            (*shadow_caches_)[std::size_t(6 * shadows.size() - 5 + face)], stats,
+                                            reused);
+                s.maps[std::size_t(face)] = map.get();
+                s.world_to_shadow[std::size_t(face)] = map->world_to_texture();
+            }
+            f.passes.push_back({std::string(cube ? "point" : "spot") + (reused ? " reused" : " shadow"), stats});
+            shadows.push_back(s);
+        }
+        lighting.shadows.lights = shadows;
     }
     lighting.lights = lights;
 

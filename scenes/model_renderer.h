@@ -3,7 +3,8 @@
 // render --model` and by the tests, so both render exactly the same thing.
 //
 // Per frame:
-//   [shadow map]  with --stage: the model's depth from the sun (pipeline/techniques/shadow_pass.h)
+//   [shadow maps] with --stage: the model's depth from the sun (pipeline/techniques/shadow_pass.h)
+//                 and from up to four point and spot lights (pipeline/techniques/cube_shadow.h)
 //   colour        opaque and MASK draws (and the stage's ground), then BLEND draws back to
 //                 front with premultiplied-alpha blending and depth writes off
 //   [aovs]        normal, position and albedo in one pass of three render targets, replaying
@@ -43,6 +44,13 @@ namespace rk {
 // that from the automatic camera (front right) the shadows fall to the right of and behind the
 // model, where they can be seen.
 inline const glm::vec3 stage_sun_direction = glm::normalize(glm::vec3(0.5f, -1.0f, -0.4f));
+
+// With --stage, shadows are cast by the sun (the file's first directional light that shines
+// downwards, else the stage's own) and by the file's first four point and spot lights, in the
+// file's order (further ones and other directional lights shine unshadowed): a spot light has one
+// perspective map of 1024², a point light (or a spot wider than 60°) a cube of six 1024² faces, so
+// each shadowed point light costs six depth passes of the model and 24 MiB.
+inline constexpr int max_shadowed_point_lights = 4;
 
 struct ModelRenderOptions {
     bool stage = false;  // ground plane, sun and shadows
@@ -95,9 +103,11 @@ private:
     std::vector<PreparedTexture> textures_;
     glm::vec3 bounds_min_{0.0f}, bounds_max_{0.0f};
     BoundingSphere sphere_;
-    // The last shadow map and what it was rendered from, for the next frame of a sequence
-    // (shared by copies: their meshes live elsewhere, so their keys differ).
-    std::shared_ptr<LightPassCache> shadow_cache_ = std::make_shared<LightPassCache>();
+    // The last shadow maps and what they were rendered from, for the next frame of a sequence
+    // (shared by copies: their meshes live elsewhere, so their keys differ): [0] the sun's, then
+    // six per shadowed point or spot light (a spot light uses the first of its six).
+    std::shared_ptr<std::vector<LightPassCache>> shadow_caches_ =
+        std::make_shared<std::vector<LightPassCache>>(1 + 6 * max_shadowed_point_lights);
 };
 
 }  // namespace rk

@@ -1,6 +1,6 @@
 // The shaders a model file is drawn with (scenes/model_renderer.*): glTF 2.0's metallic-roughness
 // material (§3.9.2, the BRDF of Appendix B in pipeline/techniques/pbr/brdf.h) lit by the file's
-// KHR_lights_punctual lights, the stage's sun with its shadow map, and an environment (image-based
+// KHR_lights_punctual lights, on the stage with their shadow maps, and an environment (image-based
 // lighting, pipeline/techniques/pbr/environment.h) — written either as the shaded colour or as
 // one of the AOVs (normal, position, albedo).
 //
@@ -27,6 +27,7 @@
 #include "pipeline/techniques/pbr/brdf.h"
 #include "pipeline/techniques/pbr/environment.h"
 #include "pipeline/techniques/pbr/punctual_light.h"
+#include "pipeline/techniques/cube_shadow.h"
 #include "pipeline/techniques/shadow_bias.h"
 #include "pipeline/techniques/shadow_pass.h"
 #include "raster/color.h"
@@ -37,6 +38,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -112,19 +114,28 @@ struct SurfaceMaterial {
     }
 };
 
-// The shadow map of the one light that casts shadows (the stage's sun, or the file's first
-// directional light with --stage).
-struct SunShadow {
-    const ShadowMap* map = nullptr;
-    glm::mat4 world_to_shadow{1.0f};  // T(½)·S(½)·P_light·V_light
-    int light = -1;                   // index into ModelLighting::lights
-    ShadowSampler sampler;            // NEAREST, border 1 (outside the map = lit), LEQUAL
-    int pcf = 3;                      // 3×3 percentage-closer filtering: soft-edged shadows
-    // Slope-scaled bias in window depth of the map, max(0.002·(1 − N·L), 0.0004), and a normal
-    // offset of one texel so that curved surfaces do not shadow themselves: the rules of
+// The shadow map(s) of one light that casts shadows on the stage (scenes/model_renderer.h says
+// which do): one orthographic map for a directional light, one perspective map for a spot light,
+// six perspective faces for a point light (pipeline/techniques/cube_shadow.h).
+struct LightShadow {
+    int light = -1;                        // index into ModelLighting::lights
+    int faces = 1;                         // 1, or 6: a cube, the face chosen by the major axis
+    glm::vec3 position{0.0f};              // the light's (the cube's centre)
+    std::array<const ShadowMap*, 6> maps{};
+    std::array<glm::mat4, 6> world_to_shadow{};  // per map: T(½)·S(½)·P_light·V_light
+    float texel_world_size = 0.0f;         // orthographic map: w_texel of the normal offset (constant)
+};
+
+// The shadows of a frame and how they are tested: the same sampler, filter and bias for every map.
+struct ModelShadows {
+    std::span<const LightShadow> lights;  // empty: no shadows
+    ShadowSampler sampler;                // NEAREST, border 1 (outside the map = lit), LEQUAL
+    int pcf = 3;                          // 3×3 percentage-closer filtering: soft-edged shadows
+    // Slope-scaled bias max(0.002·(1 − N·L), 0.0004) in window depth of an orthographic map (for a
+    // perspective map the same view-depth shift, perspective_depth_bias), and a normal offset of
+    // one texel so that curved surfaces do not shadow themselves: the rules of
     // pipeline/techniques/shadow_bias.h, which the shadow scene's frames show one by one.
     ShadowBias bias = stage_shadow_bias();
-    float texel_world_size = 0.0f;  // w_texel of the normal offset: one shadow-map texel, world units
 
     static ShadowBias stage_shadow_bias() {
         ShadowBias b;
@@ -133,6 +144,40 @@ struct SunShadow {
         b.slope_min = 0.0004f;
         b.normal_offset_texels = 1.0f;
         return b;
+    }
+
+    const LightShadow* of(int light) const {
+        for (const LightShadow& s : lights)
+            if (s.light == light) return &s;
+        return nullptr;
+    }
+
+    // The shadow test of light s at p (normal n, N·L = n_dot_l): 1 lit .. 0 shadowed, as the
+    // shadow scene tests it (shadow_pass.h, shadow_bias.h).
+    float visibility(const LightShadow& s, const glm::vec3& p, const glm::vec3& n, float n_dot_l) const {
+        if (s.faces == 1 && !s.maps[0]->light.perspective) {
+            const glm::vec3 lookup = normal_offset_position(bias, p, n, s.texel_world_size);
+            const glm::vec4 q = s.world_to_shadow[0] * glm::vec4(lookup, 1.0f);
+            return shadow_visibility(s.maps[0]->depth, sampler, pcf, q, shadow_bias(bias, n_dot_l));
+        }
+        // Perspective: the texel width grows with the view depth z_v (shadow_texel_world_size);
+        // a cube's face is chosen again after the normal offset (it may cross into a neighbour).
+        int face = s.faces == 6 ? cube_face(p - s.position) : 0;
+        const ShadowMap* map = s.maps[face];
+        const float z_p = -(map->light.view * glm::vec4(p, 1.0f)).z;
+        const float texel = 2.0f * std::max(z_p, 0.0f) / (map->light.projection[0][0] * float(map->depth.width));
+        const glm::vec3 lookup = normal_offset_position(bias, p, n, texel);
+        if (s.faces == 6) {
+            face = cube_face(lookup - s.position);
+            map = s.maps[face];
+        }
+        const float z_v = -(map->light.view * glm::vec4(lookup, 1.0f)).z;
+        if (!(z_v > 0.0f)) return 1.0f;  // behind the light: outside its frustum, lit
+        const glm::vec4 q = s.world_to_shadow[face] * glm::vec4(lookup, 1.0f);
+        const float zn = map->light.near_plane, zf = map->light.far_plane;
+        const float b = std::max(perspective_depth_bias(shadow_bias(bias, n_dot_l), zn, zf, z_v),
+                                 texel_slope_bias(texel, n_dot_l) * zf * zn / ((zf - zn) * z_v * z_v));
+        return shadow_visibility(map->depth, sampler, pcf, q, b);
     }
 };
 
@@ -148,17 +193,9 @@ struct ModelLighting {
     const pbr::PrefilteredEnvironment* environment = nullptr;  // null = no image light
     float environment_intensity = 1.0f;
     glm::mat3 world_to_environment{1.0f};  // R_y(−rotation): a world direction in the image's frame
-    SunShadow shadow;                      // shadow.map == null: no shadows
+    ModelShadows shadows;                  // shadows.lights empty: no shadows
 
     glm::vec3 view_direction(const glm::vec3& p) const { return orthographic ? to_viewer : glm::normalize(eye - p); }
-
-    // The shadow test of the shadowing light at p (normal n, N·L = n_dot_l): 1 lit .. 0
-    // shadowed, as the shadow scene tests it (shadow_pass.h, shadow_bias.h).
-    float visibility(const glm::vec3& p, const glm::vec3& n, float n_dot_l) const {
-        const glm::vec3 lookup = normal_offset_position(shadow.bias, p, n, shadow.texel_world_size);
-        const glm::vec4 q = shadow.world_to_shadow * glm::vec4(lookup, 1.0f);
-        return shadow_visibility(shadow.map->depth, shadow.sampler, shadow.pcf, q, shadow_bias(shadow.bias, n_dot_l));
-    }
 
     // Outgoing radiance of the material m at p with shading normal n (geometric normal ng for
     // the shadow's offset), occlusion ao on the image light.
@@ -171,7 +208,8 @@ struct ModelLighting {
             const float n_dot_l = glm::dot(n, s.l);
             if (n_dot_l <= 0.0f) continue;
             glm::vec3 e = s.illuminance * n_dot_l;
-            if (shadow.map && int(i) == shadow.light) e *= visibility(p, ng, std::max(glm::dot(ng, s.l), 0.0f));
+            if (const LightShadow* sh = shadows.of(int(i)))
+                e *= shadows.visibility(*sh, p, ng, std::max(glm::dot(ng, s.l), 0.0f));
             c += pbr::gltf_brdf(m, n, v, s.l) * e;
         }
         if (environment)
@@ -188,7 +226,7 @@ struct ModelLighting {
             const float n_dot_l = glm::dot(n, s.l);
             if (n_dot_l <= 0.0f) continue;
             float vis = 1.0f;
-            if (shadow.map && int(i) == shadow.light) vis = visibility(p, n, n_dot_l);
+            if (const LightShadow* sh = shadows.of(int(i))) vis = shadows.visibility(*sh, p, n, n_dot_l);
             e += s.illuminance * (n_dot_l * vis);
         }
         if (environment)

@@ -28,6 +28,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace rk {
@@ -70,6 +71,37 @@ inline glm::vec3 normal_offset_position(const ShadowBias& b, const glm::vec3& p,
                                         float texel_world_size) {
     if (b.normal_offset_texels == 0.0f) return p;
     return p + (b.normal_offset_texels * texel_world_size) * n;
+}
+
+}  // namespace rk
+
+namespace rk {
+
+// A depth bias b given in window depth of an orthographic map, for a perspective map (a spot
+// light's or a cube face's). An orthographic map's window depth is linear, z_w = (z_v − n)/(f − n),
+// so b there moves the receiver by Δz_v = b·(f − n) in view depth. A perspective map's window
+// depth z_w = f/(f − n)·(1 − n/z_v) is hyperbolic, dz_w/dz_v = f·n/((f − n)·z_v²): the same view
+// depth shift Δz_v = b·(f − n) at the receiver's view depth z_v is, to first order,
+//     b_perspective = b·f·n / z_v²
+// (a constant b in perspective window depth would mean a shift growing with z_v², from nothing
+// near the light to peter-panning far away).
+inline float perspective_depth_bias(float b, float near_plane, float far_plane, float z_view) {
+    return b * far_plane * near_plane / (z_view * z_view);
+}
+
+// A depth bias in view depth (world units) from the texel's own slope, for maps whose depth range
+// f − n is small next to their texels (the shadow maps of point and spot lights, fitted tightly
+// around the casters, where a bias given as a fraction of f − n is too little): a receiver tilted
+// by θ against the light spans w·tan θ of depth across one texel of width w, and the PCF taps and
+// the texel centre reach one texel further, so
+//     Δz_v = w·(½ + min(tan θ, t_max)),   tan θ = √(1 − (N·L)²)/(N·L)
+// with tan θ capped at t_max (near grazing incidence the normal offset does the rest, and the
+// light there is ~ N·L, nearly nothing). Convert to window depth with perspective_depth_bias's
+// derivative: Δz_w = Δz_v·f·n/((f − n)·z_v²).
+inline float texel_slope_bias(float texel_world_size, float n_dot_l, float tan_max = 4.0f) {
+    const float c = std::clamp(n_dot_l, 0.0f, 1.0f);
+    const float tan_theta = c > 0.0f ? std::sqrt(1.0f - c * c) / c : tan_max;
+    return texel_world_size * (0.5f + std::min(tan_theta, tan_max));
 }
 
 }  // namespace rk

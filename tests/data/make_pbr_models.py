@@ -9,6 +9,8 @@ feature each, as the Khronos sample models do (docs/model-rendering.md shows the
                 arrow read through TEXCOORD_1, a NEAREST-filtered checker, an occlusion texture
   lights.glb    a floor lit only by KHR_lights_punctual: a red point light with a range, a green
                 spot light (inner 10 deg, outer 25 deg), a dim blue directional light
+  shadows.glb   a sphere and a post for --stage: a warm point light and a cool spot light cast
+                their shadows (cube and perspective maps), a dim directional light from above
 
 Standard library only (it imports the helpers of make_models.py); the output is committed.
 Run from anywhere: python3 tests/data/make_pbr_models.py
@@ -221,10 +223,77 @@ def lights():
     write(os.path.join(MODELS, "lights.glb"), g.glb())
 
 
+def box_mesh(g, lo, hi):
+    """An axis-aligned box, flat normals, counter-clockwise from outside."""
+    pos, nrm, idx = [], [], []
+    for axis in range(3):
+        for sign in (1, -1):
+            n = [0, 0, 0]
+            n[axis] = sign
+            u, v = [0, 0, 0], [0, 0, 0]
+            u[(axis + 1) % 3], v[(axis + 2) % 3] = 1, 1
+            if sign < 0:
+                u, v = v, u
+            base = len(pos)
+            for ku, kv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                pos.append(tuple((lo[i] + hi[i]) / 2 + (hi[i] - lo[i]) / 2 * (n[i] + ku * u[i] + kv * v[i])
+                                 for i in range(3)))
+                nrm.append(tuple(n))
+            idx += [base + i for i in (0, 1, 2, 0, 2, 3)]
+    return {"POSITION": g.accessor("VEC3", FLOAT, pos), "NORMAL": g.accessor("VEC3", FLOAT, nrm)}, \
+        g.accessor("SCALAR", UINT, idx)
+
+
+def towards(d):
+    """The rotation (quaternion x, y, z, w) that turns the node's -Z into the unit direction d."""
+    ax = (d[1], -d[0], 0.0)  # (0, 0, -1) x d
+    s = math.hypot(ax[0], ax[1])
+    angle = math.acos(max(-1.0, min(1.0, -d[2])))
+    if s < 1e-9:
+        return [0, 0, 0, 1]
+    k = math.sin(angle / 2) / s
+    return [ax[0] * k, ax[1] * k, ax[2] * k, math.cos(angle / 2)]
+
+
+def shadows():
+    g = Gltf()
+    p, n, _, idx = sphere()
+    ball = ({"POSITION": g.accessor("VEC3", FLOAT, p), "NORMAL": g.accessor("VEC3", FLOAT, n)},
+            g.accessor("SCALAR", UINT, idx))
+    post = box_mesh(g, (-0.08, 0.0, -0.08), (0.08, 1.2, 0.08))
+    spot_pos = (1.6, 2.2, 1.2)
+    aim = (0.3, 0.0, -0.2)
+    d = [aim[i] - spot_pos[i] for i in range(3)]
+    length = math.sqrt(sum(x * x for x in d))
+    d = [x / length for x in d]
+    down = [-math.sqrt(0.5), 0, 0, math.sqrt(0.5)]
+    g.doc.update(
+        extensionsUsed=["KHR_lights_punctual"],
+        extensions={"KHR_lights_punctual": {"lights": [
+            {"name": "warm point", "type": "point", "color": [1, 0.75, 0.5], "intensity": 5},
+            {"name": "cool spot", "type": "spot", "color": [0.5, 0.8, 1], "intensity": 14,
+             "spot": {"innerConeAngle": math.radians(20), "outerConeAngle": math.radians(32)}},
+            {"name": "dim sky", "type": "directional", "color": [1, 1, 1], "intensity": 0.4}]}},
+        materials=[{"name": "clay", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.8, 0.8, 1],
+                                                              "metallicFactor": 0, "roughnessFactor": 0.6}}],
+        meshes=[{"name": "ball", "primitives": [{"attributes": ball[0], "indices": ball[1], "material": 0}]},
+                {"name": "post", "primitives": [{"attributes": post[0], "indices": post[1], "material": 0}]}],
+        nodes=[{"mesh": 0, "translation": [0, 0.8, 0]},
+               {"mesh": 1, "translation": [0.9, 0, -0.3]},
+               {"name": "point", "translation": [-0.9, 1.6, 0.5],
+                "extensions": {"KHR_lights_punctual": {"light": 0}}},
+               {"name": "spot", "translation": list(spot_pos), "rotation": towards(d),
+                "extensions": {"KHR_lights_punctual": {"light": 1}}},
+               {"name": "sky", "rotation": down, "extensions": {"KHR_lights_punctual": {"light": 2}}}],
+        scenes=[{"nodes": [0, 1, 2, 3, 4]}], scene=0)
+    write(os.path.join(MODELS, "shadows.glb"), g.glb())
+
+
 def main():
     spheres()
     features()
     lights()
+    shadows()
 
 
 if __name__ == "__main__":
