@@ -81,28 +81,63 @@ std::pair<float, float> covered_range(const Image2D<float>& channel, const Image
     return {lo, hi};
 }
 
-// A colour PNG whose bytes are `encode(value)`·255 directly, without the sRGB curve (normal and
-// position maps are data, not colour). encode_png applies the sRGB encoding, so the value is
-// passed through its inverse first: linear_to_srgb(srgb_to_linear(v)) = v.
-// Where nothing was drawn (depth 1) the pixel is black.
-template <class Encode>
-std::vector<std::uint8_t> encode_data_png(const AovGroup& g, const Image2D<float>& depth, Encode encode) {
-    const Image2D<float>& x = g.channels[0]->second;
-    Image2D<glm::vec4> image(x.width, x.height, glm::vec4(0.0f));
-    for (std::size_t i = 0; i < image.texels.size(); ++i)
-        for (int c = 0; c < 3 && depth.texels[i] < 1.0f; ++c)
-            image.texels[i][c] =
-                srgb_to_linear(std::clamp(encode(c, g.channels[std::size_t(c)]->second.texels[i]), 0.0f, 1.0f));
-    return encode_png(image);
+// What an AOV file shows, before its format's encoding: `rgb` the pixel values as stored in the
+// file — for the 8-bit formats (PNG, JPEG, TIFF) each in 0..1, stored as value·255 without the
+// sRGB curve unless `colour` (then sRGB-encoded like the main image); for HDR the raw linear
+// values. `grey` files have one channel (PNG writes them as 8-bit grey, the others as R = G = B).
+struct AovImage {
+    Image2D<glm::vec4> rgb;
+    bool colour = false;
+};
+
+AovImage grey_image(const Image2D<float>& channel, float lo = 0.0f, float hi = 1.0f) {
+    AovImage a{Image2D<glm::vec4>(channel.width, channel.height), false};
+    const float scale = hi != lo ? 1.0f / (hi - lo) : 0.0f;
+    for (std::size_t i = 0; i < channel.texels.size(); ++i)
+        a.rgb.texels[i] = glm::vec4(glm::vec3((channel.texels[i] - lo) * scale), 1.0f);
+    return a;
 }
 
-std::vector<std::uint8_t> encode_colour_png(const AovGroup& g) {
+// The data files (normal, position) of the 8-bit formats: RGB = encode(value) where something
+// was drawn (depth < 1), black elsewhere.
+template <class Encode>
+AovImage data_image(const AovGroup& g, const Image2D<float>& depth, Encode encode) {
+    const Image2D<float>& x = g.channels[0]->second;
+    AovImage a{Image2D<glm::vec4>(x.width, x.height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)), false};
+    for (std::size_t i = 0; i < a.rgb.texels.size(); ++i)
+        for (int c = 0; c < 3 && depth.texels[i] < 1.0f; ++c)
+            a.rgb.texels[i][c] = std::clamp(encode(c, g.channels[std::size_t(c)]->second.texels[i]), 0.0f, 1.0f);
+    return a;
+}
+
+AovImage colour_image(const AovGroup& g) {
     const Image2D<float>& r = g.channels[0]->second;
-    Image2D<glm::vec4> image(r.width, r.height);
-    for (std::size_t i = 0; i < image.texels.size(); ++i)
-        image.texels[i] = glm::vec4(g.channels[0]->second.texels[i], g.channels[1]->second.texels[i],
+    AovImage a{Image2D<glm::vec4>(r.width, r.height), true};
+    for (std::size_t i = 0; i < a.rgb.texels.size(); ++i)
+        a.rgb.texels[i] = glm::vec4(g.channels[0]->second.texels[i], g.channels[1]->second.texels[i],
                                     g.channels[2]->second.texels[i], 1.0f);
-    return encode_png(image);
+    return a;
+}
+
+// A data value v (0..1) as the linear value that the 8-bit encoders' sRGB curve turns into the
+// byte round(255·v): v is quantised to its byte k first and k/255 passed through the curve's
+// inverse, which the encoder's curve maps back to k exactly for every k (checked by
+// tests/cli/aov_formats.sh: TIFF and PNG AOVs are byte-identical) — without the quantisation the
+// round trip of an arbitrary v can land one step off.
+float data_to_linear(float v) { return srgb_to_linear(float(float_to_unorm8(v)) / 255.0f); }
+
+// The bytes of an AOV file in the format of `path`.
+std::vector<std::uint8_t> encode_aov(const std::string& path, AovImage a, bool grey) {
+    if (has_extension(path, ".hdr")) return encode_plain_image(path, a.rgb);
+    if (has_extension(path, ".png") && grey) {
+        Image2D<float> g(a.rgb.width, a.rgb.height);
+        for (std::size_t i = 0; i < g.texels.size(); ++i) g.texels[i] = a.rgb.texels[i].r;
+        return encode_png_gray(g);
+    }
+    if (!a.colour)
+        for (glm::vec4& t : a.rgb.texels)
+            t = glm::vec4(data_to_linear(t.r), data_to_linear(t.g), data_to_linear(t.b), 1.0f);
+    return has_extension(path, ".png") ? encode_png(a.rgb) : encode_plain_image(path, a.rgb);
 }
 
 bool has_suffixes(const AovGroup& g, const char* a, const char* b, const char* c) {
@@ -110,45 +145,66 @@ bool has_suffixes(const AovGroup& g, const char* a, const char* b, const char* c
            channel_suffix(g.channels[1]->first) == b && channel_suffix(g.channels[2]->first) == c;
 }
 
-// PNG encodings of the AOVs (the EXR holds the exact values):
-//   depth      grey, the frame's nearest drawn depth black .. farthest white (background white)
-//   normal     RGB = ½·N + ½ (the usual normal-map encoding), background black
-//   position   RGB = each axis stretched over the drawn pixels' range, background black
-//   R, G, B    colour (sRGB-encoded like the main image): albedo, the scenes' lit colour
-//   others     grey, 0..1, one file per channel (masks)
+// Signed data that Radiance RGBE (a shared exponent, no sign bit) cannot hold.
+bool hdr_cannot_hold(const std::string& aov) { return aov == "normal" || aov == "position"; }
+
+void check_aov_format(const std::string& path, const std::string& aov) {
+    if (has_extension(path, ".hdr") && hdr_cannot_hold(aov))
+        throw UsageError("--aov " + aov + " cannot be written to " + fs::path(path).filename().string() +
+                         ": Radiance HDR holds no negative values (use .exr for the exact values, or .png)");
+}
+
+// The AOV files next to a PNG, JPEG, TIFF or HDR main image, one per AOV, in its format
+// ("f.jpg" + normal → "f.normal.jpg"; the EXR holds the exact values as channels instead):
+//   depth      8-bit: grey, the frame's nearest drawn depth black .. farthest white (background
+//              white); HDR: the raw depth-buffer value in R = G = B
+//   normal     8-bit: RGB = ½·N + ½ (the usual normal-map encoding), background black; not HDR
+//   position   8-bit: RGB = each axis stretched over the drawn pixels' range, background black; not HDR
+//   R, G, B    colour: albedo, the scenes' lit colour — sRGB-encoded like the main image; HDR linear
+//   others     grey, 0..1 (HDR: as stored), one file per channel (masks)
 // (The groups live in write_frame's `groups`, which outlives the plan.)
-void plan_aov_pngs(Plan& plan, const std::string& png, const RenderedFrame& frame, const std::vector<AovGroup>& groups,
-                   const std::string& aov) {
+void plan_aov_files(Plan& plan, const std::string& main, const RenderedFrame& frame,
+                    const std::vector<AovGroup>& groups, const std::string& aov) {
+    check_aov_format(main, aov);
+    const bool hdr = has_extension(main, ".hdr");
+    const std::string path = aov_png_path(main, aov);
     if (aov == "depth") {
-        plan.push_back({aov_png_path(png, "depth"), [&frame] {
-                            auto [lo, hi] = covered_range(frame.depth, frame.depth);
+        plan.push_back({path, [&frame, path, hdr] {
+                            auto [lo, hi] = hdr ? std::pair(0.0f, 1.0f) : covered_range(frame.depth, frame.depth);
                             if (hi <= lo) hi = lo + 1.0f;
-                            return encode_png_gray(frame.depth, lo, hi);
+                            return encode_aov(path, grey_image(frame.depth, lo, hi), true);
                         }});
         return;
     }
     const AovGroup& g = *std::find_if(groups.begin(), groups.end(), [&](const AovGroup& x) { return x.name == aov; });
     const Image2D<float>& depth = frame.depth;
     if (aov == "normal" && has_suffixes(g, "X", "Y", "Z")) {
-        plan.push_back({aov_png_path(png, aov), [&g, &depth] {
-                            return encode_data_png(g, depth, [](int, float v) { return 0.5f * v + 0.5f; });
+        plan.push_back({path, [&g, &depth, path] {
+                            return encode_aov(path, data_image(g, depth, [](int, float v) { return 0.5f * v + 0.5f; }),
+                                              false);
                         }});
     } else if (aov == "position" && has_suffixes(g, "X", "Y", "Z")) {
-        plan.push_back({aov_png_path(png, aov), [&g, &depth] {
+        plan.push_back({path, [&g, &depth, path] {
                             std::pair<float, float> range[3];
                             for (int c = 0; c < 3; ++c)
                                 range[c] = covered_range(g.channels[std::size_t(c)]->second, depth);
-                            return encode_data_png(g, depth, [&](int c, float v) {
-                                return (v - range[c].first) / (range[c].second - range[c].first);
-                            });
+                            return encode_aov(path,
+                                              data_image(g, depth,
+                                                         [&](int c, float v) {
+                                                             return (v - range[c].first) /
+                                                                    (range[c].second - range[c].first);
+                                                         }),
+                                              false);
                         }});
     } else if (has_suffixes(g, "R", "G", "B")) {
-        plan.push_back({aov_png_path(png, aov), [&g] { return encode_colour_png(g); }});
+        plan.push_back({path, [&g, path] { return encode_aov(path, colour_image(g), false); }});
     } else if (g.channels.size() == 1) {
-        plan.push_back({aov_png_path(png, aov), [&g] { return encode_png_gray(g.channels[0]->second); }});
+        plan.push_back({path, [&g, path] { return encode_aov(path, grey_image(g.channels[0]->second), true); }});
     } else {
-        for (const Channel* c : g.channels)
-            plan.push_back({aov_png_path(png, c->first), [c] { return encode_png_gray(c->second); }});
+        for (const Channel* c : g.channels) {
+            const std::string file = aov_png_path(main, c->first);
+            plan.push_back({file, [c, file] { return encode_aov(file, grey_image(c->second), true); }});
+        }
     }
 }
 
@@ -225,9 +281,12 @@ std::vector<std::string> planned_files(const std::vector<std::string>& paths, co
     std::vector<std::string> files;
     for (const std::string& path : paths) {
         files.push_back(path);
-        if (!has_extension(path, ".png")) continue;
+        if (has_extension(path, ".exr")) continue;  // its AOVs are channels
         for (const std::string& aov : aovs)
-            if (aov != "all") files.push_back(aov_png_path(path, aov));
+            if (aov != "all") {
+                check_aov_format(path, aov);
+                files.push_back(aov_png_path(path, aov));
+            }
     }
     return files;
 }
@@ -263,7 +322,6 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                                 const Image2D<glm::vec4> shown = display_colour(frame.color, output);
                                 return output.straight_alpha ? encode_png_rgba(shown) : encode_png(shown);
                             }});
-            for (const std::string& aov : aovs) plan_aov_pngs(plan, path, frame, groups, aov);
         } else if (has_extension(path, ".hdr")) {
             plan.push_back({path, [&frame, path] { return encode_plain_image(path, frame.color); }});
         } else {
@@ -271,6 +329,8 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                                 return encode_plain_image(path, display_colour(frame.color, output));
                             }});
         }
+        if (!has_extension(path, ".exr"))
+            for (const std::string& aov : aovs) plan_aov_files(plan, path, frame, groups, aov);
     }
     std::vector<std::string> files;
     for (const PlannedFile& f : plan) files.push_back(f.path);

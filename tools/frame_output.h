@@ -1,6 +1,7 @@
 // Writing a rendered frame to its files: the main image(s) given by --out (.png: sRGB 8-bit,
 // .exr: linear float RGBA plus the raw depth buffer as Z) and the AOVs asked for by --aov —
-// extra channels of the EXR, and for PNG output one file each next to the main image.
+// extra channels of the EXR, and for PNG, JPEG, TIFF and HDR output one file each next to the
+// main image, in its format (normal and position cannot go to HDR: a UsageError).
 //
 // Nothing half-written: every file of a frame is encoded in memory, written to a temporary in its
 // destination folder with every write checked, and only when all of them succeeded are they
@@ -38,7 +39,8 @@ std::vector<std::string> available_aovs(const RenderedFrame& frame);
 void check_output_path(const std::string& path);
 
 // The files `paths` (main outputs) and the AOVs named in `aovs` would write ("all" and
-// multi-channel AOV groups are only known once rendered; write_frame checks those).
+// multi-channel AOV groups are only known once rendered; write_frame checks those). A UsageError
+// for an AOV the format cannot hold (normal or position to .hdr).
 std::vector<std::string> planned_files(const std::vector<std::string>& paths, const std::vector<std::string>& aovs);
 
 // A UsageError if two of `paths` name one file (after following links and "." / ".." parts).
@@ -57,7 +59,7 @@ struct OutputOptions {
 
 // The output formats by extension: .png (sRGB 8-bit), .exr (linear float + Z, AOVs), .jpg/.jpeg
 // (sRGB 8-bit), .tif/.tiff (sRGB 8-bit RGBA), .hdr (Radiance RGBE, linear). The last three go
-// through the OpenImageIO module and carry no AOVs.
+// through the OpenImageIO module.
 bool is_output_extension(const std::string& path);
 bool is_display_referred(const std::string& path);
 
@@ -70,7 +72,7 @@ Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputO
 std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vector<std::string>& paths,
                                      const std::vector<std::string>& aovs, bool half, const OutputOptions& output = {});
 
-// The file an AOV of PNG output goes to: "out/f.png" + "depth" → "out/f.depth.png".
+// The file an AOV of PNG, JPEG, TIFF or HDR output goes to: "out/f.png" + "depth" → "out/f.depth.png".
 std::string aov_png_path(const std::string& png_path, const std::string& suffix);
 
 }  // namespace rk::cli

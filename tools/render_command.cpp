@@ -255,14 +255,15 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->type_name("RGB[A]|none")
         ->group("Output");
     a.camera.add_to(*cmd);
-    cmd->add_option("-o,--out", a.outputs, "output file(s): .png (sRGB 8-bit) or .exr (linear float + Z); repeatable")
+    cmd->add_option("-o,--out", a.outputs, "output file(s): .png, .jpg, .tif (sRGB 8-bit), .exr (linear float + Z) or .hdr; repeatable")
         ->type_name("FILE")
         ->required()
         ->group("Output");
     cmd->add_option("--size", a.size, "image size WIDTHxHEIGHT (default 512x512)")->type_name("WxH")->group("Output");
     cmd->add_option("--aov", a.aov,
                     "extra outputs: depth, normal, position, albedo, a scene's own, or all\n"
-                    "(EXR: extra channels; PNG: one file each, e.g. out.depth.png)")
+                    "(EXR: extra channels; PNG, JPEG, TIFF, HDR: one file each in that format,\n"
+                    "e.g. out.depth.png; normal and position cannot go to HDR)")
         ->type_name("LIST")
         ->group("Output");
     cmd->add_flag("--half", a.half, "EXR colour and AOVs as half floats (Z stays float)")->group("Output");
