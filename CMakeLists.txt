@@ -43,6 +43,10 @@ add_library(OpenImageIO::OpenImageIO ALIAS PkgConfig::OpenImageIO)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+# libjpeg-turbo's static library: JPEG textures are decoded in-process, and runs that read no
+# JPEG load no JPEG library (scenes/image_files/jpeg_codec.h).
+find_path(JPEG_INCLUDE_DIR jpeglib.h REQUIRED)
+find_library(JPEG_STATIC_LIBRARY NAMES libjpeg.a REQUIRED)
 
 add_subdirectory(raster)
 add_subdirectory(pipeline)

@@ -133,15 +133,20 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     CHECK_FALSE(decode_image_rgba8(chunk, d, error));
     CHECK(error.find('\n') == std::string::npos);
     CHECK(error.find("cannot decode the image: ") == 0);
-    // Found by fuzzing: a JPEG whose DHT segment declares more than 256 codes; Debian's stb
-    // would write past its 257-byte table (tests/fuzz/corpus/image/crash-jpeg-dht-over-256-codes.jpg).
-    std::ifstream jpeg(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/crash-jpeg-dht-over-256-codes.jpg",
-                       std::ios::binary);
-    const std::vector<std::uint8_t> dht{std::istreambuf_iterator<char>(jpeg), std::istreambuf_iterator<char>()};
-    REQUIRE(dht.size() == 529);
-    CHECK_FALSE(decode_image_rgba8(dht, d, error));
-    CHECK(error == "cannot decode the image: Corrupt JPEG (a Huffman table with more than 256 codes)");
-    // A valid JPEG still decodes (its tables pass the check).
+    // Found by fuzzing the stb JPEG reader rasterkit used before libjpeg-turbo: a DHT segment
+    // declaring more than 256 codes (stb wrote past a table), and Huffman data whose symbol
+    // index stb took from outside its table. libjpeg-turbo refuses both with one line.
+    for (const char* name : {"crash-jpeg-dht-over-256-codes.jpg", "crash-jpeg-huffman-symbol-out-of-bounds.jpg"}) {
+        CAPTURE(name);
+        std::ifstream jpeg(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/" + name, std::ios::binary);
+        const std::vector<std::uint8_t> bad{std::istreambuf_iterator<char>(jpeg), std::istreambuf_iterator<char>()};
+        REQUIRE(bad.size() > 500);
+        CHECK_FALSE(decode_image_rgba8(bad, d, error));
+        CHECK(error.find("cannot decode the image: ") == 0);
+        CHECK(error.find("JPEG") != std::string::npos);
+        CHECK(error.find('\n') == std::string::npos);
+    }
+    // A valid JPEG still decodes.
     std::ifstream good(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/grad.jpg", std::ios::binary);
     const std::vector<std::uint8_t> grad{std::istreambuf_iterator<char>(good), std::istreambuf_iterator<char>()};
     CHECK(decode_image_rgba8(grad, d, error));
@@ -149,6 +154,63 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     const std::vector<std::uint8_t> text{'h', 'e', 'l', 'l', 'o'};
     CHECK_FALSE(decode_image_rgba8(text, d, error));
     CHECK(error == "not a PNG, JPEG, BMP, GIF or WebP image");
+}
+
+TEST_CASE("JPEG: decoded by libjpeg-turbo exactly as OpenImageIO decodes it; truncated files refused") {
+    // OpenImageIO reads JPEG with the same libjpeg-turbo and its defaults (integer IDCT, fancy
+    // upsampling), so its 8-bit pixels are the reference, byte for byte: colour (4:2:0, as
+    // OpenImageIO writes by default), progressive, and grey.
+    const fs::path dir = fresh_dir("jpeg");
+    struct Case {
+        const char* name;
+        int channels;
+        bool progressive;
+    };
+    for (const Case c : {Case{"rgb.jpg", 3, false}, Case{"progressive.jpg", 3, true}, Case{"grey.jpg", 1, false}}) {
+        CAPTURE(c.name);
+        const int w = 37, h = 23;  // not multiples of the 16×16 MCU
+        std::vector<std::uint8_t> px(std::size_t(w) * h * c.channels);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int k = 0; k < c.channels; ++k)
+                    px[(std::size_t(y) * w + x) * c.channels + k] = std::uint8_t((x * 7 + y * 11 + k * 50 + x * y) % 256);
+        const fs::path p = dir / c.name;
+        {
+            auto out = OIIO::ImageOutput::create(p.string());
+            REQUIRE(out);
+            OIIO::ImageSpec spec(w, h, c.channels, OIIO::TypeDesc::UINT8);
+            spec.attribute("Compression", "jpeg:90");
+            if (c.progressive) spec.attribute("jpeg:progressive", 1);
+            REQUIRE(out->open(p.string(), spec));
+            REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+            REQUIRE(out->close());
+        }
+        std::vector<std::uint8_t> reference(std::size_t(w) * h * c.channels);
+        {
+            auto in = OIIO::ImageInput::open(p.string());
+            REQUIRE(in);
+            REQUIRE(in->spec().nchannels == c.channels);
+            REQUIRE(in->read_image(0, 0, 0, c.channels, OIIO::TypeDesc::UINT8, reference.data()));
+        }
+        DecodedImage d;
+        std::string error;
+        REQUIRE(read_image_file_rgba8(p.string(), d, error));
+        REQUIRE(d.width == w);
+        REQUIRE(d.height == h);
+        int differing = 0;
+        for (std::size_t i = 0; i < std::size_t(w) * h; ++i) {
+            for (int k = 0; k < 3; ++k)
+                differing += d.rgba8[4 * i + k] != reference[i * c.channels + (c.channels == 1 ? 0 : k)];
+            differing += d.rgba8[4 * i + 3] != 255;
+        }
+        CHECK(differing == 0);
+        // The same file cut short: libjpeg would fill the rest with grey and warn; refused.
+        std::ifstream in(p, std::ios::binary);
+        std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        bytes.resize(bytes.size() * 2 / 3);
+        CHECK_FALSE(decode_image_rgba8(bytes, d, error));
+        CHECK(error == "cannot decode the image: Premature end of JPEG file");
+    }
 }
 
 TEST_CASE("a header declaring more pixels than its file can hold is refused before decoding") {

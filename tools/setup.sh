@@ -6,6 +6,7 @@ packages=(
   g++ cmake make ninja-build pkg-config
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
   libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
+  libjpeg62-turbo-dev           # JPEG textures (libjpeg-turbo, linked statically: scenes/image_files/jpeg_codec.h)
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang-14 libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of the fuzz targets (tests/fuzz)

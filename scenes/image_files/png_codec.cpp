@@ -11,15 +11,14 @@
 // the one rasterkit accepts (stb checks it before allocating).
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
-#define STBI_ONLY_JPEG
 #define STBI_ONLY_BMP
 #define STBI_ONLY_GIF
 #define STBI_NO_STDIO
 #define STBI_FAILURE_USERMSG  // "Corrupt PNG" rather than "bad IHDR len"
 #define STBI_MAX_DIMENSIONS 16384
-// stb's internal consistency asserts (e.g. its JPEG Huffman decoder's, which corrupt data trips
-// in Debian's stb 2.27) are off in every build, as in the release build (NDEBUG): a corrupt file
-// must end in a decode error, not an abort. Memory errors are still caught by the sanitizers.
+// stb's internal consistency asserts are off in every build, as in the release build (NDEBUG):
+// a corrupt file must end in a decode error, not an abort. Memory errors are still caught by the
+// sanitizers. (JPEG is not read by stb: jpeg_codec.h says why.)
 #define STBI_ASSERT(x) ((void)0)
 #include <stb/stb_image.h>
 
@@ -53,46 +52,6 @@ bool starts_with(std::span<const std::uint8_t> b, std::initializer_list<std::uin
     return b.size() >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
 }
 
-// Debian 12's stb_image (git 2022-09-08) trusts a JPEG's DHT segment: the 16 code counts of a
-// Huffman table may add up to 16·255, and stbi__build_huffman writes one byte per code into a
-// 257-byte array, past its end into the decoder's state (found by fuzz_image; upstream checks
-// n > 256 since 2.28). So every DHT segment is checked here first (ITU T.81 §B.2.4.2: a table
-// has at most 256 codes, and its values follow the counts within the segment), in every part
-// of the file — progressive JPEGs define tables between scans.
-bool jpeg_huffman_tables_valid(std::span<const std::uint8_t> b) {
-    std::size_t i = 2;  // after SOI
-    while (i + 1 < b.size()) {
-        if (b[i] != 0xFF) {  // entropy-coded data of a scan: skip to the next marker
-            ++i;
-            continue;
-        }
-        const std::uint8_t m = b[i + 1];
-        if (m == 0xFF) {  // fill byte
-            ++i;
-            continue;
-        }
-        if (m == 0x00 || (m >= 0xD0 && m <= 0xD7) || m == 0x01 || m == 0xD8) {  // stuffed 0, RSTn, TEM, SOI
-            i += 2;
-            continue;
-        }
-        if (m == 0xD9) return true;  // EOI
-        if (i + 3 >= b.size()) return true;  // truncated: stb reports it
-        const std::size_t length = std::size_t(b[i + 2]) << 8 | b[i + 3];
-        if (m == 0xC4) {
-            std::size_t p = i + 4, end = std::min(b.size(), i + 2 + length);
-            while (p < end) {
-                if (p + 17 > end) return false;
-                std::size_t codes = 0;
-                for (int k = 1; k <= 16; ++k) codes += b[p + std::size_t(k)];
-                if (codes > 256) return false;
-                p += 17 + codes;
-            }
-        }
-        i += 2 + length;
-    }
-    return true;
-}
-
 // stb_image makes room for a PNG's IDAT chunk as its length field declares — up to 2³¹ − 1
 // bytes — before it reads the data, so a 50-byte file declaring a 1.9 GB chunk costs a 2 GB
 // allocation (5 to 24 s under AddressSanitizer; found by fuzz_image). A chunk is its 4-byte
@@ -124,17 +83,12 @@ std::vector<std::uint8_t> encode_png(int width, int height, int channels, const 
 }
 
 bool stb_reads(std::span<const std::uint8_t> b) {
-    return starts_with(b, {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A}) || starts_with(b, {0xFF, 0xD8, 0xFF}) ||
-           starts_with(b, {'B', 'M'}) || starts_with(b, {'G', 'I', 'F', '8'});
+    return starts_with(b, {0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A}) || starts_with(b, {'B', 'M'}) || starts_with(b, {'G', 'I', 'F', '8'});
 }
 
 bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, std::string& error) {
     if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         error = "the image is larger than 2 GiB";
-        return false;
-    }
-    if (starts_with(encoded, {0xFF, 0xD8, 0xFF}) && !jpeg_huffman_tables_valid(encoded)) {
-        error = "cannot decode the image: Corrupt JPEG (a Huffman table with more than 256 codes)";
         return false;
     }
     if (starts_with(encoded, {0x89, 'P'})) {
@@ -150,10 +104,9 @@ bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, s
     // A header declaring more pixels than the file can encode is refused before the decoder
     // allocates and fills them (declared_size.h).
     if (stbi_info_from_memory(data, size, &w, &h, &channels_in_file) && w > 0 && h > 0) {
-        const EncodedFormat format = starts_with(encoded, {0x89, 'P'})   ? EncodedFormat::png
-                                     : starts_with(encoded, {0xFF, 0xD8}) ? EncodedFormat::jpeg
-                                     : starts_with(encoded, {'G', 'I'})   ? EncodedFormat::gif
-                                                                          : EncodedFormat::bmp;
+        const EncodedFormat format = starts_with(encoded, {0x89, 'P'}) ? EncodedFormat::png
+                                     : starts_with(encoded, {'G', 'I'}) ? EncodedFormat::gif
+                                                                        : EncodedFormat::bmp;
         const std::uint64_t pixels = std::uint64_t(w) * std::uint64_t(h);
         if (pixels > max_encodable_pixels(format, encoded.size())) {
             static constexpr const char* names[] = {"PNG", "JPEG", "GIF", "BMP"};

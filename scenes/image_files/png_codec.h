@@ -1,5 +1,5 @@
-// PNG in memory: encoding with stb_image_write and decoding (with JPEG, BMP and GIF, the
-// formats stb_image reads from a few hundred lines of code) with stb_image. Neither touches the
+// PNG in memory: encoding with stb_image_write and decoding (with BMP and GIF, the formats
+// stb_image reads from a few hundred lines of code) with stb_image. Neither touches the
 // file system: the bytes go to and come from memory, so that writing is checked in one place
 // (whole_files.h) and a decoder's complaint becomes a one-line message instead of text on stderr.
 #pragma once
@@ -38,10 +38,10 @@ struct DecodedImage {
 // larger is a corrupt header, not a texture).
 inline constexpr int max_decoded_side = 16384;
 
-// True if `encoded` starts with the signature of PNG, JPEG, BMP or GIF.
+// True if `encoded` starts with the signature of PNG, BMP or GIF.
 bool stb_reads(std::span<const std::uint8_t> encoded);
 
-// Decodes PNG, JPEG, BMP or GIF (its first frame). 16-bit PNG channels are rounded to 8 bits
+// Decodes PNG, BMP or GIF (its first frame). 16-bit PNG channels are rounded to 8 bits
 // (v·255/65535, to nearest). Grey is replicated to RGB; a missing alpha is 255. Returns false
 // with a one-line reason.
 bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, std::string& error);

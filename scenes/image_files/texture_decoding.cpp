@@ -1,5 +1,6 @@
 #include "scenes/image_files/texture_decoding.h"
 
+#include "scenes/image_files/jpeg_codec.h"
 #include "scenes/image_files/oiio_module.h"
 
 #include <cstring>
@@ -49,6 +50,7 @@ bool is_webp(std::span<const std::uint8_t> b) {
 
 bool decode_image_rgba8(std::span<const std::uint8_t> encoded, DecodedImage& out, std::string& error) {
     if (stb_reads(encoded)) return decode_with_stb(encoded, out, error);
+    if (is_jpeg(encoded)) return decode_jpeg(encoded, out, error);
     if (is_webp(encoded)) return decode_with_module(encoded, "memory.webp", out, error);
     error = "not a PNG, JPEG, BMP, GIF or WebP image";
     return false;
@@ -67,6 +69,7 @@ bool read_image_file_rgba8(const std::string& path, DecodedImage& out, std::stri
         return false;
     }
     if (stb_reads(bytes)) return decode_with_stb(bytes, out, error);
+    if (is_jpeg(bytes)) return decode_jpeg(bytes, out, error);
     return decode_with_module(bytes, path, out, error);
 }
 

@@ -1,5 +1,5 @@
-// Decoding texture images to 8-bit RGBA: PNG, JPEG, BMP and GIF with stb_image (in-process,
-// no extra library), every other format (WebP, TIFF, OpenEXR, ...) through the OpenImageIO
+// Decoding texture images to 8-bit RGBA: PNG, BMP and GIF with stb_image, JPEG with
+// libjpeg-turbo (both in-process, no shared library), every other format (WebP, TIFF, OpenEXR, ...) through the OpenImageIO
 // module (oiio_module.h). Every failure is a one-line reason; nothing is printed.
 #pragma once
 
