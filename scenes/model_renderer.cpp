@@ -459,7 +459,9 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
                 s.maps[std::size_t(face)] = map.get();
                 s.world_to_shadow[std::size_t(face)] = map->world_to_texture();
             }
-            f.passes.push_back({std::string(cube ? "point" : "spot") + (reused ? " reused" : " shadow"), stats});
+            // Named by the light (a wide spot's row counts the cube's six passes).
+            const bool spot = l.type == pbr::PunctualType::spot;
+            f.passes.push_back({std::string(spot ? "spot" : "point") + (reused ? " reused" : " shadow"), stats});
             shadows.push_back(s);
         }
         lighting.shadows.lights = shadows;

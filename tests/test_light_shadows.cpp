@@ -223,6 +223,20 @@ TEST_CASE("a spot light's perspective shadow map: the box's shadow inside the co
     CHECK(ground_at(f, 2.5f, -1.0f).green == 0.0f);
 }
 
+TEST_CASE("a spot light wider than 60° is shadowed with the cube") {
+    ModelLight wide = spot_light();
+    wide.inner_cone = glm::radians(70.0f);
+    wide.outer_cone = glm::radians(80.0f);  // reaches the ground at radius 4·tan 70° = 11 at full strength
+    const RenderedFrame f = ModelRenderer(shadow_model(wide)).render(top_view(), size, size, stage_options());
+    REQUIRE(f.passes.size() == 3);
+    CHECK(f.passes[1].name == "spot shadow");
+    CHECK(f.passes[1].stats.triangles_submitted == 6 * 24);  // six faces
+    check_shadowed(ground_at(f, 0.8f, -0.8f));
+    check_shadowed(ground_at(f, 4.6f, 0.0f));  // the post's shadow in the cube's +X face
+    check_lit(ground_at(f, 1.2f, 0.0f));
+    check_lit(ground_at(f, 4.6f, -0.5f));
+}
+
 TEST_CASE("the point and spot maps are reused while light and casters stay, and frames equal fresh ones") {
     for (const ModelLight& light : {point_light(), spot_light()}) {
         const Model m = shadow_model(light);
