@@ -2,9 +2,11 @@
 
 #include "raster/coverage.h"
 
+#include <cstdlib>
+
 namespace rk {
 
-void bin_triangle(const TriangleSetup& t, std::uint32_t local, const TileGrid& grid, BatchBins& bins) {
+void bin_triangle(const TriangleSetup& t, std::uint32_t local, const TileGrid& grid, BatchBins& bins, bool multisample) {
     const int tx0 = t.bounds.x0 / tile_size, tx1 = (t.bounds.x1 - 1) / tile_size;
     const int ty0 = t.bounds.y0 / tile_size, ty1 = (t.bounds.y1 - 1) / tile_size;
     const auto add = [&](int tx, int ty) {
@@ -22,6 +24,8 @@ void bin_triangle(const TriangleSetup& t, std::uint32_t local, const TileGrid& g
     for (int i = 0; i < 3; ++i) {
         const EdgeFunction& e = t.edge[i];
         corner_c[i] = e.c + (e.dx > 0 ? e.dx * (tile_size - 1) : 0) + (e.dy > 0 ? e.dy * (tile_size - 1) : 0);
+        // Samples lie less than half a pixel from their centre: E grows by < (|dx| + |dy|)/2 there.
+        if (multisample) corner_c[i] += (std::abs(e.dx) + std::abs(e.dy)) / 2;
     }
     for (int ty = ty0; ty <= ty1; ++ty)
         for (int tx = tx0; tx <= tx1; ++tx) {

@@ -45,7 +45,9 @@ struct BatchBins {
 // square lies wholly outside one of its edges (the tile-level trivial reject: for an edge with
 // inward normal (dx, dy) the square's corner of largest E is at +63 in x when dx > 0 and in y
 // when dy > 0; E < 0 there means no pixel centre of the tile is inside that edge).
-void bin_triangle(const TriangleSetup& t, std::uint32_t local, const TileGrid& grid, BatchBins& bins);
+// With `multisample` the reject is widened by half a pixel, as samples lie off the centres.
+void bin_triangle(const TriangleSetup& t, std::uint32_t local, const TileGrid& grid, BatchBins& bins,
+                  bool multisample = false);
 
 // Sets draw.tile_begin (tile t holds draw.tile_triangles[tile_begin[t] .. tile_begin[t+1])) from
 // the batches' counts, tile by tile and, inside a tile, batch by batch; then each batch's

@@ -106,7 +106,7 @@ void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3]
         b.spill_planes.resize(b.spill_planes.size() + std::size_t(sink.plane_count));
         planes = b.spill_planes.data() + b.spill_planes.size() - std::size_t(sink.plane_count);
     }
-    bin_triangle(setup, local, sink.grid, sink.bins);
+    bin_triangle(setup, local, sink.grid, sink.bins, state.raster.samples > 1);
     constexpr int n = varying_count<V>;
     if constexpr (n > 0) {
         if (!sink.compute_planes) return;

@@ -25,6 +25,7 @@ RenderState RenderPass::resolve(const RenderState& state) const {
     // glDepthRange clamps its arguments to [0, 1] (§13.8.1).
     vp.depth_near = std::clamp(vp.depth_near, 0.0f, 1.0f);
     vp.depth_far = std::clamp(vp.depth_far, 0.0f, 1.0f);
+    s.raster.samples = fb_.samples;  // rasterization follows the framebuffer (§14.3.1)
     return s;
 }
 

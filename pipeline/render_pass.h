@@ -17,6 +17,7 @@
 #include "pipeline/binning.h"
 #include "pipeline/fragment_stage.h"
 #include "pipeline/geometry_stage.h"
+#include "pipeline/multisample_stage.h"
 #include "pipeline/render_state.h"
 #include "pipeline/shader.h"
 #include "pipeline/stats.h"
@@ -85,8 +86,11 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     d->varying_count = varying_count<V>;
     d->fragment_shader = std::make_shared<const FS>(fs);
     // One fragment stage per blend path (and lane type), picked here once for the whole draw.
+    // A multisample framebuffer has its own fragment stage (pipeline/multisample_stage.h).
     d->rasterize_tile =
-        tile_function<V, FS>(fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general);
+        fb_.samples > 1
+            ? &rasterize_tile_samples<V, FS>
+            : tile_function<V, FS>(fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general);
     run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), grid_,
                        !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     stats_.geometry_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -9,10 +9,19 @@
 //   extra_color — further float colour attachments (GL_COLOR_ATTACHMENT1..3 as draw buffers
 //            1..3), written by a fragment shader's extra outputs (pipeline/shader.h); each
 //            may be null. Clears and blending touch attachment 0 only.
+//   samples — 1, or 2/4/8 for a multisample framebuffer (GL_TEXTURE_2D_MULTISAMPLE attachments,
+//            §9.2.3): every attachment then holds `samples` values per pixel, interleaved — sample s
+//            of pixel (x, y) is image texel (x·samples + s, y). The fragment stage writes the
+//            covered samples of one pixel together, from one shader invocation, and the resolve
+//            reads a pixel's samples together: interleaved, they share a cache line (4 float RGBA
+//            samples are 64 bytes) where one plane per sample would touch `samples` lines.
+//            width() is the width in pixels (the images are samples times as wide);
+//            raster/multisample_resolve.h averages the samples into a single-sample image.
 #pragma once
 
 #include "raster/color.h"
 #include "raster/image.h"
+#include "raster/sample_pattern.h"
 
 #include <glm/glm.hpp>
 
@@ -26,6 +35,7 @@ struct Framebuffer {
     Image2D<float>* depth = nullptr;
     Image2D<Rgba8>* color8 = nullptr;
     bool srgb8 = false;  // color8 holds sRGB-encoded colour (GL_SRGB8_ALPHA8, GL_FRAMEBUFFER_SRGB on)
+    int samples = 1;     // samples per pixel (raster/sample_pattern.h)
     static constexpr int max_extra_color = 3;  // = max_extra_draw_buffers (pipeline/shader.h)
     std::array<Image2D<glm::vec4>*, max_extra_color> extra_color{};
 
@@ -37,7 +47,7 @@ struct Framebuffer {
         return n;
     }
     int width() const {
-        return first_size([](const auto& image) { return image.width; });
+        return first_size([](const auto& image) { return image.width; }) / samples;
     }
     int height() const {
         return first_size([](const auto& image) { return image.height; });
@@ -49,7 +59,10 @@ struct Framebuffer {
         if (!color && !color8 && !depth && extra_color_count() == 0)
             throw std::invalid_argument("framebuffer has no attachment");
         if (color && color8) throw std::invalid_argument("framebuffer has both a float and an 8-bit colour attachment");
-        const int w = width(), h = height();
+        if (!samples_supported(samples)) throw std::invalid_argument("framebuffer sample count must be 1, 2, 4 or 8");
+        if (first_size([](const auto& image) { return image.width; }) % samples != 0)
+            throw std::invalid_argument("multisample attachments must be samples times as wide as the framebuffer");
+        const int w = width() * samples, h = height();  // the images' own width
         const auto differs = [&](const auto* image) { return image && (image->width != w || image->height != h); };
         bool bad = differs(color8) || differs(depth);
         for (const Image2D<glm::vec4>* e : extra_color) bad = bad || differs(e);

@@ -136,11 +136,15 @@ bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const 
     out.edge[1] = make_edge(X[i2], Y[i2], X[0], Y[0]);
     out.edge[2] = make_edge(X[0], Y[0], X[i1], Y[i1]);
 
-    // Pixels whose centres 256 p + 128 lie within [min, max] of the snapped vertices.
+    // Pixels whose centres 256 p + 128 lie within [min, max] of the snapped vertices; with
+    // several samples per pixel, every pixel the box overlaps (raster/multisample_coverage.h).
     const std::int64_t xmin = std::min({X[0], X[1], X[2]}), xmax = std::max({X[0], X[1], X[2]});
     const std::int64_t ymin = std::min({Y[0], Y[1], Y[2]}), ymax = std::max({Y[0], Y[1], Y[2]});
-    const auto ceil_px = [](std::int64_t s) { return int((s - subpixel_one / 2 + subpixel_one - 1) >> subpixel_bits); };
-    const auto floor_px = [](std::int64_t s) { return int((s - subpixel_one / 2) >> subpixel_bits); };
+    // (Samples lie strictly inside their pixel, so the pixel holding a vertex is the extreme one.)
+    const bool per_sample = state.samples > 1;
+    const std::int64_t centre = per_sample ? 0 : subpixel_one / 2, round_up = per_sample ? 0 : subpixel_one - 1;
+    const auto ceil_px = [&](std::int64_t s) { return int((s - centre + round_up) >> subpixel_bits); };
+    const auto floor_px = [&](std::int64_t s) { return int((s - centre) >> subpixel_bits); };
     constexpr PixelRect int16_range{-32768, -32768, 32767, 32767};  // what PixelBounds16 holds
     const PixelRect bounds = overlap(overlap(region, int16_range),
                                      PixelRect{ceil_px(xmin), ceil_px(ymin), floor_px(xmax) + 1, floor_px(ymax) + 1});

@@ -49,6 +49,7 @@ struct RasterState {
     FrontFace front_face = FrontFace::ccw;
     bool depth_clamp = false;  // GL_DEPTH_CLAMP (the clipper drops the z planes)
     PolygonOffset polygon_offset;
+    int samples = 1;  // of the framebuffer (the render pass sets it): > 1 rasterizes per sample
 };
 
 // A vertex after the perspective divide and the viewport transform.

@@ -5,6 +5,7 @@
 #include "raster/blend.h"
 #include "raster/color.h"
 #include "raster/framebuffer.h"
+#include "raster/multisample_resolve.h"
 #include "scenes/tangent_frames.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -425,11 +426,22 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     // ---- Colour, and the AOVs in the same pass: with any AOV asked for, the shaders also write
     // the normal, position and albedo to draw buffers 1..3 (multiple render targets); BLEND
     // draws mask those off (glColorMaski), so they hold the nearest opaque surface.
+    // With samples > 1 the pass renders into multisample images (samples interleaved per pixel,
+    // raster/framebuffer.h), resolved afterwards: the colour averaged, depth and AOVs sample 0.
     const bool aovs = opt.normal_aov || opt.position_aov || opt.albedo_aov;
+    const int n = opt.samples;
     Image2D<glm::vec4> normal, position, albedo;
+    Image2D<glm::vec4> ms_color;
+    Image2D<float> ms_depth;
     Framebuffer fb{&f.color, &f.depth};
+    if (n > 1) {
+        ms_color = multisample_image(width, height, n, glm::vec4(0.0f));
+        ms_depth = multisample_image(width, height, n, 1.0f);
+        fb = Framebuffer{&ms_color, &ms_depth};
+        fb.samples = n;
+    }
     if (aovs) {
-        normal = position = albedo = Image2D<glm::vec4>(width, height, glm::vec4(0.0f));
+        normal = position = albedo = multisample_image(width, height, n, glm::vec4(0.0f));
         fb.extra_color = {&normal, &position, &albedo};
     }
     {
@@ -447,6 +459,16 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
             draw_all.template operator()<SurfaceOutput::shaded>();
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
+    }
+    if (n > 1) {
+        resolve_box(ms_color, n, f.color);
+        resolve_sample(ms_depth, n, 0, f.depth);
+        for (Image2D<glm::vec4>* aov : {&normal, &position, &albedo}) {
+            if (aov->empty()) continue;
+            Image2D<glm::vec4> single(width, height);
+            resolve_sample(*aov, n, 0, single);
+            *aov = std::move(single);
+        }
     }
     if (opt.normal_aov) add_channel_aovs(f, normal, {"N.X", "N.Y", "N.Z"});
     if (opt.position_aov) add_channel_aovs(f, position, {"P.X", "P.Y", "P.Z"});

@@ -51,6 +51,9 @@ struct ModelRenderOptions {
     bool position_aov = false;                  // P.X, P.Y, P.Z
     bool albedo_aov = false;                    // albedo.R, albedo.G, albedo.B
     int threads = 0;                            // 0 = one per hardware thread
+    // Multisample anti-aliasing of the colour pass: 1, 2, 4 or 8 samples per pixel, resolved with
+    // a box filter (raster/multisample_resolve.h); depth and the AOVs hold sample 0.
+    int samples = 1;
     glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear, straight; the frame's clear colour
     float background_alpha = 1.0f;              // 0: transparent (the colour's alpha is the coverage)
     // Image-based lighting: the environment (null = pbr::default_studio_environment()), scaled

@@ -6,6 +6,7 @@
 #include "gl_enums.h"
 #include "oracle/gl_oracle.h"
 #include "pipeline/render_pass.h"
+#include "raster/multisample_resolve.h"
 
 #include <doctest/doctest.h>
 
@@ -126,6 +127,57 @@ inline GlFrame render_rk(const GlFrameSpec& spec, const std::vector<GlDraw>& dra
         f.color = target.color.texels;
     }
     f.depth = target.depth.texels;
+    return f;
+}
+
+// rasterkit's version of GlOracle::render_multisample: the draws into a framebuffer of `samples`
+// samples per pixel, every sample read back in the oracle's layout, and the box resolve.
+inline oracle::GlMultisampleFrame render_rk_multisample(const GlFrameSpec& spec, int samples,
+                                                        const std::vector<GlDraw>& draws, int threads = 0) {
+    const int w = spec.width, h = spec.height;
+    Image2D<glm::vec4> color = multisample_image(w, h, samples, glm::vec4(0.0f));
+    Image2D<Rgba8> color8;
+    Image2D<float> depth = multisample_image(w, h, samples, 1.0f);
+    Framebuffer fb{&color, &depth};
+    fb.samples = samples;
+    if (spec.unorm8) {
+        color8 = multisample_image(w, h, samples, Rgba8{});
+        fb.color = nullptr;
+        fb.color8 = &color8;
+    }
+    RenderPass pass(fb, threads);
+    pass.clear(spec.clear_color, spec.clear_depth);
+    for (const GlDraw& d : draws) {
+        if (!d.fragment_source.empty()) throw std::invalid_argument("render_rk: custom fragment shaders are not mirrored");
+        const RenderState s = state_from_gl(d, w, h);
+        switch (d.interpolation) {
+            case oracle::Interpolation::smooth: draw_one<Interpolation::smooth>(pass, d, s); break;
+            case oracle::Interpolation::noperspective: draw_one<Interpolation::noperspective>(pass, d, s); break;
+            case oracle::Interpolation::flat: draw_one<Interpolation::flat>(pass, d, s); break;
+        }
+    }
+    pass.finish();
+    oracle::GlMultisampleFrame f;
+    f.width = w;
+    f.height = h;
+    f.samples = samples;
+    const SamplePattern pattern = sample_pattern(samples);
+    for (int s = 0; s < samples; ++s)
+        f.positions.emplace_back(pattern.at[std::size_t(s)].sx / 16.0f, pattern.at[std::size_t(s)].sy / 16.0f);
+    f.sample_depth = depth.texels;
+    f.resolved.width = w;
+    f.resolved.height = h;
+    if (spec.unorm8) {
+        for (const Rgba8& c : color8.texels) f.sample_color.push_back(rgba8_to_vec4(c));
+        Image2D<Rgba8> out(w, h);
+        resolve_box(color8, samples, false, out);
+        for (const Rgba8& c : out.texels) f.resolved.color.push_back(rgba8_to_vec4(c));
+    } else {
+        f.sample_color = color.texels;
+        Image2D<glm::vec4> out(w, h);
+        resolve_box(color, samples, out);
+        f.resolved.color = out.texels;
+    }
     return f;
 }
 

@@ -42,6 +42,7 @@ struct RenderArgs {
     std::optional<int> turntable_frames;   // one revolution in N frames
     std::string turntable_axis;            // "x,y,z"; empty = +Y
     bool skip_existing = false;
+    std::optional<int> samples;  // --samples; unset = 4 for a model, 1 for a built-in scene
     CLI::Option* scene_option = nullptr;
     CLI::Option* time_option = nullptr;
 };

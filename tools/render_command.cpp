@@ -3,6 +3,7 @@
 #include "scenes/model.h"
 #include "scenes/model_environment.h"
 #include "scenes/model_scene.h"
+#include "raster/sample_pattern.h"
 #include "scenes/scene.h"
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
@@ -26,6 +27,7 @@ namespace rk::cli {
 namespace {
 
 constexpr int default_height = 512;
+constexpr int default_model_samples = 4;  // --samples of a model render
 
 const char* const render_footer = R"(
 Input: a built-in scene (default: basic; see `rasterkit scenes`) or --model FILE (.gltf, .glb, .obj).
@@ -46,6 +48,7 @@ Examples:
   rasterkit render --model bunny.obj --frames 1-48 --out frames/bunny_####.png
   rasterkit render --model helmet.glb --env studio.hdr --env-rotation 90 --tonemap agx --out helmet.png
   rasterkit render --model part.obj --up-axis z --azimuth 45 --elevation 30 --zoom 1.5 --out part.png
+  rasterkit render --model helmet.glb --samples 8 --out helmet.png
   rasterkit render --model helmet.glb --background none --out helmet.png --out helmet.exr
   rasterkit render --model helmet.glb --turntable-frames 96 --frames 1-96x4 --skip-existing --out t/h_####.jpg)";
 
@@ -82,6 +85,11 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         if (model_only)
             throw UsageError(std::string(model_only) + " applies to --model (a built-in scene has its own)");
     }
+    if (a.samples && !samples_supported(*a.samples))
+        throw UsageError("--samples " + std::to_string(*a.samples) + ": expected 1, 2, 4 or 8 samples per pixel");
+    if (!is_model && a.samples && *a.samples != 1)
+        throw UsageError("--samples " + std::to_string(*a.samples) +
+                         " applies to --model (built-in scenes render one sample per pixel, as their figures)");
     if (a.turntable_speed && a.turntable_frames)
         throw UsageError("--turntable-speed and --turntable-frames exclude each other (both set the speed)");
     if (a.turntable_speed && !std::isfinite(*a.turntable_speed))
@@ -153,6 +161,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
         options.background_alpha = bg.a;
     }
     options.stage = a.stage;
+    options.samples = a.samples.value_or(default_model_samples);
     options.normal_aov = has("normal");
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
@@ -314,6 +323,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                         ->group("Sequence");
     cmd->add_flag("--stats", a.stats, "print each pass's triangle and fragment counts and times to stderr")
         ->group("Other");
+    cmd->add_option("--samples", a.samples,
+                    "multisample anti-aliasing: 1, 2, 4 or 8 samples per pixel (default 4 for --model; built-in "
+                    "scenes render 1)")
+        ->type_name("N")
+        ->group("Output");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core); output is the same for any")
         ->type_name("N")
         ->check(CLI::Range(0, 4096))
@@ -350,8 +364,15 @@ void run_render(const RenderArgs& a) {
         const int aov_channels = all ? 10 : 3 * static_cast<int>(aovs.size());
         const bool exr = std::any_of(a.outputs.begin(), a.outputs.end(),
                                      [](const std::string& p) { return has_extension(p, ".exr"); });
-        check_fits(std::to_string(width) + "x" + std::to_string(height), frame_bytes(width, height, aov_channels, exr),
-                   available_bytes());
+        // Multisampling adds the pass's images of `samples` values per pixel: colour, depth and
+        // the three RGBA32F draw buffers of the model's AOVs (16 + 4 + 48 B per sample).
+        const int samples = is_model ? a.samples.value_or(default_model_samples) : 1;
+        const std::uint64_t ms_bytes =
+            samples > 1 ? std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
+                              (20u + (aov_channels > 0 ? 48u : 0u))
+                        : 0u;
+        check_fits(std::to_string(width) + "x" + std::to_string(height),
+                   frame_bytes(width, height, aov_channels, exr) + ms_bytes, available_bytes());
     }
     const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, width, height);
 

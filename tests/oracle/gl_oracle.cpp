@@ -167,6 +167,7 @@ struct GlOracle::Impl {
     void apply_draw_state(const GlDraw& draw, const RenderTarget& target);
     void validate(const GlDraw& draw, size_t index) const;
     void read_back(const RenderTarget& target, int extra_draw_buffers, GlFrame& frame);
+    void clear_and_draw(const GlFrameSpec& spec, const std::vector<GlDraw>& draws, const RenderTarget& target);
     void upload_texture(GLuint texture, const GlTexture& tex);
 };
 
@@ -633,6 +634,53 @@ GlOracle::~GlOracle() {
 
 std::string GlOracle::renderer() const { return impl_->renderer; }
 
+// Clears the bound target `t` as the frame says, then executes the draws into it.
+void GlOracle::Impl::clear_and_draw(const GlFrameSpec& spec, const std::vector<GlDraw>& draws, const RenderTarget& t) {
+    const GLenum draw_buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                    GL_COLOR_ATTACHMENT3};
+    glDrawBuffers(1 + spec.extra_draw_buffers, draw_buffers);
+
+    // GL 4.5 §17.4.3: Clear obeys the pixel ownership, scissor and the write masks (and sRGB
+    // encoding), so put them in the state that clears everything, as written.
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    set_enabled(GL_FRAMEBUFFER_SRGB, t.format == ColorFormat::srgb8);
+    glClearColor(spec.clear_color.r, spec.clear_color.g, spec.clear_color.b, spec.clear_color.a);
+    glClearDepth(spec.clear_depth);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (int i = 0; i < spec.extra_draw_buffers; ++i)
+        glClearBufferfv(GL_COLOR, 1 + i, &spec.extra_clear_color[i][0]);
+    check("glClear");
+
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    for (size_t i = 0; i < draws.size(); ++i) {
+        const GlDraw& d = draws[i];
+        const GLuint p = draw_program(d);
+        apply_draw_state(d, t);
+        check("setting the state of draw " + std::to_string(i));
+        if (d.vertices.empty()) continue;
+        glUseProgram(p);
+        // The draw's own texture (GlDraw::texture) on unit 0, deleted right after the draw.
+        GLuint tex = 0;
+        struct TextureGuard {
+            GLuint& t;
+            ~TextureGuard() {
+                if (t) glDeleteTextures(1, &t);
+            }
+        } guard{tex};
+        if (d.texture) {
+            glGenTextures(1, &tex);
+            upload_texture(tex, *d.texture);
+        }
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.vertices.size() * sizeof(GlVertex)),
+                     d.vertices.data(), GL_STREAM_DRAW);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(d.vertices.size()));
+        check("draw " + std::to_string(i));
+    }
+}
+
 GlFrame GlOracle::render(const GlFrameSpec& spec, const std::vector<GlDraw>& draws) {
     if (spec.unorm8 && spec.srgb8) throw std::invalid_argument("GL oracle: GlFrameSpec: unorm8 and srgb8 are exclusive");
     if (spec.extra_draw_buffers < 0 || spec.extra_draw_buffers > 3)
@@ -649,53 +697,171 @@ GlFrame GlOracle::render(const GlFrameSpec& spec, const std::vector<GlDraw>& dra
     const ColorFormat format = spec.unorm8 ? ColorFormat::rgba8 : spec.srgb8 ? ColorFormat::srgb8 : ColorFormat::rgba32f;
     const RenderTarget& t = gl.target(spec.width, spec.height, format);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
-    const GLenum draw_buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
-                                    GL_COLOR_ATTACHMENT3};
-    glDrawBuffers(1 + spec.extra_draw_buffers, draw_buffers);
-
-    // GL 4.5 §17.4.3: Clear obeys the pixel ownership, scissor and the write masks (and sRGB
-    // encoding), so put them in the state that clears everything, as written.
-    glDisable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    set_enabled(GL_FRAMEBUFFER_SRGB, format == ColorFormat::srgb8);
-    glClearColor(spec.clear_color.r, spec.clear_color.g, spec.clear_color.b, spec.clear_color.a);
-    glClearDepth(spec.clear_depth);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    for (int i = 0; i < spec.extra_draw_buffers; ++i)
-        glClearBufferfv(GL_COLOR, 1 + i, &spec.extra_clear_color[i][0]);
-    gl.check("glClear");
-
-    glBindVertexArray(gl.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, gl.vbo);
-    for (size_t i = 0; i < draws.size(); ++i) {
-        const GlDraw& d = draws[i];
-        const GLuint p = gl.draw_program(d);
-        gl.apply_draw_state(d, t);
-        gl.check("setting the state of draw " + std::to_string(i));
-        if (d.vertices.empty()) continue;
-        glUseProgram(p);
-        // The draw's own texture (GlDraw::texture) on unit 0, deleted right after the draw.
-        GLuint tex = 0;
-        struct TextureGuard {
-            GLuint& t;
-            ~TextureGuard() {
-                if (t) glDeleteTextures(1, &t);
-            }
-        } guard{tex};
-        if (d.texture) {
-            glGenTextures(1, &tex);
-            gl.upload_texture(tex, *d.texture);
-        }
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.vertices.size() * sizeof(GlVertex)),
-                     d.vertices.data(), GL_STREAM_DRAW);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(d.vertices.size()));
-        gl.check("draw " + std::to_string(i));
-    }
+    gl.clear_and_draw(spec, draws, t);
     glFinish();
     GlFrame frame;
     gl.read_back(t, spec.extra_draw_buffers, frame);
     return frame;
+}
+
+std::vector<int> GlOracle::sample_counts(const GlFrameSpec& spec) {
+    CurrentContext current(impl_->mutex, impl_->display, impl_->context);
+    const ColorFormat format = spec.unorm8 ? ColorFormat::rgba8 : spec.srgb8 ? ColorFormat::srgb8 : ColorFormat::rgba32f;
+    GLint n = 0;
+    glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(format), GL_NUM_SAMPLE_COUNTS, 1, &n);
+    std::vector<GLint> counts(static_cast<size_t>(std::max(n, 0)));
+    if (n > 0) glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(format), GL_SAMPLES, n, counts.data());
+    impl_->check("glGetInternalformativ(GL_SAMPLES)");
+    return std::vector<int>(counts.begin(), counts.end());
+}
+
+namespace {
+
+// Reads sample u_sample of the multisample colour and depth textures into draw buffers 0 and 1
+// of a single-sample RGBA32F target, one fragment per pixel (a full-screen triangle). RGBA8
+// colour is written as its byte value (texelFetch returns b / 255 as some float; rounding
+// ·255 recovers b exactly), so the readback does not depend on the driver's unorm conversion.
+constexpr const char* sample_fetch_vs = R"(#version 450 core
+void main() {
+    const vec2 p[3] = vec2[3](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
+    gl_Position = vec4(p[gl_VertexID], 0.0, 1.0);
+}
+)";
+constexpr const char* sample_fetch_fs = R"(#version 450 core
+layout(binding = 0) uniform sampler2DMS u_color;
+layout(binding = 1) uniform sampler2DMS u_depth;
+uniform int u_sample;
+uniform bool u_bytes;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out vec4 o_depth;
+void main() {
+    const ivec2 p = ivec2(gl_FragCoord.xy);
+    const vec4 c = texelFetch(u_color, p, u_sample);
+    o_color = u_bytes ? round(c * 255.0) : c;
+    o_depth = vec4(texelFetch(u_depth, p, u_sample).r);
+}
+)";
+
+}  // namespace
+
+GlMultisampleFrame GlOracle::render_multisample(const GlFrameSpec& spec, int samples,
+                                                const std::vector<GlDraw>& draws) {
+    if (spec.srgb8) throw std::invalid_argument("GL oracle: render_multisample: sRGB targets are not read back");
+    if (spec.extra_draw_buffers != 0)
+        throw std::invalid_argument("GL oracle: render_multisample: no extra draw buffers");
+    if (samples < 1) throw std::invalid_argument("GL oracle: render_multisample: samples must be >= 1");
+    for (size_t i = 0; i < draws.size(); ++i) impl_->validate(draws[i], i);
+    CurrentContext current(impl_->mutex, impl_->display, impl_->context);
+    Impl& gl = *impl_;
+    if (spec.width < 1 || spec.height < 1 || spec.width > gl.max_renderbuffer_size ||
+        spec.height > gl.max_renderbuffer_size)
+        throw std::invalid_argument("GL oracle: target outside [1, GL_MAX_RENDERBUFFER_SIZE]");
+    gl.check("render_multisample() entry");
+    const ColorFormat format = spec.unorm8 ? ColorFormat::rgba8 : ColorFormat::rgba32f;
+    const int w = spec.width, h = spec.height;
+
+    // The multisample target, deleted on every way out.
+    struct MsTarget {
+        GLuint fbo = 0, tex[2] = {0, 0};
+        ~MsTarget() {
+            glDeleteFramebuffers(1, &fbo);
+            glDeleteTextures(2, tex);
+        }
+    } ms;
+    glGenFramebuffers(1, &ms.fbo);
+    glGenTextures(2, ms.tex);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms.tex[0]);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, internal_format(format), w, h, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms.tex[1]);
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, w, h, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, ms.fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, ms.tex[0], 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, ms.tex[1], 0);
+    gl.check("creating the " + std::to_string(samples) + "-sample textures");
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error("GL oracle: the " + std::to_string(samples) + "-sample framebuffer is incomplete (" +
+                                 hex(status) + ")");
+    GLint actual = 0;
+    glGetIntegerv(GL_SAMPLES, &actual);
+    if (actual != samples)
+        throw std::runtime_error("GL oracle: asked for " + std::to_string(samples) + " samples, GL made " +
+                                 std::to_string(actual));
+    glEnable(GL_MULTISAMPLE);
+    RenderTarget t;
+    t.width = w;
+    t.height = h;
+    t.format = format;
+    t.fbo = ms.fbo;
+    gl.clear_and_draw(spec, draws, t);
+
+    GlMultisampleFrame f;
+    f.width = w;
+    f.height = h;
+    f.samples = samples;
+    for (int s = 0; s < samples; ++s) {
+        GLfloat pos[2] = {0, 0};
+        glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(s), pos);
+        f.positions.emplace_back(pos[0], pos[1]);
+    }
+    gl.check("glGetMultisamplefv");
+
+    // The resolve (GL 4.5 §18.3.1) into a single-sample target of the same format.
+    const RenderTarget& single = gl.target(w, h, format);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, single.fbo);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.check("glBlitFramebuffer");
+    gl.read_back(single, 0, f.resolved);
+
+    // Every sample through texelFetch into colour attachments 0 and 1 of an RGBA32F target.
+    const RenderTarget& fetch = gl.target(w, h, ColorFormat::rgba32f);
+    const GLuint p = gl.program("ms-fetch", sample_fetch_vs, sample_fetch_fs);
+    glBindFramebuffer(GL_FRAMEBUFFER, fetch.fbo);
+    const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, bufs);
+    glViewport(0, 0, w, h);
+    for (GLenum cap : {GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST, GL_POLYGON_OFFSET_FILL,
+                       GL_FRAMEBUFFER_SRGB, GL_DEPTH_CLAMP})
+        glDisable(cap);
+    for (GLuint i = 0; i < 8; ++i) glDisable(GL_CLIP_DISTANCE0 + i);
+    glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glUseProgram(p);
+    glUniform1i(glGetUniformLocation(p, "u_bytes"), format == ColorFormat::rgba8 ? 1 : 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms.tex[0]);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, ms.tex[1]);
+    glBindVertexArray(gl.empty_vao);
+    const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+    f.sample_color.assign(n * static_cast<size_t>(samples), glm::vec4(0.0f));
+    f.sample_depth.assign(n * static_cast<size_t>(samples), 0.0f);
+    std::vector<glm::vec4> color(n), depth(n);
+    for (int s = 0; s < samples; ++s) {
+        glUniform1i(glGetUniformLocation(p, "u_sample"), s);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, color.data());
+        glReadBuffer(GL_COLOR_ATTACHMENT1);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, depth.data());
+        gl.check("reading sample " + std::to_string(s));
+        for (size_t i = 0; i < n; ++i) {
+            const size_t k = i * static_cast<size_t>(samples) + static_cast<size_t>(s);
+            f.sample_color[k] = format == ColorFormat::rgba8 ? color[i] / 255.0f : color[i];
+            f.sample_depth[k] = depth[i].r;
+        }
+    }
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return f;
 }
 
 std::vector<glm::vec4> GlOracle::sample(const GlTexture& texture, const std::vector<GlSample>& samples) {

@@ -144,6 +144,18 @@ struct GlSample {
     float ref = 0.0f;
 };
 
+// A multisample frame (render_multisample): every sample of colour and depth, read back through
+// texelFetch of GL_TEXTURE_2D_MULTISAMPLE textures, and the glBlitFramebuffer resolve.
+struct GlMultisampleFrame {
+    int width = 0, height = 0, samples = 0;
+    // Sample s of pixel (x, y) at index (y·width + x)·samples + s (rasterkit's interleaved
+    // layout). Colour as GlFrame::color holds it (RGBA8: the stored byte b as b / 255).
+    std::vector<glm::vec4> sample_color;
+    std::vector<float> sample_depth;
+    std::vector<glm::vec2> positions;  // glGetMultisamplefv(GL_SAMPLE_POSITION, s), in the pixel
+    GlFrame resolved;  // colour blitted into a single-sample target of the same format (depth unset)
+};
+
 class GlOracle {
 public:
     // The process-wide context, created on first use. Throws std::runtime_error with a message
@@ -154,6 +166,14 @@ public:
 
     // Clears, then executes the draws in order into one framebuffer, then reads colour and depth.
     GlFrame render(const GlFrameSpec& frame, const std::vector<GlDraw>& draws);
+
+    // The sample counts GL_TEXTURE_2D_MULTISAMPLE supports for the frame's colour format
+    // (glGetInternalformativ(GL_SAMPLES)), highest first.
+    std::vector<int> sample_counts(const GlFrameSpec& frame);
+    // render() into multisample colour and GL_DEPTH_COMPONENT32F textures of `samples` samples
+    // (fixed sample locations, GL_MULTISAMPLE on). RGBA32F and RGBA8 only, no extra draw buffers
+    // (std::invalid_argument otherwise); a count GL lacks is a std::runtime_error.
+    GlMultisampleFrame render_multisample(const GlFrameSpec& frame, int samples, const std::vector<GlDraw>& draws);
 
     // Samples the texture once per entry (each lookup is one fragment) and returns the results
     // in order (for shadow lookups the result is in .r: (result, 0, 0, 1); r32f and depth32f
