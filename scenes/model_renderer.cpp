@@ -431,12 +431,16 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     const bool aovs = opt.normal_aov || opt.position_aov || opt.albedo_aov;
     const int n = opt.samples;
     Image2D<glm::vec4> normal, position, albedo;
-    Image2D<glm::vec4> ms_color;
-    Image2D<float> ms_depth;
+    std::unique_lock<std::mutex> ms_lock;
+    Image2D<glm::vec4>& ms_color = multisample_->color;
+    Image2D<float>& ms_depth = multisample_->depth;
     Framebuffer fb{&f.color, &f.depth};
     if (n > 1) {
-        ms_color = multisample_image(width, height, n, glm::vec4(0.0f));
-        ms_depth = multisample_image(width, height, n, 1.0f);
+        ms_lock = std::unique_lock<std::mutex>(multisample_->mutex);
+        if (ms_color.width != width * n || ms_color.height != height) {
+            ms_color = multisample_image(width, height, n, glm::vec4(0.0f));
+            ms_depth = multisample_image(width, height, n, 1.0f);
+        }
         fb = Framebuffer{&ms_color, &ms_depth};
         fb.samples = n;
     }

@@ -34,6 +34,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,15 @@ private:
     // The last shadow map and what it was rendered from, for the next frame of a sequence
     // (shared by copies: their meshes live elsewhere, so their keys differ).
     std::shared_ptr<LightPassCache> shadow_cache_ = std::make_shared<LightPassCache>();
+    // The colour pass's multisample colour and depth images, kept for the next frame of the same
+    // size: allocating and page-faulting samples × 20 bytes per pixel each frame cost more than
+    // the multisampling itself (tools/bench_msaa.cpp). The pass clears them.
+    struct MultisampleImages {
+        std::mutex mutex;  // one render at a time uses them
+        Image2D<glm::vec4> color;
+        Image2D<float> depth;
+    };
+    std::shared_ptr<MultisampleImages> multisample_ = std::make_shared<MultisampleImages>();
 };
 
 }  // namespace rk
