@@ -5,6 +5,8 @@
 // as written into the file (glm::perspective · inverse(node matrix)), independently of
 // rasterkit's own camera code, so a wrong view or projection in the CLI shows up here.
 //
+// Both renders are single-sampled (`--samples 1`; a model's default is 4, whose depth is
+// sample 0's, tests/test_multisample.cpp), so pixel centres are compared with GL's.
 // Pass criteria, each the observed value (Mesa 22.3 llvmpipe, Debian 12) plus a stated margin:
 // coverage identical at every pixel, silhouettes included (observed: 0 differences in both tests;
 // margin 0, as coverage is exact integer arithmetic on snapped vertices with llvmpipe's fill
@@ -263,8 +265,8 @@ TEST_CASE("render --model --camera: the depth AOV equals OpenGL's depth buffer")
     const fs::path exr = scratch() / "camera.exr";
     fs::remove(exr);
     constexpr int w = 384, h = 256;
-    REQUIRE(run_rasterkit("render --model \"" + model.string() + "\" --camera Main --size 384x256 --aov depth --out \"" +
-                          exr.string() + "\"") == 0);
+    REQUIRE(run_rasterkit("render --model \"" + model.string() +
+                          "\" --camera Main --size 384x256 --samples 1 --aov depth --out \"" + exr.string() + "\"") == 0);
     int fw = 0, fh = 0;
     const std::vector<float> rk_depth = read_depth(exr, fw, fh);
     REQUIRE(fw == w);
@@ -285,7 +287,7 @@ TEST_CASE("render --model --eye --target --up --fov --near --far: glm::lookAt an
     constexpr int w = 256, h = 320;  // portrait: aspect < 1
     REQUIRE(run_rasterkit("render --model \"" + model.string() +
                           "\" --eye -3,2.5,5 --target 0.3,0.8,0 --up 0.1,1,0 --fov 50 --near 1.5 --far 20 --size 256x320 "
-                          "--out \"" + exr.string() + "\"") == 0);
+                          "--samples 1 --out \"" + exr.string() + "\"") == 0);
     int fw = 0, fh = 0;
     const std::vector<float> rk_depth = read_depth(exr, fw, fh);
     REQUIRE(fw == w);
