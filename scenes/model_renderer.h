@@ -35,6 +35,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ struct ModelRenderOptions {
     bool position_aov = false;                  // P.X, P.Y, P.Z
     bool albedo_aov = false;                    // albedo.R, albedo.G, albedo.B
     int threads = 0;                            // 0 = one per hardware thread
+    // Multisample anti-aliasing of the colour pass: 1, 2, 4 or 8 samples per pixel, resolved with
+    // a box filter (raster/multisample_resolve.h); depth and the AOVs hold sample 0.
+    int samples = 1;
     glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear, straight; the frame's clear colour
     float background_alpha = 1.0f;              // 0: transparent (the colour's alpha is the coverage)
     // Image-based lighting: the environment (null = pbr::default_studio_environment()), scaled
@@ -108,6 +112,15 @@ private:
     // six per shadowed point or spot light (a spot light uses the first of its six).
     std::shared_ptr<std::vector<LightPassCache>> shadow_caches_ =
         std::make_shared<std::vector<LightPassCache>>(1 + 6 * max_shadowed_point_lights);
+    // The colour pass's multisample colour and depth images, kept for the next frame of the same
+    // size: allocating and page-faulting samples × 20 bytes per pixel each frame cost more than
+    // the multisampling itself (tools/bench_msaa.cpp). The pass clears them.
+    struct MultisampleImages {
+        std::mutex mutex;  // one render at a time uses them
+        Image2D<glm::vec4> color;
+        Image2D<float> depth;
+    };
+    std::shared_ptr<MultisampleImages> multisample_ = std::make_shared<MultisampleImages>();
 };
 
 }  // namespace rk
