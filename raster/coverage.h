@@ -10,6 +10,7 @@
 // the unit the fragment stage shades as four 2×2 quads.
 #pragma once
 
+#include "raster/block_coverage_lanes.h"
 #include "raster/setup.h"
 
 #include <algorithm>
@@ -21,15 +22,15 @@ inline constexpr int tile_size = 64;
 inline constexpr int block_size = 4;
 inline constexpr std::uint16_t full_block_mask = 0xffff;
 
-// The mask of pixels of the 4×4 block at (bx, by) that lie inside `rect`.
+// The mask of pixels of the 4×4 block at (bx, by) that lie inside `rect`: the columns [cx0, cx1)
+// of one row, replicated to the four rows (× 0x1111), cut to the rows [cy0, cy1).
 [[gnu::always_inline]] inline std::uint16_t rect_mask(int bx, int by, const PixelRect& rect) {
     const int cx0 = std::max(rect.x0 - bx, 0), cx1 = std::min(rect.x1 - bx, block_size);
     const int cy0 = std::max(rect.y0 - by, 0), cy1 = std::min(rect.y1 - by, block_size);
     if (cx0 >= cx1 || cy0 >= cy1) return 0;
-    const std::uint16_t row = static_cast<std::uint16_t>(((1u << cx1) - 1) & ~((1u << cx0) - 1));
-    std::uint16_t m = 0;
-    for (int j = cy0; j < cy1; ++j) m |= static_cast<std::uint16_t>(row << (4 * j));
-    return m;
+    const unsigned row = ((1u << cx1) - 1) & ~((1u << cx0) - 1);
+    const unsigned rows = ((1u << (4 * cy1)) - 1) & ~((1u << (4 * cy0)) - 1);
+    return static_cast<std::uint16_t>(row * 0x1111u & rows);
 }
 
 enum class BlockClass { outside, partial, inside };
@@ -63,30 +64,43 @@ enum class BlockClass { outside, partial, inside };
 // Calls emit(bx, by, mask) for every 4×4 block of `area` (block-aligned: its corners are
 // multiples of 4 in framebuffer pixels, as tiles are) with at least one covered pixel; only
 // pixels inside t.bounds are reported.
+//
+// The masks are block_coverage's; for triangles within the 32-bit range (BlockEdgeLanes) they come
+// from the 16-lane evaluation, which is as cheap as classifying the 4×4 block, so the 4×4
+// classification is skipped there, and a triangle whose bounds lie within one 16×16 square of
+// blocks (the small-triangle path) skips the 16×16 classification too. Fully covered 16×16
+// blocks need no per-pixel test at all.
 template <class Emit>
 void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) {
     const PixelRect r = overlap(area, t.bounds);
     if (r.empty()) return;
     const auto align_down = [](int v, int a) { return v & ~(a - 1); };
+    const BlockEdgeLanes lanes(t);
 
     auto do_4x4 = [&](int bx, int by, bool covered) {
         std::uint16_t m = rect_mask(bx, by, r);
         if (!m) return;
         if (!covered) {
-            m &= block_coverage(t, bx, by);
+            m &= lanes.exact32 ? lanes.coverage(t, bx, by) : block_coverage(t, bx, by);
             if (!m) return;
         }
         emit(bx, by, m);
     };
+    const int bx0 = align_down(r.x0, 4), by0 = align_down(r.y0, 4);
+    if (lanes.exact32 && r.x1 - bx0 <= 16 && r.y1 - by0 <= 16) {  // small triangle
+        for (int by = by0; by < r.y1; by += 4)
+            for (int bx = bx0; bx < r.x1; bx += 4) do_4x4(bx, by, false);
+        return;
+    }
     auto do_16x16 = [&](int x16, int y16) {
         const int x1 = std::min(x16 + 16, r.x1), y1 = std::min(y16 + 16, r.y1);
-        const int bx0 = std::max(align_down(r.x0, 4), x16), by0 = std::max(align_down(r.y0, 4), y16);
+        const int bxs = std::max(bx0, x16), bys = std::max(by0, y16);
         const BlockClass c16 = classify_block(t, x16, y16, 16);
         if (c16 == BlockClass::outside) return;
-        for (int by = by0; by < y1; by += 4)
-            for (int bx = bx0; bx < x1; bx += 4) {
-                if (c16 == BlockClass::inside) {
-                    do_4x4(bx, by, true);
+        for (int by = bys; by < y1; by += 4)
+            for (int bx = bxs; bx < x1; bx += 4) {
+                if (c16 == BlockClass::inside || lanes.exact32) {
+                    do_4x4(bx, by, c16 == BlockClass::inside);
                     continue;
                 }
                 const BlockClass c4 = classify_block(t, bx, by, 4);

@@ -5,7 +5,9 @@
 
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 using namespace rk;
 
@@ -119,4 +121,63 @@ TEST_CASE("coverage blocks: hierarchical traversal reports exactly the covered p
             covered += covers(t, x, y);
         }
     CHECK(covered > 1000);
+}
+
+TEST_CASE("16-lane 32-bit block coverage equals the 64-bit reference, up to the range bound") {
+    // Random triangles from a few pixels to thousands of pixels across (vertices far outside the
+    // 64×64 area too), each block of the area compared. The largest ones exceed the 32-bit bound
+    // and must say so (exact32 false), so both sides of BlockEdgeLanes::max_span are exercised.
+    std::uint32_t seed = 12345;
+    const auto rnd = [&seed](float lo, float hi) {
+        seed = seed * 1664525u + 1013904223u;
+        return lo + (hi - lo) * float(seed >> 8) / float(1u << 24);
+    };
+    RasterState rs;
+    int compared = 0, exact = 0, too_large = 0, partial_blocks = 0;
+    for (int n = 0; n < 3000; ++n) {
+        const float scale = n % 3 == 0 ? 8.0f : n % 3 == 1 ? 200.0f : 9000.0f;
+        const float cx = rnd(0.0f, 64.0f), cy = rnd(0.0f, 64.0f);
+        const WindowVertex v[3] = {wv(cx + rnd(-scale, scale), cy + rnd(-scale, scale)),
+                                   wv(cx + rnd(-scale, scale), cy + rnd(-scale, scale)),
+                                   wv(cx + rnd(-scale, scale), cy + rnd(-scale, scale))};
+        TriangleSetup t;
+        if (!setup_triangle(v, rs, everything, t)) continue;
+        const BlockEdgeLanes lanes(t);
+        if (!lanes.exact32) {
+            ++too_large;
+            continue;
+        }
+        ++exact;
+        for (int by = 0; by < 64; by += 4)
+            for (int bx = 0; bx < 64; bx += 4) {
+                const std::uint16_t ref = block_coverage(t, bx, by);
+                CHECK(lanes.coverage(t, bx, by) == ref);
+                partial_blocks += ref != 0 && ref != full_block_mask;
+                ++compared;
+            }
+    }
+    CHECK(exact > 1500);
+    CHECK(too_large > 100);
+    CHECK(partial_blocks > 5000);
+    CHECK(compared == exact * 256);
+}
+
+TEST_CASE("32-bit block coverage at the edge of its range") {
+    // Edges with |dx| + |dy| just below max_span: the clamped sums reach ±(2S + 1) < 2³¹.
+    RasterState rs;
+    TriangleSetup t;
+    // dx, dy are 256 × the snapped differences in 1/256 px: 65536 per pixel of extent.
+    const float span = float(BlockEdgeLanes::max_span) / float(subpixel_one * subpixel_one) - 2.0f;  // ≈ 5459 px
+    const WindowVertex v[3] = {wv(-span / 2, 1.3f), wv(span / 2, 0.2f), wv(3.7f, 60.1f)};
+    REQUIRE(setup_triangle(v, rs, everything, t));
+    const BlockEdgeLanes lanes(t);
+    REQUIRE(lanes.exact32);
+    int covered = 0;
+    for (int by = 0; by < 64; by += 4)
+        for (int bx = 0; bx < 64; bx += 4) {
+            CHECK(lanes.coverage(t, bx, by) == block_coverage(t, bx, by));
+            covered += std::popcount(unsigned(block_coverage(t, bx, by)));
+        }
+    CHECK(covered > 100);
+    CHECK(covered < 64 * 64);
 }
