@@ -465,6 +465,8 @@ inline bool reference_lanes() { return reference_lanes_flag().load(); }
 
 // The tile function of a draw. L is the lane type of the lane path (used when FS is lane-generic
 // or DepthOnly): Pack runs, float is the reference.
+inline constexpr std::size_t prefetch_distance = 4;  // triangles ahead
+
 template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack>
 void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRect& tile,
                     const std::uint32_t* triangle_ids, std::size_t count, PassStats& stats) {
@@ -475,6 +477,19 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
     PassStats local;
     const auto run = [&](auto packed) {
         for (std::size_t n = 0; n < count; ++n) {
+            // The records of a tile's triangles lie anywhere in the draw's storage (random order
+            // for scattered small triangles): fetch the ones a few steps ahead into the cache.
+            if (n + prefetch_distance < count) {
+                const std::uint32_t ahead = triangle_ids[n + prefetch_distance];
+                const char* record = reinterpret_cast<const char*>(&draw.triangles[ahead]);
+                __builtin_prefetch(record);
+                __builtin_prefetch(record + 64);
+                if constexpr (0 < varying_count<V>) {  // first and last byte: they may straddle a line
+                    const Plane* p = draw.planes.data() + static_cast<std::size_t>(ahead) * varying_count<V>;
+                    __builtin_prefetch(p);
+                    __builtin_prefetch(reinterpret_cast<const char*>(p + varying_count<V>) - 1);
+                }
+            }
             const TriangleSetup& t = draw.triangles[triangle_ids[n]];
             const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
             rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {

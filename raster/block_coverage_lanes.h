@@ -37,20 +37,26 @@ struct BlockEdgeLanes {
     std::int32_t off[3][16] = {};
 #endif
 
-    explicit BlockEdgeLanes(const TriangleSetup& t) {
+    [[gnu::always_inline]] explicit BlockEdgeLanes(const TriangleSetup& t) {
         for (const EdgeFunction& e : t.edge)
             if (std::llabs(e.dx) + std::llabs(e.dy) >= max_span) return;
         exact32 = true;
+#if RK_PACK_AVX2
+        // Lane p of rows 0–1 is pixel (p mod 4, p div 4), of rows 2–3 pixel (p mod 4, 2 + p div 4).
+        const __m256i i = _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3);
+        const __m256i j_lo = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1), j_hi = _mm256_add_epi32(j_lo, _mm256_set1_epi32(2));
+#endif
         for (int k = 0; k < 3; ++k) {
             const EdgeFunction& e = t.edge[k];
             bound[k] = 3 * (std::llabs(e.dx) + std::llabs(e.dy)) + 1;
-            std::int32_t o[16];
-            for (int p = 0; p < 16; ++p) o[p] = static_cast<std::int32_t>(e.dx * (p & 3) + e.dy * (p >> 2));
+            // |dx·i + dy·j| ≤ S < 2³⁰, so the products and sums below are exact in int32.
+            const std::int32_t dx = static_cast<std::int32_t>(e.dx), dy = static_cast<std::int32_t>(e.dy);
 #if RK_PACK_AVX2
-            lo[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(o));
-            hi[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(o + 8));
+            const __m256i vx = _mm256_mullo_epi32(_mm256_set1_epi32(dx), i);
+            lo[k] = _mm256_add_epi32(vx, _mm256_mullo_epi32(_mm256_set1_epi32(dy), j_lo));
+            hi[k] = _mm256_add_epi32(vx, _mm256_mullo_epi32(_mm256_set1_epi32(dy), j_hi));
 #else
-            std::copy(o, o + 16, off[k]);
+            for (int p = 0; p < 16; ++p) off[k][p] = dx * (p & 3) + dy * (p >> 2);
 #endif
         }
     }
