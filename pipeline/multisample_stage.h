@@ -11,7 +11,8 @@
 //               without sample shading (§14.3.1.1: with SAMPLE_SHADING off "a single set of
 //               colour values" per fragment); gl_FragCoord.z is the centre's depth;
 //   alpha to coverage (§17.3.1, when RenderState::sample_alpha_to_coverage) — the fragment's
-//               alpha becomes a sample mask ANDed with its coverage (alpha_coverage_mask);
+//               alpha becomes a sample mask ANDed with its coverage (alpha_coverage_mask),
+//               then, with RenderState::sample_alpha_to_one, every output's alpha becomes 1;
 //   output    — the shader's colour goes to every covered sample that passed the depth test,
 //               blended per sample with that sample's destination.
 // All shader forms are supported: quad shaders per 2×2 quad (helpers = pixels with no covered
@@ -159,6 +160,10 @@ inline void shade_block_samples(const FS& fs, const FragmentContext& c, const Sa
             if (!(q.live & (1u << lane))) continue;
             unsigned m = smask[lane];
             if (c.state.sample_alpha_to_coverage) m &= alpha_coverage_mask(out[lane].color0.a, n);
+            if (c.state.sample_alpha_to_one) {  // §17.3.1: every colour output's alpha becomes 1
+                out[lane].color0.a = 1.0f;
+                for (glm::vec4& e : out[lane].extra_color) e.a = 1.0f;
+            }
             const int x = q.qx + (lane & 1), y = q.qy + (lane >> 1);
             for (unsigned b = m; b; b &= b - 1) {
                 const int s = std::countr_zero(b);

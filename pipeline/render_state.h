@@ -16,6 +16,7 @@ struct RenderState {
     int clip_distance_count = 0;  // GL_CLIP_DISTANCE0 .. n-1 enabled
     bool provoking_first = false; // glProvokingVertex(GL_FIRST_VERTEX_CONVENTION); GL's default is last
     bool sample_alpha_to_coverage = false;  // GL_SAMPLE_ALPHA_TO_COVERAGE (multisample framebuffers only)
+    bool sample_alpha_to_one = false;       // GL_SAMPLE_ALPHA_TO_ONE: alpha 1 after alpha to coverage
 };
 
 }  // namespace rk

@@ -171,6 +171,7 @@ struct FrameDraws {
     const std::vector<SurfaceMaterial>& surfaces;  // per material, same indices
     const ModelLighting& lighting;
     glm::mat4 view_projection;
+    bool alpha_to_coverage = false;  // MASK surfaces of the colour pass (multisampled only)
 
     int material_of(const MeshInstance& inst) const {
         const int m = meshes[static_cast<std::size_t>(inst.mesh)].material;
@@ -200,8 +201,13 @@ struct FrameDraws {
         }
         const SurfaceVertexShader vs{vp, inst.world, normal_matrix(inst.world), inst.mirrored() ? -1.0f : 1.0f};
         const std::span<const ModelVertex> vertices(mesh.vertices);
-        if (material.alpha_mode == Material::AlphaMode::mask)
-            pass.draw(vertices, indices, vs, SurfaceShader<Out, true>{surface, &lighting}, s);
+        if (material.alpha_mode == Material::AlphaMode::mask) {
+            // GL's SAMPLE_ALPHA_TO_COVERAGE with SAMPLE_ALPHA_TO_ONE: the shader's alpha' picks
+            // the samples, and the samples it covers are written opaque (model_shaders.h).
+            const bool a2c = alpha_to_coverage && Out != SurfaceOutput::albedo;
+            s.sample_alpha_to_coverage = s.sample_alpha_to_one = a2c;
+            pass.draw(vertices, indices, vs, SurfaceShader<Out, true>{surface, &lighting, a2c}, s);
+        }
         else
             pass.draw(vertices, indices, vs, SurfaceShader<Out, false>{surface, &lighting}, s);
     }
@@ -346,7 +352,7 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     }
     std::vector<pbr::PunctualLight> lights = lights_;
     // (FrameDraws holds `lighting` by reference: the stage adds its sun below.)
-    const FrameDraws draws{meshes_, instances_, materials_, surfaces, lighting, vp};
+    const FrameDraws draws{meshes_, instances_, materials_, surfaces, lighting, vp, opt.alpha_to_coverage && opt.samples > 1};
 
     // ---- Shadow maps (stage only): of the file's first directional light that shines downwards,
     // else of the stage's sun, and of the file's first point and spot lights (ModelRenderOptions).

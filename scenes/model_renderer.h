@@ -63,6 +63,9 @@ struct ModelRenderOptions {
     // Multisample anti-aliasing of the colour pass: 1, 2, 4 or 8 samples per pixel, resolved with
     // a box filter (raster/multisample_resolve.h); depth and the AOVs hold sample 0.
     int samples = 1;
+    // glTF MASK materials through alpha to coverage instead of a cut at each pixel centre: their
+    // cut-out edges anti-aliased like triangle edges (model_shaders.h). Needs samples > 1.
+    bool alpha_to_coverage = false;
     glm::vec3 background{0.13f, 0.14f, 0.16f};  // linear, straight; the frame's clear colour
     float background_alpha = 1.0f;              // 0: transparent (the colour's alpha is the coverage)
     // Image-based lighting: the environment (null = pbr::default_studio_environment()), scaled

@@ -35,6 +35,9 @@
 #include "raster/texture.h"
 #include "scenes/model.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -263,14 +266,34 @@ inline glm::vec4 read_texture(const MaterialTexture& t, const glm::vec2 (&uv)[2]
     return texture_grad(*t.texture, t.sampler, l.st, l.dx, l.dy);
 }
 
+// The base colour's alpha of one fragment: factor × COLOR_0 × texture (glTF 2.0 §3.9.2).
+inline float base_alpha(const SurfaceMaterial& m, const SurfaceVaryings& in, const glm::vec2 (&dx)[2],
+                        const glm::vec2 (&dy)[2]) {
+    float a = m.base_color_factor.a * in.color.a;
+    if (m.base_color.texture) {
+        const glm::vec2 uv[2] = {in.texcoord, in.texcoord1};
+        a *= read_texture(m.base_color, uv, dx, dy).a;
+    }
+    return a;
+}
+
 // The surface's fragment shader. Masked is glTF's alphaMode MASK: fragments whose alpha is
 // below alphaCutoff are discarded (glTF 2.0 §3.9.4), the others drawn opaque. Being a
 // compile-time switch, only masked draws lose the early depth test (shader.h: may_discard).
+//
+// With alpha_to_coverage (multisampled draws with RenderState::sample_alpha_to_coverage and
+// sample_alpha_to_one), MASK does not cut at the pixel centre: the cutoff's edge is spread over
+// one pixel, alpha' = (α − cutoff) / fwidth(α) + ½ clamped to [0, 1], which is ½ where α crosses
+// the cutoff and reaches 0 and 1 half a pixel to either side; the multisample stage turns
+// alpha' into that many of the pixel's samples. The cut-out keeps its place (alpha' ≥ ½ exactly
+// where α ≥ cutoff) and its edge is anti-aliased like a triangle's. fwidth = |dFdx| + |dFdy|, as
+// GLSL's; where α is flat (fwidth 0) the cut is the hard one.
 template <SurfaceOutput Out, bool Masked>
 struct SurfaceShader {
     static constexpr bool may_discard = Masked;
     const SurfaceMaterial* material;
     const ModelLighting* lighting;
+    bool alpha_to_coverage = false;  // only read when Masked
 
     void operator()(const FragmentQuad<SurfaceVaryings>& quad, FragmentQuadOut& out) const {
         const SurfaceMaterial& m = *material;
@@ -285,6 +308,17 @@ struct SurfaceShader {
             dx[1] = dFdx(st1);
             dy[1] = dFdy(st1);
         }
+        float coverage_alpha[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // alpha' of alpha to coverage, per lane
+        if constexpr (Masked) {
+            if (alpha_to_coverage) {
+                float a[4];
+                for (int lane = 0; lane < 4; ++lane) a[lane] = base_alpha(m, quad.in[lane], dx, dy);
+                const float fw = std::abs(dFdx(a)) + std::abs(dFdy(a));
+                for (int lane = 0; lane < 4; ++lane)
+                    coverage_alpha[lane] = fw > 0.0f ? std::clamp((a[lane] - m.alpha_cutoff) / fw + 0.5f, 0.0f, 1.0f)
+                                                     : (a[lane] < m.alpha_cutoff ? 0.0f : 1.0f);
+            }
+        }
         for (int lane = 0; lane < 4; ++lane) {
             const SurfaceVaryings& in = quad.in[lane];
             FragmentOut& o = out.lane[lane];
@@ -292,13 +326,13 @@ struct SurfaceShader {
             glm::vec4 base = m.base_color_factor * in.color;
             if (m.base_color.texture) base *= read_texture(m.base_color, uv, dx, dy);
             if constexpr (Masked) {
-                if (base.a < m.alpha_cutoff) {
+                if (alpha_to_coverage ? coverage_alpha[lane] <= 0.0f : base.a < m.alpha_cutoff) {
                     o.discard();
                     continue;
                 }
             }
             if constexpr (Out == SurfaceOutput::albedo) {
-                o.color0 = glm::vec4(glm::vec3(base), 1.0f);
+                o.color0 = glm::vec4(glm::vec3(base), coverage_alpha[lane]);
                 continue;
             }
             const glm::vec3 ng = geometric_normal(in, quad.front_facing);
@@ -319,8 +353,8 @@ struct SurfaceShader {
                 if (m.emissive.texture) emission *= glm::vec3(read_texture(m.emissive, uv, dx, dy));
                 rgb += emission;
             }
-            o.color0 =
-                m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a) : glm::vec4(rgb, 1.0f);
+            o.color0 = m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a)
+                                                                  : glm::vec4(rgb, coverage_alpha[lane]);
             if constexpr (Out == SurfaceOutput::shaded_aovs) {
                 o.extra_color[0] = glm::vec4(n, 1.0f);
                 o.extra_color[1] = glm::vec4(in.world, 1.0f);

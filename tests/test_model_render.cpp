@@ -319,3 +319,38 @@ TEST_CASE("a model is a Scene: the same frame as its renderer, turned by time, o
     CHECK_THROWS_WITH_AS(scene.render(request), "scene 'model' has no camera 'top' (cameras: view)",
                          std::invalid_argument);
 }
+
+TEST_CASE("MASK with alpha to coverage: the cutoff's edge spread over one pixel, the cut-out in place") {
+    // COLOR_0's alpha rises along x from 0.4 to 0.6, 0.2/64 per pixel; the cutoff lies a quarter
+    // pixel left of the centre of column 32: α − cutoff = (0.2/64)·(x − 31.25) at column x's
+    // centre. alpha' = (α − cutoff)/fwidth(α) + ½ = x − 30.75 clamped: 0 up to column 30, 0.25 at
+    // column 31 (one of 4 samples), 1 from column 32 on. The hard cut keeps columns 32.. only.
+    Material mask = material(glm::vec4(0, 0, 1, 1), Material::AlphaMode::mask);
+    mask.alpha_cutoff = 0.5f - 0.2f * 0.25f / 64.0f;
+    Model m = model_of({quad(0, 0, 1, 1, 0, 0)}, {mask});
+    m.meshes[0].colors = {{1, 1, 1, 0.4f}, {1, 1, 1, 0.6f}, {1, 1, 1, 0.6f}, {1, 1, 1, 0.4f}};
+    ModelRenderOptions o;
+    o.samples = 4;
+    o.background_alpha = 0.0f;  // the resolved alpha is the covered fraction
+    const RenderedFrame hard = render(m, o);
+    o.alpha_to_coverage = true;
+    const RenderedFrame soft = render(m, o);
+    int wrong = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float expected_hard = x >= 32 ? 1.0f : 0.0f;
+            const float expected_soft = x >= 32 ? 1.0f : x == 31 ? 0.25f : 0.0f;
+            wrong += hard.color.at(x, y) != glm::vec4(0, 0, expected_hard, expected_hard);
+            wrong += soft.color.at(x, y) != glm::vec4(0, 0, expected_soft, expected_soft);
+        }
+    CHECK(wrong == 0);
+    // One sample has no samples to choose: the renderer cuts as without alpha to coverage.
+    o.samples = 1;
+    const RenderedFrame single = render(m, o);
+    o.alpha_to_coverage = false;
+    const RenderedFrame single_hard = render(m, o);
+    int differing = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) differing += single.color.at(x, y) != single_hard.color.at(x, y);
+    CHECK(differing == 0);
+}

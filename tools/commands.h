@@ -43,6 +43,7 @@ struct RenderArgs {
     std::string turntable_axis;            // "x,y,z"; empty = +Y
     bool skip_existing = false;
     std::optional<int> samples;  // --samples; unset = 4 for a model, 1 for a built-in scene
+    bool alpha_to_coverage = false;  // --alpha-to-coverage
     CLI::Option* scene_option = nullptr;
     CLI::Option* time_option = nullptr;
 };

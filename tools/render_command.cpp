@@ -90,6 +90,10 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
     if (!is_model && a.samples && *a.samples != 1)
         throw UsageError("--samples " + std::to_string(*a.samples) +
                          " applies to --model (built-in scenes render one sample per pixel, as their figures)");
+    if (a.alpha_to_coverage && !is_model)
+        throw UsageError("--alpha-to-coverage applies to --model (its MASK materials)");
+    if (a.alpha_to_coverage && a.samples.value_or(default_model_samples) == 1)
+        throw UsageError("--alpha-to-coverage needs --samples 2, 4 or 8 (one sample has nothing to cover)");
     if (a.turntable_speed && a.turntable_frames)
         throw UsageError("--turntable-speed and --turntable-frames exclude each other (both set the speed)");
     if (a.turntable_speed && !std::isfinite(*a.turntable_speed))
@@ -162,6 +166,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     }
     options.stage = a.stage;
     options.samples = a.samples.value_or(default_model_samples);
+    options.alpha_to_coverage = a.alpha_to_coverage;
     options.normal_aov = has("normal");
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
@@ -328,6 +333,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                     "multisample anti-aliasing: 1, 2, 4 or 8 samples per pixel (default 4 for --model; built-in "
                     "scenes render 1)")
         ->type_name("N")
+        ->group("Output");
+    cmd->add_flag("--alpha-to-coverage", a.alpha_to_coverage,
+                  "models: MASK materials (cut-outs such as leaves) anti-aliased by alpha to coverage instead of cut "
+                  "at each pixel centre (needs --samples > 1)")
         ->group("Output");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core); output is the same for any")
         ->type_name("N")

@@ -39,6 +39,10 @@ expect_error 2 "expected 1, 2, 4 or 8" "--samples 3" render --model "$M" --sampl
 expect_error 2 "expected 1, 2, 4 or 8" "--samples 0" render --model "$M" --samples 0 --out "$O"
 expect_error 2 "expected 1, 2, 4 or 8" "--samples 16" render --model "$M" --samples 16 --out "$O"
 expect_error 2 "--samples" "--samples x" render --model "$M" --samples x --out "$O"
+expect_error 2 "needs --samples 2, 4 or 8" "--alpha-to-coverage at one sample" \
+  render --model "$M" --samples 1 --alpha-to-coverage --out "$O"
+expect_error 2 "applies to --model" "--alpha-to-coverage on a built-in scene" \
+  render --scene basic --alpha-to-coverage --out "$O"
 expect_error 2 "applies to --model" "--samples 4 on a built-in scene" render --samples 4 --out "$O"
 
 run render --help
