@@ -116,6 +116,33 @@ TEST_CASE("PNG round trip through the texture decoder; 16-bit and grey PNGs") {
     CHECK(std::vector<int>(d.rgba8.begin(), d.rgba8.end()) == std::vector<int>{128, 128, 128, 255, 255, 255, 255, 255});
 }
 
+TEST_CASE("PNG: empty IDAT chunks add nothing (they are dropped before stb reads the file)") {
+    const Image2D<glm::vec4> img = gradient(17, 5);
+    const std::vector<std::uint8_t> png = encode_png(img);
+    DecodedImage plain, with_empty;
+    std::string error;
+    REQUIRE(decode_image_rgba8(png, plain, error));
+    // The same file with an empty IDAT chunk (length 0, its CRC of the type alone) before the
+    // first IDAT and another before IEND: PNG allows them, and the image is the same.
+    const std::uint8_t empty_idat[12] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xAF, 0x06, 0x1E};
+    std::vector<std::uint8_t> edited(png.begin(), png.begin() + 33);  // signature + IHDR
+    edited.insert(edited.end(), std::begin(empty_idat), std::end(empty_idat));
+    edited.insert(edited.end(), png.begin() + 33, png.end() - 12);
+    edited.insert(edited.end(), std::begin(empty_idat), std::end(empty_idat));
+    edited.insert(edited.end(), png.end() - 12, png.end());  // IEND
+    REQUIRE(decode_image_rgba8(edited, with_empty, error));
+    CHECK(with_empty.width == plain.width);
+    CHECK(with_empty.rgba8 == plain.rgba8);
+    // Found by fuzzing under UBSan: an empty first IDAT made stb call memcpy(nullptr, p, 0)
+    // (tests/fuzz/corpus/image/crash-png-empty-first-idat.png, whose later chunks are cut off).
+    std::ifstream in(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/crash-png-empty-first-idat.png",
+                     std::ios::binary);
+    const std::vector<std::uint8_t> crash{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    REQUIRE(crash.size() == 51);
+    CHECK_FALSE(decode_image_rgba8(crash, plain, error));
+    CHECK(error.find("cannot decode the image: ") == 0);
+}
+
 TEST_CASE("a truncated or foreign image is refused with one line, nothing printed") {
     std::vector<std::uint8_t> png = encode_png(gradient(8, 8));
     png.resize(40);  // inside IHDR's chunk

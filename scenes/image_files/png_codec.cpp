@@ -70,6 +70,31 @@ std::size_t png_chunk_past_end(std::span<const std::uint8_t> b) {
     return 0;  // truncated within a chunk header: stb reports it
 }
 
+// stb_image appends each IDAT chunk to its buffer with memcpy; for an empty first IDAT that is
+// memcpy(nullptr, p, 0), undefined behaviour although nothing is copied (found by fuzz_image under
+// UBSan, stb_image.h:1663). An empty IDAT adds nothing (PNG §10.1: the compressed stream is the
+// concatenation of all IDAT chunks' data), so such chunks are left out of a copy of the file that
+// stb reads instead. Returns false, leaving `out` alone, when the file has none. Runs after
+// png_chunk_past_end, so every chunk up to IEND lies within the file.
+bool drop_empty_idat(std::span<const std::uint8_t> b, std::vector<std::uint8_t>& out) {
+    const auto length_at = [&](std::size_t i) {
+        return std::size_t(b[i]) << 24 | std::size_t(b[i + 1]) << 16 | std::size_t(b[i + 2]) << 8 | std::size_t(b[i + 3]);
+    };
+    const auto is_type = [&](std::size_t i, const char* t) { return std::memcmp(&b[i + 4], t, 4) == 0; };
+    bool any = false;
+    for (std::size_t i = 8; i + 8 <= b.size() && !is_type(i, "IEND"); i += 12 + length_at(i))
+        any |= length_at(i) == 0 && is_type(i, "IDAT");
+    if (!any) return false;
+    out.assign(b.begin(), b.begin() + 8);
+    std::size_t i = 8;
+    for (; i + 8 <= b.size() && !is_type(i, "IEND"); i += 12 + length_at(i)) {
+        const std::size_t end = std::min(b.size(), i + 12 + length_at(i));
+        if (!(length_at(i) == 0 && is_type(i, "IDAT"))) out.insert(out.end(), b.begin() + i, b.begin() + end);
+    }
+    if (i < b.size()) out.insert(out.end(), b.begin() + i, b.end());  // IEND and what follows
+    return true;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(int width, int height, int channels, const std::uint8_t* pixels) {
@@ -98,6 +123,8 @@ bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, s
             return false;
         }
     }
+    std::vector<std::uint8_t> without_empty_idat;
+    if (starts_with(encoded, {0x89, 'P'}) && drop_empty_idat(encoded, without_empty_idat)) encoded = without_empty_idat;
     const auto* data = encoded.data();
     const int size = static_cast<int>(encoded.size());
     int w = 0, h = 0, channels_in_file = 0;
