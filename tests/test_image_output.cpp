@@ -173,6 +173,15 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
         CHECK(error.find("JPEG") != std::string::npos);
         CHECK(error.find('\n') == std::string::npos);
     }
+    // Found by fuzzing (slow: 10 s, 1.3 GB under ASan): a 31-byte BMP whose truncated header
+    // stb's size query rejects but its decoder reads as 12801 × 11541 pixels. Refused before decoding.
+    std::ifstream bmp(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/slow-bmp-truncated-header-12801x11541.bmp",
+                      std::ios::binary);
+    const std::vector<std::uint8_t> truncated{std::istreambuf_iterator<char>(bmp), std::istreambuf_iterator<char>()};
+    REQUIRE(truncated.size() == 31);
+    CHECK_FALSE(decode_image_rgba8(truncated, d, error));
+    CHECK(error.find("cannot decode the image: ") == 0);
+    CHECK(d.rgba8.empty());
     // A valid JPEG still decodes.
     std::ifstream good(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/grad.jpg", std::ios::binary);
     const std::vector<std::uint8_t> grad{std::istreambuf_iterator<char>(good), std::istreambuf_iterator<char>()};

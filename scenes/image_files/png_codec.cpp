@@ -130,7 +130,18 @@ bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, s
     int w = 0, h = 0, channels_in_file = 0;
     // A header declaring more pixels than the file can encode is refused before the decoder
     // allocates and fills them (declared_size.h).
-    if (stbi_info_from_memory(data, size, &w, &h, &channels_in_file) && w > 0 && h > 0) {
+    // A header stb cannot read is refused here rather than left to the decoder: stb's BMP reader
+    // reports no size for some truncated headers yet decodes the image they declare (a 31-byte
+    // BMP declaring 12801 × 11541, found by fuzz_image: 10 s and 1.3 GB under ASan), which would
+    // pass by the bound below.
+    if (!stbi_info_from_memory(data, size, &w, &h, &channels_in_file) || w <= 0 || h <= 0) {
+        std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unreadable header";
+        for (char& c : why)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+        error = "cannot decode the image: " + why;
+        return false;
+    }
+    {
         const EncodedFormat format = starts_with(encoded, {0x89, 'P'}) ? EncodedFormat::png
                                      : starts_with(encoded, {'G', 'I'}) ? EncodedFormat::gif
                                                                         : EncodedFormat::bmp;
