@@ -47,6 +47,13 @@ std::vector<std::string> listing(const fs::path& dir) {
     return names;
 }
 
+// A committed input of the image fuzzer's regression corpus, whole.
+std::vector<std::uint8_t> corpus_file(const std::string& name) {
+    std::ifstream in(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/" + name, std::ios::binary);
+    REQUIRE(in);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 std::string read_text(const fs::path& p) {
     std::ifstream in(p);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -135,9 +142,7 @@ TEST_CASE("PNG: empty IDAT chunks add nothing (they are dropped before stb reads
     CHECK(with_empty.rgba8 == plain.rgba8);
     // Found by fuzzing under UBSan: an empty first IDAT made stb call memcpy(nullptr, p, 0)
     // (tests/fuzz/corpus/image/crash-png-empty-first-idat.png, whose later chunks are cut off).
-    std::ifstream in(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/crash-png-empty-first-idat.png",
-                     std::ios::binary);
-    const std::vector<std::uint8_t> crash{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::vector<std::uint8_t> crash = corpus_file("crash-png-empty-first-idat.png");
     REQUIRE(crash.size() == 51);
     CHECK_FALSE(decode_image_rgba8(crash, plain, error));
     CHECK(error.find("cannot decode the image: ") == 0);
@@ -153,9 +158,7 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     CHECK(error.find("cannot decode") != std::string::npos);
     // Found by fuzzing: an unknown critical chunk whose type bytes hold a newline; stb's
     // message would carry it (tests/fuzz/corpus/image/crash-unknown-chunk-type-newline.png).
-    std::ifstream crash(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/crash-unknown-chunk-type-newline.png",
-                        std::ios::binary);
-    const std::vector<std::uint8_t> chunk{std::istreambuf_iterator<char>(crash), std::istreambuf_iterator<char>()};
+    const std::vector<std::uint8_t> chunk = corpus_file("crash-unknown-chunk-type-newline.png");
     REQUIRE(chunk.size() == 301);
     CHECK_FALSE(decode_image_rgba8(chunk, d, error));
     CHECK(error.find('\n') == std::string::npos);
@@ -165,8 +168,7 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     // index stb took from outside its table. libjpeg-turbo refuses both with one line.
     for (const char* name : {"crash-jpeg-dht-over-256-codes.jpg", "crash-jpeg-huffman-symbol-out-of-bounds.jpg"}) {
         CAPTURE(name);
-        std::ifstream jpeg(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/" + name, std::ios::binary);
-        const std::vector<std::uint8_t> bad{std::istreambuf_iterator<char>(jpeg), std::istreambuf_iterator<char>()};
+        const std::vector<std::uint8_t> bad = corpus_file(name);
         REQUIRE(bad.size() > 500);
         CHECK_FALSE(decode_image_rgba8(bad, d, error));
         CHECK(error.find("cannot decode the image: ") == 0);
@@ -175,16 +177,13 @@ TEST_CASE("a truncated or foreign image is refused with one line, nothing printe
     }
     // Found by fuzzing (slow: 10 s, 1.3 GB under ASan): a 31-byte BMP whose truncated header
     // stb's size query rejects but its decoder reads as 12801 × 11541 pixels. Refused before decoding.
-    std::ifstream bmp(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/slow-bmp-truncated-header-12801x11541.bmp",
-                      std::ios::binary);
-    const std::vector<std::uint8_t> truncated{std::istreambuf_iterator<char>(bmp), std::istreambuf_iterator<char>()};
+    const std::vector<std::uint8_t> truncated = corpus_file("slow-bmp-truncated-header-12801x11541.bmp");
     REQUIRE(truncated.size() == 31);
     CHECK_FALSE(decode_image_rgba8(truncated, d, error));
     CHECK(error.find("cannot decode the image: ") == 0);
     CHECK(d.rgba8.empty());
     // A valid JPEG still decodes.
-    std::ifstream good(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/grad.jpg", std::ios::binary);
-    const std::vector<std::uint8_t> grad{std::istreambuf_iterator<char>(good), std::istreambuf_iterator<char>()};
+    const std::vector<std::uint8_t> grad = corpus_file("grad.jpg");
     CHECK(decode_image_rgba8(grad, d, error));
     CHECK(d.width == 9);
     const std::vector<std::uint8_t> text{'h', 'e', 'l', 'l', 'o'};
@@ -254,11 +253,7 @@ TEST_CASE("a header declaring more pixels than its file can hold is refused befo
     // stb_image allocates and fills the declared image whatever data follows; a JPEG's missing
     // entropy data it decodes as zeros. Before the bound, decoding each took (ASan build, fuzz
     // target, loaded machine) the times in docs/robustness.md ("Decoding textures").
-    const std::string dir = std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/image/";
-    const auto read = [&](const std::string& name) {
-        std::ifstream in(dir + name, std::ios::binary);
-        return std::vector<std::uint8_t>{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    };
+    const auto read = corpus_file;
     struct Bomb {
         const char* file;
         std::size_t size;
