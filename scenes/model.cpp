@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <utility>
 
 namespace rk {
 
@@ -55,6 +56,20 @@ std::size_t Model::triangle_count() const {
         if (instance.mesh >= 0 && std::size_t(instance.mesh) < meshes.size())
             count += meshes[std::size_t(instance.mesh)].triangle_count();
     return count;
+}
+
+Mesh mesh_from(const TriangleMesh& triangles, std::string name, int material) {
+    Mesh m;
+    m.name = std::move(name);
+    m.positions.reserve(triangles.vertices.size());
+    m.normals.reserve(triangles.vertices.size());
+    for (const MeshVertex& v : triangles.vertices) {
+        m.positions.push_back(v.position);
+        m.normals.push_back(v.normal);
+    }
+    m.indices = triangles.indices;
+    m.material = material;
+    return m;
 }
 
 void Model::update_bounds() {

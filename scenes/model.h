@@ -19,6 +19,7 @@
 #pragma once
 
 #include "raster/texture.h"
+#include "scenes/meshes.h"
 
 #include <glm/glm.hpp>
 
@@ -109,6 +110,10 @@ struct Mesh {
 
     std::size_t triangle_count() const { return indices.size() / 3; }
 };
+
+// A procedural mesh (scenes/meshes.h: box, sphere, …) as a model mesh: positions, normals and
+// indices, no texture coordinates; `material` as Mesh::material.
+Mesh mesh_from(const TriangleMesh& triangles, std::string name, int material = -1);
 
 struct MeshInstance {
     int mesh = -1;          // index into Model::meshes

@@ -49,23 +49,7 @@ namespace {
 
 // A unit box floating at height 1..2 over the stage's ground: it throws a shadow on it.
 Model floating_box() {
-    Mesh box;
-    for (int face = 0; face < 6; ++face) {
-        const int axis = face / 2;
-        const float sign = face % 2 ? -1.0f : 1.0f;
-        glm::vec3 n(0.0f), u(0.0f), v(0.0f);
-        n[axis] = sign;
-        u[(axis + 1) % 3] = 1.0f;
-        v[(axis + 2) % 3] = 1.0f;
-        if (sign < 0) std::swap(u, v);  // keep u × v = n: counter-clockwise from outside
-        const auto base = static_cast<std::uint32_t>(box.positions.size());
-        const glm::vec3 c = glm::vec3(0.0f, 1.5f, 0.0f) + 0.5f * n;
-        for (const glm::vec2 k : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
-            box.positions.push_back(c + 0.5f * k.x * u + 0.5f * k.y * v);
-            box.normals.push_back(n);
-        }
-        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) box.indices.push_back(base + i);
-    }
+    const Mesh box = mesh_from(make_box({-0.5f, 1.0f, -0.5f}, {0.5f, 2.0f, 0.5f}), "box", 0);
     Mesh marker;  // far off, at y = 0: it sets the ground height
     marker.positions = {{3, 0, 3}, {3.01f, 0, 3}, {3.01f, 0, 2.99f}, {3, 0, 2.99f}};
     marker.normals.assign(4, glm::vec3(0, 1, 0));
@@ -73,7 +57,6 @@ Model floating_box() {
     Model m;
     m.meshes = {box, marker};
     m.materials = {Material{}};
-    m.meshes[0].material = 0;
     for (std::size_t i = 0; i < m.meshes.size(); ++i) m.instances.push_back({int(i), glm::mat4(1.0f)});
     m.update_bounds();
     return m;

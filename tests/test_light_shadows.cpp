@@ -21,28 +21,8 @@ namespace {
 constexpr int size = 128;
 constexpr float light_height = 4.0f;
 
-// An axis-aligned box [lo, hi], faces counter-clockwise seen from outside.
-Mesh box(const glm::vec3& lo, const glm::vec3& hi) {
-    Mesh m;
-    const glm::vec3 c = 0.5f * (lo + hi), h = 0.5f * (hi - lo);
-    for (int face = 0; face < 6; ++face) {
-        const int axis = face / 2;
-        const float sign = face % 2 ? -1.0f : 1.0f;
-        glm::vec3 n(0.0f), u(0.0f), v(0.0f);
-        n[axis] = sign;
-        u[(axis + 1) % 3] = 1.0f;
-        v[(axis + 2) % 3] = 1.0f;
-        if (sign < 0) std::swap(u, v);
-        const auto base = static_cast<std::uint32_t>(m.positions.size());
-        for (const glm::vec2 k : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
-            m.positions.push_back(c + h * (n + k.x * u + k.y * v));
-            m.normals.push_back(n);
-        }
-        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
-    }
-    m.material = 0;
-    return m;
-}
+// An axis-aligned box [lo, hi] with material 0.
+Mesh box(const glm::vec3& lo, const glm::vec3& hi) { return mesh_from(make_box(lo, hi), "box", 0); }
 
 // The floating box (x, z in [−½, ½], y in [1, 2]) under the light at (0, 4, 0), and a thin post
 // (x in [2.9, 3.1], z in [−0.1, 0.1], y in [0, 2]) whose foot sets the ground at y = 0.

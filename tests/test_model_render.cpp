@@ -213,29 +213,12 @@ TEST_CASE("frames do not depend on the number of threads") {
 TEST_CASE("the stage: a ground under the model and the model's shadow on it") {
     // A 1×1×1 box floating at height 1..2 above the ground (y = 0 is the bottom of the bounds:
     // a small marker quad lies there).
-    Mesh box;
-    for (int face = 0; face < 6; ++face) {
-        const int axis = face / 2;
-        const float sign = face % 2 ? -1.0f : 1.0f;
-        glm::vec3 n(0.0f), u(0.0f), v(0.0f);
-        n[axis] = sign;
-        u[(axis + 1) % 3] = 1.0f;
-        v[(axis + 2) % 3] = 1.0f;
-        if (sign < 0) std::swap(u, v);  // keep u × v = n: counter-clockwise from outside
-        const auto base = static_cast<std::uint32_t>(box.positions.size());
-        const glm::vec3 c = glm::vec3(0.0f, 1.5f, 0.0f) + 0.5f * n;
-        for (const glm::vec2 k : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
-            box.positions.push_back(c + 0.5f * k.x * u + 0.5f * k.y * v);
-            box.normals.push_back(n);
-        }
-        for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) box.indices.push_back(base + i);
-    }
+    const Mesh box = mesh_from(make_box({-0.5f, 1.0f, -0.5f}, {0.5f, 2.0f, 0.5f}), "box", 0);
     Mesh marker = quad(3, 0, 3.01f, 0.01f, 0, -1);  // far off, at y = 0: it sets the ground height
     marker.positions = {{3, 0, 3}, {3.01f, 0, 3}, {3.01f, 0, 2.99f}, {3, 0, 2.99f}};
     marker.normals.assign(4, glm::vec3(0, 1, 0));
     Model m = model_of({box, marker}, {material(glm::vec4(0.8f))});
     m.materials[0].unlit = false;
-    m.meshes[0].material = 0;
     ModelRenderOptions options;
     options.stage = true;
     options.position_aov = true;

@@ -20,17 +20,9 @@ namespace rk::cli {
 namespace {
 
 Model sphere_grid() {
-    const TriangleMesh sphere = make_sphere(0.45f, 64, 32);
     Model m;
     m.path = "(bench sphere grid)";
-    Mesh mesh;
-    mesh.name = "sphere";
-    for (const MeshVertex& v : sphere.vertices) {
-        mesh.positions.push_back(v.position);
-        mesh.normals.push_back(v.normal);
-    }
-    mesh.indices = sphere.indices;
-    m.meshes.push_back(mesh);
+    m.meshes.push_back(mesh_from(make_sphere(0.45f, 64, 32), "sphere"));
     for (int j = 0; j < 8; ++j)
         for (int i = 0; i < 8; ++i) {
             MeshInstance inst;
