@@ -202,6 +202,15 @@ inline GlVertex vertex(glm::vec4 p, glm::vec4 c = glm::vec4(1.0f)) {
     return v;
 }
 
+// A draw blending with GL_ONE, GL_ONE (RGB and alpha): every fragment's colour adds up, so a
+// frame counts how often each pixel (or sample) was covered.
+inline GlDraw additive_draw() {
+    GlDraw d;
+    d.blend = true;
+    d.src_rgb = d.dst_rgb = d.src_alpha = d.dst_alpha = 1;  // GL_ONE
+    return d;
+}
+
 // Number of pixels whose colours differ (exactly, per channel).
 inline int count_color_mismatches(const GlFrame& a, const GlFrame& b) {
     int n = 0;

@@ -14,14 +14,7 @@ using namespace rk::test;
 
 namespace {
 
-constexpr unsigned gl_one = 1, gl_src_alpha = 0x0302;
-
-GlDraw additive_draw() {
-    GlDraw d;
-    d.blend = true;
-    d.src_rgb = d.dst_rgb = d.src_alpha = d.dst_alpha = gl_one;
-    return d;
-}
+constexpr unsigned gl_src_alpha = 0x0302;
 
 void add_triangle(GlDraw& d, int w, int h, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::vec4 color) {
     for (glm::dvec2 p : {a, b, c}) d.vertices.push_back(vertex(clip_from_window(p.x, p.y, 0.0, w, h), color));

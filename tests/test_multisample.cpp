@@ -18,14 +18,7 @@ using namespace rk::test;
 
 namespace {
 
-constexpr unsigned gl_one = 1, gl_less = 0x0201;
-
-GlDraw additive_draw() {
-    GlDraw d;
-    d.blend = true;
-    d.src_rgb = d.dst_rgb = d.src_alpha = d.dst_alpha = gl_one;
-    return d;
-}
+constexpr unsigned gl_less = 0x0201;
 
 void add_triangle(GlDraw& d, int w, int h, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::vec4 color) {
     for (glm::dvec3 p : {a, b, c}) d.vertices.push_back(vertex(clip_from_window(p.x, p.y, p.z, w, h), color));
