@@ -14,6 +14,7 @@
 #include "raster/blend.h"
 
 #include <cstdint>
+#include <initializer_list>
 
 namespace rk {
 
@@ -24,6 +25,33 @@ enum class BlendPath : std::uint8_t {
     alpha_over,          // (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), add: dst = src0·a + dst·(1 − a)
     general,             // anything else: the full blend unit, with the write mask
 };
+
+// A set of specialised blend paths: those a fragment shader's stage is compiled for. The
+// general path is always there (every state can take it, with the same result), so it is in
+// every set.
+struct BlendPaths {
+    std::uint8_t bits = 0;
+    constexpr BlendPaths(std::initializer_list<BlendPath> paths) {
+        for (const BlendPath p : paths) bits = std::uint8_t(bits | (1u << unsigned(p)));
+    }
+    constexpr bool contains(BlendPath p) const { return p == BlendPath::general || ((bits >> unsigned(p)) & 1u) != 0; }
+};
+inline constexpr BlendPaths all_blend_paths{BlendPath::replace, BlendPath::additive, BlendPath::premultiplied_over,
+                                            BlendPath::alpha_over};
+
+// The specialised blend paths a fragment shader is compiled for: FS::blend_paths where it
+// declares them (pipeline/shader.h), else blending off (replace). Each path is a whole fragment
+// stage (and its reference instantiation) compiled for that shader, so a shader gets only those
+// of the states it is drawn with; a draw in a state that FS has no path for takes the general
+// path, which gives the same frame, bit for bit (tests/test_blend_path.cpp), only slower
+// (PassStats::draws_general_blend counts such draws).
+template <class FS>
+constexpr BlendPaths specialised_blend_paths() {
+    if constexpr (requires { FS::blend_paths; })
+        return FS::blend_paths;
+    else
+        return BlendPaths{BlendPath::replace};
+}
 
 inline BlendPath classify_blend(const BlendState& b) {
     const bool all_channels = b.write_mask.r && b.write_mask.g && b.write_mask.b && b.write_mask.a;

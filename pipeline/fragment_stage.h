@@ -532,11 +532,22 @@ BinnedDraw::TileFunction tile_function_for() {
 }
 template <class V, class FS>
 BinnedDraw::TileFunction tile_function(BlendPath path) {
+    constexpr BlendPaths paths = specialised_blend_paths<FS>();
     switch (path) {
-        case BlendPath::replace: return tile_function_for<V, FS, BlendPath::replace>();
-        case BlendPath::additive: return tile_function_for<V, FS, BlendPath::additive>();
-        case BlendPath::premultiplied_over: return tile_function_for<V, FS, BlendPath::premultiplied_over>();
-        case BlendPath::alpha_over: return tile_function_for<V, FS, BlendPath::alpha_over>();
+        case BlendPath::replace:
+            if constexpr (paths.contains(BlendPath::replace)) return tile_function_for<V, FS, BlendPath::replace>();
+            break;
+        case BlendPath::additive:
+            if constexpr (paths.contains(BlendPath::additive)) return tile_function_for<V, FS, BlendPath::additive>();
+            break;
+        case BlendPath::premultiplied_over:
+            if constexpr (paths.contains(BlendPath::premultiplied_over))
+                return tile_function_for<V, FS, BlendPath::premultiplied_over>();
+            break;
+        case BlendPath::alpha_over:
+            if constexpr (paths.contains(BlendPath::alpha_over))
+                return tile_function_for<V, FS, BlendPath::alpha_over>();
+            break;
         case BlendPath::general: break;
     }
     return tile_function_for<V, FS, BlendPath::general>();

@@ -176,6 +176,17 @@ inline void shade_block_samples(const FS& fs, const FragmentContext& c, const Sa
 
 }  // namespace detail
 
+// Whether shader FS may draw into multisample framebuffers (FS::multisample, pipeline/shader.h).
+// Only those shaders get this stage compiled: it is a fragment stage of its own, and the
+// built-in scenes render single-sampled.
+template <class FS>
+constexpr bool multisample_shader() {
+    if constexpr (requires { FS::multisample; })
+        return FS::multisample;
+    else
+        return false;
+}
+
 // The tile function of a draw into a multisample framebuffer (fb.samples > 1).
 template <class V, class FS>
 void rasterize_tile_samples(const BinnedDraw& draw, const Framebuffer& fb, const PixelRect& tile,

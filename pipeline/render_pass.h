@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -86,11 +87,19 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     d->varying_count = varying_count<V>;
     d->fragment_shader = std::make_shared<const FS>(fs);
     // One fragment stage per blend path (and lane type), picked here once for the whole draw.
-    // A multisample framebuffer has its own fragment stage (pipeline/multisample_stage.h).
-    d->rasterize_tile =
-        fb_.samples > 1
-            ? &rasterize_tile_samples<V, FS>
-            : tile_function<V, FS>(fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general);
+    // A multisample framebuffer has its own fragment stage (pipeline/multisample_stage.h),
+    // compiled only for the shaders that declare it.
+    if (fb_.samples > 1) {
+        if constexpr (multisample_shader<FS>())
+            d->rasterize_tile = &rasterize_tile_samples<V, FS>;
+        else
+            throw std::logic_error("RenderPass::draw: a multisample framebuffer needs a fragment shader that declares "
+                                   "`static constexpr bool multisample = true` (pipeline/shader.h)");
+    } else {
+        const BlendPath path = fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general;
+        d->rasterize_tile = tile_function<V, FS>(path);
+        if (!specialised_blend_paths<FS>().contains(path)) ++stats_.draws_general_blend;
+    }
     run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), grid_,
                        !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     stats_.geometry_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -21,6 +21,13 @@
 // discards nor writes depth):
 //     static constexpr bool may_discard = true;   // it may call out.discard()
 //     static constexpr bool writes_depth = true;  // it sets out.depth (gl_FragDepth)
+// and the traits that say which fragment stages to compile for it (each is a whole loop with the
+// shader inlined, so a shader gets only those it is used with):
+//     static constexpr BlendPaths blend_paths = {BlendPath::premultiplied_over};
+//         // the blend states it gets a fast path for (pipeline/blend_path.h; default: blending
+//         // off). A draw in any other state takes the general blend unit: the same frame, slower.
+//     static constexpr bool multisample = true;   // it may draw into multisample framebuffers
+//         // (default false: such a draw throws std::logic_error)
 //
 // Lane-generic shaders (the SIMD fragment paths, docs/performance.md; the two forms above stay
 // supported unchanged, so shaders written before keep working through the one-fragment path):

@@ -13,6 +13,9 @@ struct PassStats {
     std::uint64_t fragments_shaded = 0;     // fragment shader invocations
     std::uint64_t fragments_depth_rejected = 0;
     std::uint64_t fragments_written = 0;    // reached the colour attachments (blended or not)
+    // Draws in a blend state with a specialised path that their fragment shader is not compiled
+    // for (FS::blend_paths, pipeline/shader.h): they took the general path, same frame, slower.
+    std::uint64_t draws_general_blend = 0;
     double geometry_ms = 0.0;  // vertex shading, clipping, setup, binning
     double raster_ms = 0.0;    // coverage, fragment shading, depth, blend (wall time)
 
@@ -24,6 +27,7 @@ struct PassStats {
         fragments_shaded += o.fragments_shaded;
         fragments_depth_rejected += o.fragments_depth_rejected;
         fragments_written += o.fragments_written;
+        draws_general_blend += o.draws_general_blend;
         geometry_ms += o.geometry_ms;
         raster_ms += o.raster_ms;
         return *this;

@@ -28,6 +28,7 @@ struct DiagramVertexShader {
 };
 
 struct ColorShader {
+    static constexpr BlendPaths blend_paths = {BlendPath::replace, BlendPath::premultiplied_over};
     template <class L>
     void operator()(const Lanes<ColorVaryings, L>& in, LaneOut<L>& out) const {
         out.color0 = in.v.color;

@@ -266,6 +266,9 @@ constexpr int sprite_variant = 1;
 //   premultiplied additive    (C·A, A)      the shader premultiplies
 //   premultiplied alpha       mix((S·A, A), (C·A, 0), heat)   smoke rim, additive core
 struct SpriteShader {
+    // Blending off for the source panel, then each panel's blend state (panel_blend).
+    static constexpr BlendPaths blend_paths = {BlendPath::replace, BlendPath::alpha_over, BlendPath::additive,
+                                               BlendPath::premultiplied_over};
     const Texture2D<glm::vec4>* puff;
     const Texture2D<glm::vec4>* glow;
     Sampler sampler;

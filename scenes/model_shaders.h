@@ -23,6 +23,7 @@
 // minified textures are filtered from their mipmaps instead of aliasing.
 #pragma once
 
+#include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
 #include "pipeline/techniques/pbr/brdf.h"
 #include "pipeline/techniques/pbr/environment.h"
@@ -291,6 +292,8 @@ inline float base_alpha(const SurfaceMaterial& m, const SurfaceVaryings& in, con
 template <SurfaceOutput Out, bool Masked>
 struct SurfaceShader {
     static constexpr bool may_discard = Masked;
+    static constexpr BlendPaths blend_paths = {BlendPath::replace, BlendPath::premultiplied_over};  // OPAQUE, BLEND
+    static constexpr bool multisample = true;  // --samples
     const SurfaceMaterial* material;
     const ModelLighting* lighting;
     bool alpha_to_coverage = false;  // only read when Masked
@@ -421,6 +424,7 @@ struct GroundVertexShader {
 // (the integral of the ±1 square wave over [p − w/2, p + w/2], per axis, multiplied).
 template <SurfaceOutput Out>
 struct GroundShader {
+    static constexpr bool multisample = true;
     const ModelLighting* lighting;
     glm::vec3 centre;
     float radius;

@@ -158,6 +158,9 @@ inline glm::vec4 particle_color(ParticleOutput output, float a, float heat, cons
 // takes λ from the quad's coarse derivatives of (s, t) (GL 4.5 §8.14.1), so a particle far away
 // (few pixels) reads a coarse mip level instead of aliasing. One λ per quad, as llvmpipe does.
 struct ParticleFragmentShader {
+    // Drawn with straight alpha, additive and premultiplied blending (ParticleOutput).
+    static constexpr BlendPaths blend_paths = {BlendPath::alpha_over, BlendPath::additive,
+                                               BlendPath::premultiplied_over};
     const Texture2D<glm::vec4>* puff = nullptr;  // four density variants in R, G, B, A
     Sampler sampler;                             // trilinear, clamp to edge (see puff_sampler)
     glm::vec3 smoke{0.1f};                       // smoke colour (linear), × the particle's shade

@@ -98,6 +98,7 @@ struct WindowVertexShader {
 };
 
 struct FlatShader {
+    static constexpr BlendPaths blend_paths = {BlendPath::replace, BlendPath::additive};
     template <class L>
     void operator()(const Lanes<FlatVaryings, L>& in, LaneOut<L>& out) const {
         out.color0 = in.v.color;

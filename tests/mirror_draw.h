@@ -79,6 +79,10 @@ struct PassThroughVS {
 
 template <Interpolation I>
 struct PassThroughFS {
+    // The oracle tests draw every blend state and into multisample framebuffers: every fragment
+    // stage is compiled, so each is compared with GL.
+    static constexpr BlendPaths blend_paths = all_blend_paths;
+    static constexpr bool multisample = true;
     void operator()(const ColorPair<I>& in, const FragmentIn&, FragmentOut& out) const {
         out.color0 = in.color0;
         out.color1 = in.color1;

@@ -49,6 +49,9 @@ void check_frames_equal(const RenderedFrame& reference, const RenderedFrame& wid
     CHECK(reference.total().fragments_shaded == wide.total().fragments_shaded);
     CHECK(reference.total().fragments_written == wide.total().fragments_written);
     CHECK(reference.total().fragments_depth_rejected == wide.total().fragments_depth_rejected);
+    // Every draw found a fast path for its blend state: the scenes' shaders declare the states
+    // they are drawn with (FS::blend_paths).
+    CHECK(wide.total().draws_general_blend == 0);
 }
 
 }  // namespace
@@ -65,7 +68,9 @@ TEST_CASE("the switch selects different instantiations") {
 TEST_CASE("every built-in scene's frames: wide lanes equal the reference bit for bit") {
     for (const auto& scene : builtin_scenes()) {
         for (const NamedItem& frame : scene->frames()) {
-            for (const auto [w, h] : {std::pair{130, 98}, std::pair{256, 256}}) {
+            // Plain ints, not a structured binding: clang 14 cannot capture those in a lambda.
+            for (const auto& size : {std::pair{130, 98}, std::pair{256, 256}}) {
+                const int w = size.first, h = size.second;
                 INFO(scene->name() << " " << frame.name << " " << w << "x" << h);
                 FrameRequest request;
                 request.frame = frame.name;
@@ -94,9 +99,14 @@ TEST_CASE("loaded models: wide lanes equal the reference bit for bit") {
 
 namespace {
 
+// W1's shader compiled without its blend state's path: its draws take the general blend unit.
+struct GeneralBlendConstantColorFS : ConstantColorFS {
+    static constexpr BlendPaths blend_paths = {BlendPath::replace};
+};
+
 // The benchmark's W1: 16 premultiplied quads, at any size, into RGBA32F or RGBA8.
-template <class Texel>
-Image2D<Texel> render_w1(int w, int h) {
+template <class Texel, class FS = ConstantColorFS>
+Image2D<Texel> render_w1(int w, int h, PassStats* stats = nullptr) {
     Image2D<Texel> image(w, h, Texel{});
     Framebuffer fb;
     if constexpr (std::is_same_v<Texel, Rgba8>)
@@ -110,8 +120,9 @@ Image2D<Texel> render_w1(int w, int h) {
     state.blend.src_factor_rgb = state.blend.src_factor_alpha = BlendFactor::one;
     state.blend.dst_factor_rgb = state.blend.dst_factor_alpha = BlendFactor::one_minus_src_alpha;
     for (int i = 0; i < 16; ++i)
-        pass.draw(std::span<const glm::vec2>(quad), {}, FullScreenVS{}, ConstantColorFS{w1_color(i)}, state);
+        pass.draw(std::span<const glm::vec2>(quad), {}, FullScreenVS{}, FS{w1_color(i)}, state);
     pass.finish();
+    if (stats) *stats = pass.stats();
     return image;
 }
 
@@ -125,13 +136,33 @@ RenderState depth_less() {
 }  // namespace
 
 TEST_CASE("benchmark W1 (RGBA32F, RGBA8): wide lanes equal the reference") {
-    for (const auto [w, h] : {std::pair{1920, 1080}, std::pair{130, 98}}) {
+    for (const auto& size : {std::pair{1920, 1080}, std::pair{130, 98}}) {
+        const int w = size.first, h = size.second;
         INFO(w << "x" << h);
         const auto [ref32, wide32] = both_ways([&] { return render_w1<glm::vec4>(w, h); });
         CHECK(same_bits(ref32, wide32));
         const auto [ref8, wide8] = both_ways([&] { return render_w1<Rgba8>(w, h); });
         CHECK(same_bits(ref8, wide8));
     }
+}
+
+// A shader without a fast path for its draw's blend state gives the same frame through the
+// general blend unit (and the draws are counted), for both lane types and both target formats.
+TEST_CASE("a draw whose shader has no path for its blend state takes the general one, with the same result") {
+    for (const bool reference : {false, true}) {
+        INFO("reference lanes " << reference);
+        set_reference_lanes(reference);
+        PassStats fast_stats, general_stats;
+        const auto fast32 = render_w1<glm::vec4>(130, 98, &fast_stats);
+        const auto general32 = render_w1<glm::vec4, GeneralBlendConstantColorFS>(130, 98, &general_stats);
+        CHECK(same_bits(fast32, general32));
+        CHECK(fast_stats.draws_general_blend == 0);
+        CHECK(general_stats.draws_general_blend == 16);
+        const auto fast8 = render_w1<Rgba8>(130, 98);
+        const auto general8 = render_w1<Rgba8, GeneralBlendConstantColorFS>(130, 98);
+        CHECK(same_bits(fast8, general8));
+    }
+    set_reference_lanes(false);
 }
 
 TEST_CASE("benchmark W3 (colour triangles, depth LESS): wide lanes equal the reference") {
@@ -163,7 +194,8 @@ TEST_CASE("benchmark W4 (shadow pass, PCF and nearest camera passes): wide lanes
         camera.finish();
         return std::make_pair(std::move(map), std::move(target));
     };
-    for (const auto [w, h] : {std::pair{480, 270}, std::pair{130, 98}}) {
+    for (const auto& size : {std::pair{480, 270}, std::pair{130, 98}}) {
+        const int w = size.first, h = size.second;
         INFO(w << "x" << h);
         const auto [ref_pcf, wide_pcf] =
             both_ways([&] { return render(TerrainFS<TerrainShadowSampler<Filter::linear>>{}, w, h); });

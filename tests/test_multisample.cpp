@@ -360,3 +360,30 @@ TEST_CASE("the resolve is independent of the thread count") {
     CHECK(one.sample_color == many.sample_color);
     CHECK(one.resolved.color == many.resolved.color);
 }
+
+namespace {
+// A shader that does not declare `multisample`: no multisample fragment stage is compiled for it.
+struct SingleSampleFS {
+    void operator()(const NoVaryings&, const FragmentIn&, FragmentOut& out) const { out.color0 = glm::vec4(1.0f); }
+};
+struct ClipPositionVS {
+    using Varyings = NoVaryings;
+    void operator()(const glm::vec4& p, VertexOut<NoVaryings>& out) const { out.position = p; }
+};
+}  // namespace
+
+TEST_CASE("a shader that does not declare multisample cannot draw into a multisample framebuffer") {
+    Image2D<glm::vec4> color = multisample_image(8, 8, 4, glm::vec4(0.0f));
+    Framebuffer fb{&color, nullptr};
+    fb.samples = 4;
+    RenderPass pass(fb, 1);
+    const std::vector<glm::vec4> triangle = {{-1, -1, 0, 1}, {3, -1, 0, 1}, {-1, 3, 0, 1}};
+    CHECK_THROWS_AS(pass.draw(std::span<const glm::vec4>(triangle), {}, ClipPositionVS{}, SingleSampleFS{}, RenderState{}),
+                    std::logic_error);
+    // The same draw into a single-sample framebuffer is fine.
+    Image2D<glm::vec4> single(8, 8, glm::vec4(0.0f));
+    RenderPass single_pass(Framebuffer{&single, nullptr}, 1);
+    single_pass.draw(std::span<const glm::vec4>(triangle), {}, ClipPositionVS{}, SingleSampleFS{}, RenderState{});
+    single_pass.finish();
+    CHECK(single.at(3, 5) == glm::vec4(1.0f));
+}

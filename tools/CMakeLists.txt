@@ -4,6 +4,14 @@ add_subdirectory(bench)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rasterkit_cli STATIC ${TOOL_SOURCES})
+# The files that use CLI11 (header-only: each file that includes it compiles most of it again,
+# about 14 CPU s at -O3 and 37 s under the sanitizers per file) are compiled as one unit.
+set(CLI11_SOURCES bench_command camera_options command_line figures_command flag_suggestion info_command
+    matrices_command render_command scenes_command)
+list(TRANSFORM CLI11_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(TRANSFORM CLI11_SOURCES APPEND .cpp)
+set_source_files_properties(${CLI11_SOURCES} PROPERTIES UNITY_GROUP cli11)
+set_target_properties(rasterkit_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files rasterkit_bench CLI11::CLI11)
 
 add_executable(rasterkit main.cpp)

@@ -6,6 +6,7 @@
 #include "bench/workloads.h"
 #include "tools/bench_msaa.h"
 #include "tools/cli_errors.h"
+#include "tools/cli_options.h"
 #include "tools/commands.h"
 
 #include <sys/resource.h>
@@ -62,14 +63,6 @@ Timing time_frames(const std::function<void()>& frame, int warmup, int frames) {
     const long faults1 = minor_faults();
     return {median(wall), *std::min_element(wall.begin(), wall.end()), *std::max_element(wall.begin(), wall.end()),
             median(cpu), double(faults1 - faults0) / frames};
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream in(s);
-    for (std::string item; std::getline(in, item, ',');)
-        if (!item.empty()) out.push_back(item);
-    return out;
 }
 
 }  // namespace

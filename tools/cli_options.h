@@ -35,7 +35,7 @@ std::vector<int> parse_frame_list(const std::string& text);
 // --background R,G,B[,A] (linear, 0..1 each; A default 1) or "none" (transparent: 0,0,0,0).
 glm::vec4 parse_background(const std::string& text);
 
-// --aov depth,normal: the comma-separated names, trimmed, without empty ones or duplicates.
+// --aov depth,normal, bench --only W1,W4: the comma-separated names, trimmed, without empty ones or duplicates.
 std::vector<std::string> split_list(const std::string& text);
 
 // Output patterns of sequences: every run of '#' in the file name is replaced by the frame

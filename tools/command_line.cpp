@@ -1,7 +1,11 @@
 #include "tools/command_line.h"
 
+#include "scenes/image_files/whole_files.h"
 #include "tools/cli_errors.h"
 #include "tools/flag_suggestion.h"
+#include "tools/rasterkit_main.h"
+
+#include <iostream>
 
 #include <new>
 
@@ -96,6 +100,13 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
         err << "rasterkit: " << e.what() << "\n";
         return exit_io_error;
     }
+}
+
+int rasterkit_main(int argc, char** argv) {
+    remove_temporaries_on_interrupt();
+    CommandLine cl;
+    if (const std::optional<int> done = parse_command_line(cl, argc, argv, std::cout, std::cerr)) return *done;
+    return run_command_line(cl, std::cerr);
 }
 
 }  // namespace rk::cli

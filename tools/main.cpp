@@ -7,14 +7,6 @@
 // Exit status: 0 success, 1 input/output error, 2 usage error (tools/cli_errors.h), 128 + N when
 // stopped by signal N (SIGINT, SIGTERM, SIGHUP) — without leaving a partial or temporary file.
 // Errors are one line on stderr; success prints nothing but what a command is asked to show.
-#include "scenes/image_files/whole_files.h"
-#include "tools/command_line.h"
+#include "tools/rasterkit_main.h"
 
-#include <iostream>
-
-int main(int argc, char** argv) {
-    rk::remove_temporaries_on_interrupt();
-    rk::cli::CommandLine cl;
-    if (const std::optional<int> done = rk::cli::parse_command_line(cl, argc, argv, std::cout, std::cerr)) return *done;
-    return rk::cli::run_command_line(cl, std::cerr);
-}
+int main(int argc, char** argv) { return rk::cli::rasterkit_main(argc, argv); }

@@ -26,6 +26,9 @@ void print_stats(const std::string& title, const std::vector<PassReport>& passes
         total += p.stats;
     }
     if (passes.size() > 1) print_row("total", total);
+    if (total.draws_general_blend)
+        std::fprintf(stderr, "  %llu draws took the general blend path (no fast path compiled for their shader and state)\n",
+                     (unsigned long long)total.draws_general_blend);
     std::fprintf(stderr, "  time: load %.1f ms, render %.1f ms, write %.1f ms\n", times.load_ms, times.render_ms,
                  times.write_ms);
 }

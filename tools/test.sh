@@ -3,10 +3,12 @@
 #   1. builds everything (Release) and runs the whole suite through CTest (unit tests per stage,
 #      the OpenGL-oracle tests on Mesa llvmpipe, the command-line tests);
 #   2. the whole suite again in an AddressSanitizer + UndefinedBehaviorSanitizer build
-#      (every report stops the test: halt_on_error, -fno-sanitize-recover);
+#      (every report stops the test: halt_on_error, -fno-sanitize-recover), compiled by clang-14
+#      with the fuzzers' coverage instrumentation, so that one tree serves parts 2 and 4;
 #   3. the multi-threaded render tests in a ThreadSanitizer build;
-#   4. each fuzz target for FUZZ_SECONDS (default 60) on its corpus, so that every crash found
-#      once stays a regression test (needs clang-14; skipped with a note without it).
+#   4. every committed fuzz input once, then each fuzz target for FUZZ_SECONDS (default 60) on
+#      its corpus, so that every crash found once stays a regression test (in part 2's tree).
+# Without clang-14 (tools/setup.sh installs it) part 2 is built by g++ and part 4 is skipped.
 # Mesa's own sanitizer reports are suppressed by tests/sanitizers/*.supp, nothing of rasterkit's.
 # Parts can be chosen: tools/test.sh release asan tsan fuzz (default: all). Each part prints its
 # time. ccache is used when installed.
@@ -55,10 +57,23 @@ release() {
   ctest --test-dir build --output-on-failure -j"$jobs"
 }
 
-asan() {
+# The ASan + UBSan tree. With clang-14 it is also the fuzzers' tree (-DRASTERKIT_FUZZ=ON adds
+# libFuzzer's coverage instrumentation, fuzzer-no-link, to every object; the test executables
+# link without libFuzzer): one build instead of two, which is most of what the fuzz part cost.
+have_clang() { command -v clang++-14 >/dev/null; }
+configure_asan() {
   # -O1: the sanitizers' recommended level; the frames are not compared here, the checks are.
-  configure build-asan -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-    -DRASTERKIT_SANITIZE=address,undefined
+  # -g1 and no NDEBUG: assertions are checked, and it compiles faster than -O2 -g.
+  local args=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DRASTERKIT_SANITIZE=address,undefined)
+  if have_clang; then
+    CC=clang-14 CXX=clang++-14 configure build-asan "${args[@]}" -DRASTERKIT_FUZZ=ON
+  else
+    configure build-asan "${args[@]}"
+  fi
+}
+
+asan() {
+  configure_asan
   cmake --build build-asan -j"$jobs"
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
     LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0 \
@@ -77,33 +92,30 @@ tsan() {
 }
 
 fuzz() {
-  if ! command -v clang++-14 >/dev/null; then
+  if ! have_clang; then
     echo "test.sh: clang++-14 is not installed: the fuzz regression pass is skipped"
     return 0
   fi
-  # -O1 -g1 and no NDEBUG, as the ASan build: assertions are checked, and it compiles faster
-  # than -O2 -g (RelWithDebInfo).
-  CC=clang-14 CXX=clang++-14 configure build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-    -DRASTERKIT_FUZZ=ON -DRASTERKIT_TESTS=OFF
-  cmake --build build-fuzz -j"$jobs" --target fuzz_all
-  rm -rf build-fuzz/ci
+  configure_asan
+  cmake --build build-asan -j"$jobs" --target fuzz_all  # nothing to do after the asan part
+  rm -rf build-asan/fuzz-ci
   # The regression pass: every committed input (seeds, and each crash found before) once; any
   # crash fails the run, so a crash found once stays a test.
   local t
   for t in gltf obj image raster cli; do
-    if ! build-fuzz/fuzz/fuzz_$t -runs=0 -timeout=20 -rss_limit_mb=2560 tests/fuzz/corpus/$t \
-      >"build-fuzz/replay_$t.log" 2>&1; then
-      tail -40 "build-fuzz/replay_$t.log"
-      echo "test.sh: fuzz_$t fails on its committed corpus (build-fuzz/replay_$t.log)"
+    if ! build-asan/fuzz/fuzz_$t -runs=0 -timeout=20 -rss_limit_mb=2560 tests/fuzz/corpus/$t \
+      >"build-asan/replay_$t.log" 2>&1; then
+      tail -40 "build-asan/replay_$t.log"
+      echo "test.sh: fuzz_$t fails on its committed corpus (build-asan/replay_$t.log)"
       return 1
     fi
   done
   # Exploration from that corpus for FUZZ_SECONDS each. A crash found here is new (no committed
   # input shows it): printed with its input's path; under CI it is reported without failing the
   # run, since a random find is not a regression of this change (commit the input and fix it).
-  if ! JOBS=$jobs tests/fuzz/run.sh build-fuzz/fuzz "${FUZZ_SECONDS:-60}" build-fuzz/ci; then
+  if ! JOBS=$jobs tests/fuzz/run.sh build-asan/fuzz "${FUZZ_SECONDS:-60}" build-asan/fuzz-ci; then
     [ "${CI:-}" = true ] || return 1
-    echo "test.sh: the fuzzers found NEW crashing inputs (above, in build-fuzz/ci/crashes): not a regression;" \
+    echo "test.sh: the fuzzers found NEW crashing inputs (above, in build-asan/fuzz-ci/crashes): not a regression;" \
       "add each to tests/fuzz/corpus and fix it"
   fi
 }

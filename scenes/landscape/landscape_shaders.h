@@ -4,6 +4,7 @@
 // virtual calls, no allocation.
 #pragma once
 
+#include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
 #include "pipeline/techniques/absorption.h"
 #include "pipeline/techniques/fresnel.h"
@@ -309,6 +310,7 @@ struct WaterShader {
 template <class Inner>
 struct PlaneDiscard {
     static constexpr bool may_discard = true;
+    static constexpr BlendPaths blend_paths = specialised_blend_paths<Inner>();  // the wrapped shader's
     Inner inner;
     glm::mat4 inverse_view_projection;
     glm::vec2 viewport_size;

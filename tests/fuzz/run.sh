@@ -7,7 +7,7 @@
 #
 #   tests/fuzz/run.sh FUZZ_BIN_DIR SECONDS [WORK] [TARGET...]     (JOBS=2 by default)
 # e.g. tests/fuzz/run.sh build-fuzz/fuzz 1800 /tmp/rk-fuzz      (the 30-minute run)
-#      tests/fuzz/run.sh build-fuzz/fuzz 60                      (CI: the regression pass)
+#      tests/fuzz/run.sh build-asan/fuzz 60                      (CI: tools/test.sh, in its ASan tree)
 set -uo pipefail
 bin=${1:?usage: run.sh FUZZ_BIN_DIR SECONDS [WORK] [TARGET...]}
 seconds=${2:?usage: run.sh FUZZ_BIN_DIR SECONDS [WORK] [TARGET...]}

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "bench/workload_geometry.h"
+#include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
 #include "raster/shadow_sampler.h"
 
@@ -15,6 +16,7 @@ struct FullScreenVS {
     void operator()(const glm::vec2& p, VertexOut<NoVaryings>& out) const { out.position = glm::vec4(p, 0.0f, 1.0f); }
 };
 struct ConstantColorFS {
+    static constexpr BlendPaths blend_paths = {BlendPath::premultiplied_over};  // W1's blend state
     glm::vec4 color;
     template <class L>
     void operator()(const Lanes<NoVaryings, L>&, LaneOut<L>& out) const {
