@@ -286,6 +286,21 @@ template <BlendPath P, class V4, class L>
         return s * s.w + d * (L(1.0f) - s.w);
 }
 
+// The same expression on pixels in their own layout (PixelPacks: whole pixels, channels in
+// memory order), each channel with its own pixel's source alpha: per channel the operations and
+// their order are blend_lanes', so the results are its bits.
+template <BlendPath P>
+[[gnu::always_inline]] inline Pack blend_pixels(Pack s, Pack d) {
+    if constexpr (P == BlendPath::replace)
+        return s;
+    else if constexpr (P == BlendPath::additive)
+        return s * Pack(1.0f) + d * Pack(1.0f);
+    else if constexpr (P == BlendPath::premultiplied_over)
+        return s * Pack(1.0f) + d * (Pack(1.0f) - alpha_broadcast(s));
+    else
+        return s * alpha_broadcast(s) + d * (Pack(1.0f) - alpha_broadcast(s));
+}
+
 // Whether eight lanes can write their colour through the packs: a specialised blend path into a
 // float or RGBA8 target, no extra draw buffers. Decided once per tile (packed_output below).
 template <BlendPath P>
@@ -300,28 +315,27 @@ template <BlendPath P, bool Packed, class L>
 [[gnu::always_inline]] inline void write_color_lanes(const FragmentContext& c, const LaneGroup<L>& grp, unsigned bits,
                                                      const LaneOut<L>& out) {
     if constexpr (std::is_same_v<L, Pack> && P != BlendPath::general && Packed) {
-        {
-            const PackMask live = PackMask::from_bits(bits);
-            if (c.fb.color) {
-                glm::vec4* r0 = grp.row_at(*c.fb.color, 0);
-                glm::vec4* r1 = grp.row_at(*c.fb.color, 1);
-                const PackRgba d = load_rgba_rows(r0, r1);
-                const PackRgba v = blend_lanes<P, PackRgba, Pack>(out.color0, d);
-                store_rgba_rows(r0, r1, bits == 0xffu ? v : select<Pack>(live, v, d));
-            } else {
-                Rgba8* r0 = grp.row_at(*c.fb.color8, 0);
-                Rgba8* r1 = grp.row_at(*c.fb.color8, 1);
-                // blend_unorm8_path: clamp the source to [0, 1] (glm::clamp: min(max(x, 0), 1)),
-                // decode the destination, blend, encode.
-                const auto clamp01 = [](Pack x) { return min(max(x, Pack(0.0f)), Pack(1.0f)); };
-                const PackRgba s(clamp01(out.color0.x), clamp01(out.color0.y), clamp01(out.color0.z),
-                                 clamp01(out.color0.w));
-                const PackRgba d = load_rgba8_rows(r0, r1);
-                const PackRgba v = P == BlendPath::replace ? s : blend_lanes<P, PackRgba, Pack>(s, d);
-                store_rgba8_rows(r0, r1, bits == 0xffu ? v : select<Pack>(live, v, d));
-            }
-            return;
+        if (c.fb.color) {
+            glm::vec4* r0 = grp.row_at(*c.fb.color, 0);
+            glm::vec4* r1 = grp.row_at(*c.fb.color, 1);
+            const PixelPacks s = to_pixel_layout(out.color0);
+            const PixelPacks d = load_pixels(r0, r1);
+            PixelPacks v;
+            for (int k = 0; k < 4; ++k) v.p[k] = blend_pixels<P>(s.p[k], d.p[k]);
+            store_pixels(r0, r1, bits == 0xffu ? v : select_pixels(bits, v, d));
+        } else {
+            Rgba8* r0 = grp.row_at(*c.fb.color8, 0);
+            Rgba8* r1 = grp.row_at(*c.fb.color8, 1);
+            // blend_unorm8_path: clamp the source to [0, 1] (glm::clamp: min(max(x, 0), 1)),
+            // decode the destination, blend, encode.
+            const auto clamp01 = [](Pack x) { return min(max(x, Pack(0.0f)), Pack(1.0f)); };
+            const PackRgba s(clamp01(out.color0.x), clamp01(out.color0.y), clamp01(out.color0.z),
+                             clamp01(out.color0.w));
+            const PackRgba d = load_rgba8_rows(r0, r1);
+            const PackRgba v = P == BlendPath::replace ? s : blend_lanes<P, PackRgba, Pack>(s, d);
+            store_rgba8_rows(r0, r1, bits == 0xffu ? v : select<Pack>(PackMask::from_bits(bits), v, d));
         }
+        return;
     }
     for (unsigned b = bits; b; b &= b - 1) {
         const int i = std::countr_zero(b);
@@ -423,6 +437,31 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
     }
 }
 
+// A fully covered 16×16 square (rasterize_area's emit_square) through the lane path: the sixteen
+// blocks of shade_block_lanes with full masks, in one flattened function, so that what is the same
+// for every lane group of the square — a uniform colour and its transpose to the pixel layout — is
+// computed once per square, and no call is made per block. The square lies inside the tile, so
+// inside the framebuffer.
+template <class V, class FS, BlendPath P, bool Packed, class L>
+[[gnu::flatten]] inline void shade_square_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
+                                                const Plane* planes, int x16, int y16, PassStats& stats) {
+    constexpr unsigned all_lanes = (1u << lane_width<L>) - 1u;
+    const auto run = [&](const FS& shader) {
+        for (int by = y16; by < y16 + 16; by += block_size)
+            for (int bx = x16; bx < x16 + 16; bx += block_size)
+                for (int g = 0; g < LaneGroup<L>::count; ++g)
+                    shade_lanes<V, FS, P, Packed, L>(shader, c, t, planes, LaneGroup<L>{bx, by, g}, all_lanes, stats);
+    };
+    // A small shader is copied to the stack first: the compiler then knows that the colour
+    // stores cannot change its uniforms (floats, like the pixels), and computes what depends
+    // only on them once per square instead of once per lane group.
+    if constexpr (std::is_trivially_copyable_v<FS> && sizeof(FS) <= 128) {
+        const FS local = fs;
+        run(local);
+    } else {
+        run(fs);
+    }
+}
 
 // A covered 4×4 block (coverage `mask`, bit 4·row + column) as four 2×2 quads.
 template <class V, class FS, BlendPath P>
@@ -499,13 +538,31 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             }
             const TriangleSetup& t = draw.triangles[triangle_ids[n]];
             const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
-            rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
-                if constexpr (uses_lane_path<V, FS>())
-                    detail::shade_block_lanes<V, FS, P, decltype(packed)::value, L>(fs, ctx, t, planes, bx, by, mask,
-                                                                                   local);
-                else
+            if constexpr (uses_lane_path<V, FS>()) {
+                constexpr bool packed_out = decltype(packed)::value;
+                rasterize_area(
+                    t, tile,
+                    [&](int bx, int by, std::uint16_t mask) {
+                        detail::shade_block_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, bx, by, mask, local);
+                    },
+                    [&](int x16, int y16) {
+                        // Whole squares pay for float targets (measured on W1, docs/performance.md);
+                        // for RGBA8 the per-block calls were faster (the flattened square's body
+                        // ran out of registers), so those keep them.
+                        if (packed_out && ctx.fb.color) {
+                            detail::shade_square_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, x16, y16, local);
+                            return;
+                        }
+                        for (int by = y16; by < y16 + 16; by += block_size)
+                            for (int bx = x16; bx < x16 + 16; bx += block_size)
+                                detail::shade_block_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, bx, by,
+                                                                                   full_block_mask, local);
+                    });
+            } else {
+                rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
                     detail::shade_block<V, FS, P>(fs, ctx, t, planes, bx, by, mask, local);
-            });
+                });
+            }
         }
     };
     // The packed instantiation exists only where it can run (eight lanes, a specialised blend

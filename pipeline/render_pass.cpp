@@ -1,6 +1,7 @@
 #include "pipeline/render_pass.h"
 
 #include "pipeline/binning.h"
+#include "pipeline/fill_band.h"
 #include "raster/coverage.h"
 
 #include <algorithm>
@@ -86,9 +87,17 @@ void RenderPass::finish() {
         const PixelRect rect{tx * tile_size, ty * tile_size, std::min((tx + 1) * tile_size, fb_.width()),
                              std::min((ty + 1) * tile_size, fb_.height())};
         PassStats stats;  // on this worker's stack while the tile runs
-        for (const auto& d : draws_) {
-            const std::uint32_t b = d->tile_begin[std::size_t(t)], e = d->tile_begin[std::size_t(t) + 1];
-            if (b != e) d->rasterize_tile(*d, fb_, rect, d->tile_triangles.data() + b, e - b, stats);
+        // A fill-bound tile (a few large triangles, e.g. full-screen layers) runs in bands: every
+        // draw over one band before the next band (fill_band.h says why and when).
+        std::size_t triangles = 0;
+        for (const auto& d : draws_) triangles += d->tile_begin[std::size_t(t) + 1] - d->tile_begin[std::size_t(t)];
+        const int band = fill_band_rows(triangles);
+        for (int y0 = rect.y0; y0 < rect.y1; y0 += band) {
+            const PixelRect part{rect.x0, y0, rect.x1, std::min(y0 + band, rect.y1)};
+            for (const auto& d : draws_) {
+                const std::uint32_t b = d->tile_begin[std::size_t(t)], e = d->tile_begin[std::size_t(t) + 1];
+                if (b != e) d->rasterize_tile(*d, fb_, part, d->tile_triangles.data() + b, e - b, stats);
+            }
         }
         worker_stats[std::size_t(worker)].stats += stats;
     });

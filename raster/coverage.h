@@ -69,9 +69,12 @@ enum class BlockClass { outside, partial, inside };
 // from the 16-lane evaluation, which is as cheap as classifying the 4×4 block, so the 4×4
 // classification is skipped there, and a triangle whose bounds lie within one 16×16 square of
 // blocks (the small-triangle path) skips the 16×16 classification too. Fully covered 16×16
-// blocks need no per-pixel test at all.
-template <class Emit>
-void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) {
+// blocks need no per-pixel test at all; those that also lie wholly inside `area` and t.bounds go
+// to emit_square(x16, y16) in one call (which must do what emit(bx, by, full_block_mask) does for
+// its sixteen blocks), so that a fill path can run through whole squares without a call per
+// block. The blocks of one triangle cover disjoint pixels, so the order of the calls is free.
+template <class Emit, class EmitSquare>
+void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit, EmitSquare&& emit_square) {
     const PixelRect r = overlap(area, t.bounds);
     if (r.empty()) return;
     const auto align_down = [](int v, int a) { return v & ~(a - 1); };
@@ -97,6 +100,10 @@ void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) 
         const int bxs = std::max(bx0, x16), bys = std::max(by0, y16);
         const BlockClass c16 = classify_block(t, x16, y16, 16);
         if (c16 == BlockClass::outside) return;
+        if (c16 == BlockClass::inside && x16 >= r.x0 && y16 >= r.y0 && x16 + 16 <= r.x1 && y16 + 16 <= r.y1) {
+            emit_square(x16, y16);
+            return;
+        }
         for (int by = bys; by < y1; by += 4)
             for (int bx = bxs; bx < x1; bx += 4) {
                 if (c16 == BlockClass::inside || lanes.exact32) {
@@ -109,6 +116,15 @@ void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) 
     };
     for (int y16 = align_down(r.y0, 16); y16 < r.y1; y16 += 16)
         for (int x16 = align_down(r.x0, 16); x16 < r.x1; x16 += 16) do_16x16(x16, y16);
+}
+
+// The same with every fully covered block handed to emit one by one.
+template <class Emit>
+void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) {
+    rasterize_area(t, area, emit, [&](int x16, int y16) {
+        for (int by = y16; by < y16 + 16; by += block_size)
+            for (int bx = x16; bx < x16 + 16; bx += block_size) emit(bx, by, full_block_mask);
+    });
 }
 
 }  // namespace rk

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,11 +28,26 @@ inline void check_image_size(int width, int height) {
                                     std::to_string(max_image_size));
 }
 
+// The allocator of image storage: 64-byte (cache-line) aligned, so that a 64-pixel tile's rows
+// start on a cache line and two threads rendering neighbouring tiles never write the same line.
+template <class T>
+struct CacheLineAllocator {
+    using value_type = T;
+    static constexpr std::align_val_t alignment{64};
+    CacheLineAllocator() = default;
+    template <class U>
+    CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), alignment)); }
+    void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, alignment); }
+    template <class U>
+    bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
+};
+
 template <class T>
 struct Image2D {
     int width = 0;
     int height = 0;
-    std::vector<T> texels;  // row-major, row 0 = bottom (GL window / texture order)
+    std::vector<T, CacheLineAllocator<T>> texels;  // row-major, row 0 = bottom (GL window / texture order)
 
     Image2D() = default;
     Image2D(int w, int h, T fill = T{}) : width(w), height(h) {

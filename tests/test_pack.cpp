@@ -137,19 +137,40 @@ TEST_CASE("lane vectors: dot, normalize, max, mix equal glm per lane") {
     }
 }
 
-TEST_CASE("pixel packs: RGBA32F transpose round-trips, RGBA8 conversions equal raster/color.h") {
+TEST_CASE("pixel packs: the RGBA32F pixel layout holds whole pixels, RGBA8 conversions equal raster/color.h") {
     glm::vec4 row0[4], row1[4];
     for (int i = 0; i < 4; ++i)
         row0[i] = glm::vec4(i, 10 + i, 20 + i, 30 + i), row1[i] = glm::vec4(100 + i, 110 + i, 120 + i, 130 + i);
-    const PackRgba p = load_rgba_rows(row0, row1);
-    for (int k = 0; k < 8; ++k) {
-        const glm::vec4 want = k < 4 ? row0[k] : row1[k - 4];
-        CHECK(lane(p, k) == want);
+    const auto pixel = [&](int k) { return k < 4 ? row0[k] : row1[k - 4]; };
+    // Pack k, lanes 4j..4j+3, is block lane 2k + j's r g b a.
+    const auto check_layout = [&](const PixelPacks& px) {
+        for (int k = 0; k < 8; ++k)
+            for (int c = 0; c < 4; ++c) CHECK(px.p[k / 2][4 * (k % 2) + c] == pixel(k)[c]);
+    };
+    const PixelPacks loaded = load_pixels(row0, row1);
+    check_layout(loaded);
+    float channel[4][8];
+    for (int k = 0; k < 8; ++k)
+        for (int c = 0; c < 4; ++c) channel[c][k] = pixel(k)[c];
+    check_layout(to_pixel_layout(
+        PackRgba(Pack::load(channel[0]), Pack::load(channel[1]), Pack::load(channel[2]), Pack::load(channel[3]))));
+    for (int k = 0; k < 4; ++k) {
+        const Pack a = alpha_broadcast(loaded.p[k]);
+        for (int i = 0; i < 8; ++i) CHECK(a[i] == pixel(2 * k + i / 4).w);
     }
     glm::vec4 out0[4], out1[4];
-    store_rgba_rows(out0, out1, p);
+    store_pixels(out0, out1, loaded);
     CHECK(std::memcmp(out0, row0, sizeof row0) == 0);
     CHECK(std::memcmp(out1, row1, sizeof row1) == 0);
+    // select_pixels takes whole pixels by their lane bit.
+    PixelPacks zero;
+    for (Pack& q : zero.p) q = Pack(0.0f);
+    for (unsigned bits : {0x00u, 0xffu, 0x01u, 0x80u, 0x5au, 0xa5u, 0x3cu}) {
+        const PixelPacks sel = select_pixels(bits, loaded, zero);
+        for (int k = 0; k < 8; ++k)
+            for (int c = 0; c < 4; ++c)
+                CHECK(sel.p[k / 2][4 * (k % 2) + c] == ((bits >> k) & 1u ? pixel(k)[c] : 0.0f));
+    }
 
     // Every byte decodes as unorm8_to_float; edge floats encode as float_to_unorm8.
     for (int base = 0; base < 256; base += 8) {
@@ -163,6 +184,8 @@ TEST_CASE("pixel packs: RGBA32F transpose round-trips, RGBA8 conversions equal r
             const Rgba8 px = k < 4 ? r0[k] : r1[k - 4];
             CHECK(same(d.x[k], unorm8_to_float(px.r)));
             CHECK(same(d.y[k], unorm8_to_float(px.g)));
+            CHECK(same(d.z[k], unorm8_to_float(px.b)));
+            CHECK(same(d.w[k], unorm8_to_float(px.a)));
         }
     }
     const std::vector<float>& e = edge_values();
