@@ -123,8 +123,11 @@ inline void add_channel_aovs(RenderedFrame& frame, const Image2D<glm::vec4>& ima
 std::size_t find_named(std::span<const NamedItem> items, const std::string& name, const char* kind,
                        const std::string& scene);
 
+// Every built-in scene, constructed (each builds its assets: use find_scene for one).
 std::vector<std::unique_ptr<Scene>> builtin_scenes();
-// nullptr when there is no scene of that name.
+// The built-in scenes' names, in builtin_scenes()' order, without constructing any.
+std::vector<std::string> builtin_scene_names();
+// The scene of that name, the only one constructed; nullptr when there is none.
 std::unique_ptr<Scene> find_scene(const std::string& name);
 
 }  // namespace rk

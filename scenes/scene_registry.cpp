@@ -6,15 +6,37 @@
 #include "scenes/raster_stages_scene.h"
 #include "scenes/shadow_scene.h"
 
+#include <array>
+
 namespace rk {
+
+namespace {
+
+// The built-in scenes by name, so that a run builds only the scene it renders: constructing a
+// scene builds its assets (the fireplace's noise textures, the landscape's terrain, the shadow
+// scene's meshes), which cost far more than a small frame of another scene. Each name must be
+// the one its scene's name() returns (tests/test_scene_registry.cpp checks it).
+struct SceneEntry {
+    const char* name;
+    std::unique_ptr<Scene> (*make)();
+};
+constexpr std::array scene_table{
+    SceneEntry{"basic", make_basic_scene},         SceneEntry{"fireplace", make_fireplace_scene},
+    SceneEntry{"shadow", make_shadow_scene},       SceneEntry{"landscape", make_landscape_scene},
+    SceneEntry{"raster-stages", make_raster_stages_scene},
+};
+
+}  // namespace
+
+std::vector<std::string> builtin_scene_names() {
+    std::vector<std::string> names;
+    for (const SceneEntry& e : scene_table) names.emplace_back(e.name);
+    return names;
+}
 
 std::vector<std::unique_ptr<Scene>> builtin_scenes() {
     std::vector<std::unique_ptr<Scene>> s;
-    s.push_back(make_basic_scene());
-    s.push_back(make_fireplace_scene());
-    s.push_back(make_shadow_scene());
-    s.push_back(make_landscape_scene());
-    s.push_back(make_raster_stages_scene());
+    for (const SceneEntry& e : scene_table) s.push_back(e.make());
     return s;
 }
 
@@ -30,8 +52,8 @@ std::size_t find_named(std::span<const NamedItem> items, const std::string& name
 }
 
 std::unique_ptr<Scene> find_scene(const std::string& name) {
-    for (auto& s : builtin_scenes())
-        if (s->name() == name) return std::move(s);
+    for (const SceneEntry& e : scene_table)
+        if (name == e.name) return e.make();
     return nullptr;
 }
 

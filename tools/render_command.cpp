@@ -208,7 +208,7 @@ FrameSource scene_source(const RenderArgs& a, int width, int height) {
     source.scene = find_scene(a.scene);
     if (!source.scene) {
         std::string names;
-        for (const auto& s : builtin_scenes()) names += (names.empty() ? "" : ", ") + s->name();
+        for (const std::string& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
         throw UsageError("--scene " + a.scene + ": no such scene (scenes: " + names + ")");
     }
     FrameRequest& request = source.request;

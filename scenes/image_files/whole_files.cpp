@@ -27,14 +27,16 @@ std::string errno_text(int err) { return std::strerror(err); }
 // A signal handler may only call async-signal-safe functions (POSIX.1-2017 §2.4.3): unlink()
 // and _exit() are; std::string, malloc and locks are not. So the names live in fixed slots
 // that the handler reads as they are, and a slot is published (used = true) only after its name
-// is complete.
+// is complete. The table is constant-initialised (all zero, in .bss): a dynamic initialiser
+// would write every slot's flag at start-up and so fault in its 1 MiB page by page in every
+// run, where a run that writes one file touches only the first slot's page.
 constexpr int registry_slots = 256;
 constexpr std::size_t max_temporary_name = 4096;
 struct Slot {
     std::atomic<bool> used{false};
-    char name[max_temporary_name];
+    char name[max_temporary_name]{};
 };
-Slot registry[registry_slots];
+constinit Slot registry[registry_slots];
 std::mutex registry_mutex;           // claiming slots; never taken by the handler
 std::atomic<int> pending_signal{0};  // the first signal received, 0 if none
 std::atomic<bool> renaming{false};   // a frame's renames are under way: let them finish
