@@ -9,12 +9,14 @@ target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm PRIVAT
 # Model input: tinygltf parses a glTF file once (header-only: scenes/model_input/gltf_parse.cpp
 # compiles its implementation with the switches below; the TinyGLTF package's prebuilt library is
 # not linked, so that only this configuration exists; its JSON is nlohmann::json). Our code checks
-# and converts the result (scenes/model_input/gltf_*.cpp). OBJ is read by tinyobjloader.
+# and converts the result (scenes/model_input/gltf_*.cpp). OBJ is read by tinyobjloader, whose
+# implementation is compiled from its header likewise (scenes/model_input/obj_parse.cpp): its
+# shared library is not linked, so a run that reads no OBJ does not load it.
 find_package(TinyGLTF CONFIG REQUIRED)  # for its header: TinyGLTF::TinyGLTF is not linked
 get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
-find_package(tinyobjloader CONFIG REQUIRED)
-target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+find_package(tinyobjloader CONFIG REQUIRED)  # for its header: tinyobjloader::tinyobjloader is not linked
+get_target_property(TINYOBJLOADER_INCLUDE_DIR tinyobjloader::tinyobjloader INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${TINYOBJLOADER_INCLUDE_DIR})
 target_compile_definitions(rasterkit_scenes PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
-target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json
-                      tinyobjloader::tinyobjloader)
+target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json)

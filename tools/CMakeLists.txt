@@ -9,6 +9,14 @@ target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_file
 add_executable(rasterkit main.cpp)
 target_link_libraries(rasterkit PRIVATE rasterkit_cli)
 set_target_properties(rasterkit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Start-up (docs/performance.md, "Start-up"): the C++ runtime linked statically, so the dynamic
+# loader maps and relocates only libc and libm (about 1,980 -> 320 relocations, no lazy PLT
+# fixups with -z now); --as-needed drops libraries nothing calls. The OpenImageIO module keeps
+# its own shared libstdc++: its interface is C (scenes/image_files/oiio_module.h). Sanitizer
+# runtimes want the shared C++ runtime, so those builds keep it.
+if(NOT RASTERKIT_SANITIZE AND NOT RASTERKIT_FUZZ)
+  target_link_options(rasterkit PRIVATE -static-libstdc++ -static-libgcc LINKER:-O1,--as-needed,-z,now,--hash-style=gnu)
+endif()
 # EXR files need the OpenImageIO module beside the executable (scenes/image_files/oiio_module.h).
 add_dependencies(rasterkit rasterkit_oiio)
 install(TARGETS rasterkit RUNTIME DESTINATION bin)
