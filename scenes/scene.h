@@ -26,6 +26,9 @@ struct FrameRequest {
     int width = 512, height = 512;
     double time = 0.0;  // seconds, for animated scenes
     int threads = 0;    // 0 = all hardware threads
+    // Whether the caller reads RenderedFrame::aovs. When false a scene may leave them out (and
+    // skip the draw buffers that only feed them); colour, depth and the passes stay the same.
+    bool aovs = true;
 };
 
 // One pass's counters, for --stats.

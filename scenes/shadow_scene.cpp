@@ -426,14 +426,19 @@ public:
 
         // Pass 2: the camera pass. Draw buffer 0 is the frame; the EXR channels go to draw buffers
         // 1 and 2 in the same pass (multiple render targets), which start as glClearBufferfv
-        // would leave them: (1, 0, 1, 0) — far, shadowed, far — and 0.
+        // would leave them: (1, 0, 1, 0) — far, shadowed, far — and 0. A caller that reads no
+        // AOV (a PNG) gets no draw buffers 1 and 2: their outputs are discarded, as GL discards
+        // outputs whose draw buffer is GL_NONE, and draw buffer 0 is written the same.
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));
         f.depth = Image2D<float>(req.width, req.height, 1.0f);
-        Image2D<glm::vec4> aov_light(req.width, req.height, glm::vec4(1, 0, 1, 0)),
-            aov_lit(req.width, req.height, glm::vec4(0.0f));
+        Image2D<glm::vec4> aov_light, aov_lit;
+        if (req.aovs) {
+            aov_light = Image2D<glm::vec4>(req.width, req.height, glm::vec4(1, 0, 1, 0));
+            aov_lit = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));
+        }
         {
             Framebuffer fb{&f.color, &f.depth};
-            fb.extra_color = {&aov_light, &aov_lit, nullptr};
+            if (req.aovs) fb.extra_color = {&aov_light, &aov_lit, nullptr};
             RenderPass pass(fb, req.threads);
             pass.clear(glm::vec4(0, 0, 0, 1), 1.0f);
             const int panels = static_cast<int>(spec.pcf_panels.size());
@@ -461,8 +466,10 @@ public:
                                 (i % 2) * (req.width / 2) + size / 2, (i / 2) * (req.height / 2) + size / 2, size});
         }
 
-        add_channel_aovs(f, aov_light, {"light.depth", "shadow.mask", "light.ref"});
-        add_channel_aovs(f, aov_lit, {"lit.R", "lit.G", "lit.B"});
+        if (req.aovs) {
+            add_channel_aovs(f, aov_light, {"light.depth", "shadow.mask", "light.ref"});
+            add_channel_aovs(f, aov_lit, {"lit.R", "lit.G", "lit.B"});
+        }
         return f;
     }
 

@@ -668,3 +668,32 @@ void main() {
     CHECK(elsewhere == 0);
     CHECK(mismatches <= 8);
 }
+
+// FrameRequest::aovs = false (a PNG without --aov) drops draw buffers 1 and 2 of the camera
+// pass, which switches the fragment stage to its single-target path: the frame itself must not
+// change, bit for bit, in every frame of the scene, at one and at two threads.
+TEST_CASE("shadow scene: a frame without AOVs has the same colour, depth and counters") {
+    const auto scene = find_scene("shadow");
+    for (const NamedItem& frame : scene->frames())
+        for (int threads : {1, 2}) {
+            CAPTURE(frame.name);
+            CAPTURE(threads);
+            FrameRequest req;
+            req.frame = frame.name;
+            req.width = 96;
+            req.height = 72;
+            req.threads = threads;
+            const RenderedFrame with = scene->render(req);
+            req.aovs = false;
+            const RenderedFrame without = scene->render(req);
+            CHECK(!with.aovs.empty());
+            CHECK(without.aovs.empty());
+            CHECK(with.color.texels == without.color.texels);
+            CHECK(with.depth.texels == without.depth.texels);
+            REQUIRE(with.passes.size() == without.passes.size());
+            for (std::size_t p = 0; p < with.passes.size(); ++p) {
+                CHECK(with.passes[p].stats.fragments_shaded == without.passes[p].stats.fragments_shaded);
+                CHECK(with.passes[p].stats.fragments_written == without.passes[p].stats.fragments_written);
+            }
+        }
+}

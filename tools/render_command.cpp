@@ -203,7 +203,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     return source;
 }
 
-FrameSource scene_source(const RenderArgs& a, int width, int height) {
+FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& aovs, int width, int height) {
     FrameSource source;
     source.scene = find_scene(a.scene);
     if (!source.scene) {
@@ -218,6 +218,7 @@ FrameSource scene_source(const RenderArgs& a, int width, int height) {
     request.width = width;
     request.height = height;
     request.threads = a.threads;
+    request.aovs = !aovs.empty();  // without --aov no file holds one (an EXR holds colour and Z)
     return source;
 }
 
@@ -384,7 +385,7 @@ void run_render(const RenderArgs& a) {
         check_fits(std::to_string(width) + "x" + std::to_string(height),
                    frame_bytes(width, height, aov_channels, exr) + ms_bytes, available_bytes());
     }
-    const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, width, height);
+    const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, aovs, width, height);
 
     ProgressBar progress(int(frames.size()));
     for (std::size_t k = 0; k < frames.size(); ++k) {
