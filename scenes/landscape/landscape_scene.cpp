@@ -577,7 +577,7 @@ private:
     }
 
     // The height field, its patches and the textures take seconds to build: they are made on
-    // the first render, not when the scene is listed (every command builds the scene list).
+    // the first render, not when the scene is listed (`rasterkit scenes` builds every scene).
     struct Assets {
         explicit Assets(const HeightfieldParams& p)
             : field(p),
