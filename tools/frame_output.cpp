@@ -240,9 +240,27 @@ bool is_display_referred(const std::string& path) {
     return is_output_extension(path) && !has_extension(path, ".exr") && !has_extension(path, ".hdr");
 }
 
+namespace {
+
+// Whether display_colour changes anything: without a tone mapper and an exposure it is a copy.
+bool changes_colour(const OutputOptions& output) {
+    return output.tone_map != pbr::ToneMap::none || output.exposure_ev != 0.0f;
+}
+
+// encode(the colour as displayed): the frame's own image when nothing changes it, so that an
+// 8-bit file is encoded without first copying the float image (4 MiB at 512²).
+template <class Encode>
+std::vector<std::uint8_t> encode_displayed(const Image2D<glm::vec4>& color, const OutputOptions& output,
+                                           const Encode& encode) {
+    if (!changes_colour(output)) return encode(color);
+    return encode(display_colour(color, output));
+}
+
+}  // namespace
+
 Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputOptions& output) {
     Image2D<glm::vec4> out = color;
-    if (output.tone_map == pbr::ToneMap::none && output.exposure_ev == 0.0f) return out;
+    if (!changes_colour(output)) return out;
     for (glm::vec4& c : out.texels) {
         if (!(c.a > 0.0f)) continue;  // nothing drawn: transparent black stays so
         const glm::vec3 straight = glm::vec3(c) / c.a;
@@ -319,14 +337,17 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                             }});
         } else if (has_extension(path, ".png")) {
             plan.push_back({path, [&frame, &output] {
-                                const Image2D<glm::vec4> shown = display_colour(frame.color, output);
-                                return output.straight_alpha ? encode_png_rgba(shown) : encode_png(shown);
+                                return encode_displayed(frame.color, output, [&](const Image2D<glm::vec4>& shown) {
+                                    return output.straight_alpha ? encode_png_rgba(shown) : encode_png(shown);
+                                });
                             }});
         } else if (has_extension(path, ".hdr")) {
             plan.push_back({path, [&frame, path] { return encode_plain_image(path, frame.color); }});
         } else {
             plan.push_back({path, [&frame, &output, path] {
-                                return encode_plain_image(path, display_colour(frame.color, output));
+                                return encode_displayed(frame.color, output, [&](const Image2D<glm::vec4>& shown) {
+                                    return encode_plain_image(path, shown);
+                                });
                             }});
         }
         if (!has_extension(path, ".exr"))
