@@ -20,3 +20,9 @@ get_target_property(TINYOBJLOADER_INCLUDE_DIR tinyobjloader::tinyobjloader INTER
 target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${TINYOBJLOADER_INCLUDE_DIR})
 target_compile_definitions(rasterkit_scenes PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json)
+# Sanitizer and fuzz builds leave tinyobjloader's own code uninstrumented, as its prebuilt
+# library was: the checks under test are ours (obj_loader.cpp, instrumented as everything else).
+if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_input/obj_parse.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-sanitize=all)
+endif()
