@@ -21,8 +21,10 @@ struct SceneEntry {
     std::unique_ptr<Scene> (*make)();
 };
 constexpr std::array scene_table{
-    SceneEntry{"basic", make_basic_scene},         SceneEntry{"fireplace", make_fireplace_scene},
-    SceneEntry{"shadow", make_shadow_scene},       SceneEntry{"landscape", make_landscape_scene},
+    SceneEntry{"basic", make_basic_scene},
+    SceneEntry{"fireplace", make_fireplace_scene},
+    SceneEntry{"shadow", make_shadow_scene},
+    SceneEntry{"landscape", make_landscape_scene},
     SceneEntry{"raster-stages", make_raster_stages_scene},
 };
 
