@@ -15,6 +15,7 @@
 #pragma once
 
 #include "pipeline/binning.h"
+#include "pipeline/depth_only_stage.h"
 #include "pipeline/fragment_stage.h"
 #include "pipeline/geometry_stage.h"
 #include "pipeline/multisample_stage.h"
@@ -91,6 +92,9 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
         fb_.samples > 1
             ? &rasterize_tile_samples<V, FS>
             : tile_function<V, FS>(fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general);
+    if constexpr (std::is_same_v<FS, DepthOnly>)  // a light pass: whole 4×4 blocks in one register
+        if (fb_.samples == 1)
+            if (const BinnedDraw::TileFunction f = depth_only_tile_function()) d->rasterize_tile = f;
     run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), grid_,
                        !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     stats_.geometry_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

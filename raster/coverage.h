@@ -77,7 +77,9 @@ void rasterize_area(const TriangleSetup& t, const PixelRect& area, Emit&& emit) 
     const auto align_down = [](int v, int a) { return v & ~(a - 1); };
     const BlockEdgeLanes lanes(t);
 
-    auto do_4x4 = [&](int bx, int by, bool covered) {
+    // Inlined into its three callers: it runs once per block, and as a call it cost a frame
+    // and the reload of everything it captures.
+    auto do_4x4 = [&](int bx, int by, bool covered) __attribute__((always_inline)) {
         std::uint16_t m = rect_mask(bx, by, r);
         if (!m) return;
         if (!covered) {

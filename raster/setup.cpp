@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace rk {
 
@@ -83,6 +86,18 @@ Plane HomogeneousPlaneSolver::solve_depth(const glm::vec4 (&clip)[3], const View
 
 namespace {
 
+// std::llrint(v): v rounded to the nearest integer, ties to even (the default rounding mode).
+// On x86-64 that is one cvtsd2si, which rounds by MXCSR — round to nearest even unless a program
+// changes it, exactly as llrint follows the current mode. Without -fno-math-errno g++ calls
+// llrint through the PLT instead (six calls per triangle, 4 % of setup in perf).
+inline std::int64_t round_to_int64(double v) {
+#if defined(__SSE2__) && defined(__x86_64__)
+    return _mm_cvtsd_si64(_mm_set_sd(v));
+#else
+    return std::llrint(v);
+#endif
+}
+
 // Edge opposite vertex i of a counter-clockwise (positive-area) triangle, from vertex j to k,
 // in 1/256-pixel units: E(P) = A·Px + B·Py + C, positive inside. (A, B) is the inward normal.
 EdgeFunction make_edge(std::int64_t xj, std::int64_t yj, std::int64_t xk, std::int64_t yk) {
@@ -113,8 +128,8 @@ bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const 
     // Snap to 1/256 px, round half to even (the default FP rounding mode of llrint).
     std::int64_t X[3], Y[3];
     for (int i = 0; i < 3; ++i) {
-        X[i] = std::llrint(double(v[i].x) * subpixel_one);
-        Y[i] = std::llrint(double(v[i].y) * subpixel_one);
+        X[i] = round_to_int64(double(v[i].x) * subpixel_one);
+        Y[i] = round_to_int64(double(v[i].y) * subpixel_one);
     }
     const std::int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
     if (area2 == 0) return false;
@@ -165,8 +180,11 @@ bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const 
     }
     out.z_min = std::min({v[0].z, v[1].z, v[2].z});
     out.z_max = std::max({v[0].z, v[1].z, v[2].z});
-    const float max_abs_z = std::max(std::fabs(out.z_min), std::fabs(out.z_max));
-    out.z_offset = polygon_offset(state.polygon_offset, out.z.dadx, out.z.dady, max_abs_z);
+    // polygon_offset is 0 when the offset is disabled; the call is skipped then.
+    out.z_offset = state.polygon_offset.enabled
+                       ? polygon_offset(state.polygon_offset, out.z.dadx, out.z.dady,
+                                        std::max(std::fabs(out.z_min), std::fabs(out.z_max)))
+                       : 0.0f;
     return true;
 }
 
