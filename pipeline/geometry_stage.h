@@ -28,10 +28,16 @@
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace rk {
 
 inline constexpr std::size_t vertex_chunk = 4096;     // vertices shaded per task
 inline constexpr std::size_t batch_triangles = 2048;  // primitives per batch (task)
+// Draws whose records exceed this many bytes store them with non-temporal stores (below).
+inline constexpr std::size_t stream_records_above = std::size_t(32) << 20;
 
 // What one batch produced besides the records in its own slots.
 struct GeometryBatch {
@@ -65,6 +71,31 @@ struct ParentTriangle {
     const float* const (&varyings)[3];
 };
 
+// Stores one 128-byte record with non-temporal stores, which write whole cache lines without
+// reading them first. A draw with more records than the caches hold (W2's million triangles
+// are 128 MB) has them evicted before any tile reads them, so a normal store costs a read of
+// the line for ownership and a write back: a third of the record traffic saved. The batch ends
+// with a store fence (end_streaming) so the records are visible when the pool's run returns.
+[[gnu::always_inline]] inline void stream_record(TriangleSetup* dst, const TriangleSetup& src) {
+#if defined(__AVX512F__)
+    const auto* s = reinterpret_cast<const __m512i*>(&src);
+    auto* d = reinterpret_cast<__m512i*>(dst);
+    _mm512_stream_si512(d, _mm512_load_si512(s));
+    _mm512_stream_si512(d + 1, _mm512_load_si512(s + 1));
+#elif defined(__AVX2__)
+    const auto* s = reinterpret_cast<const __m256i*>(&src);
+    auto* d = reinterpret_cast<__m256i*>(dst);
+    for (int i = 0; i < 4; ++i) _mm256_stream_si256(d + i, _mm256_load_si256(s + i));
+#else
+    *dst = src;
+#endif
+}
+inline void end_streaming() {
+#if defined(__SSE2__)
+    _mm_sfence();
+#endif
+}
+
 // Where a batch writes its triangles: its slots in the draw's records, then its spill.
 struct BatchSink {
     TriangleSetup* slots;
@@ -72,6 +103,7 @@ struct BatchSink {
     std::uint32_t slot_count;
     int plane_count;      // planes per triangle: varying_count<V> (the records' stride)
     bool compute_planes;  // false: the fragment shader reads no varyings, the planes stay unset
+    bool stream;          // store the slots' records with stream_record
     GeometryBatch& batch;
     BatchBins& bins;
     const TileGrid& grid;
@@ -88,7 +120,10 @@ void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3]
     PassStats& stats = sink.batch.stats;
     TriangleSetup setup;
     bool culled = false;
-    if (!setup_triangle(w, state.raster, region, setup, &culled, parent ? &parent->geometry : nullptr)) {
+    // A single-sample depth-only draw reads no 1/w (pipeline/depth_only_stage.h): its plane is skipped.
+    const bool inv_w_plane = sink.compute_planes || state.raster.samples > 1;
+    if (!setup_triangle(w, state.raster, region, setup, &culled, parent ? &parent->geometry : nullptr,
+                        inv_w_plane)) {
         if (culled) ++stats.triangles_culled;
         return;
     }
@@ -98,7 +133,10 @@ void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3]
     const std::uint32_t local = b.used < sink.slot_count ? b.used : sink.slot_count + std::uint32_t(b.spill.size());
     Plane* planes;
     if (b.used < sink.slot_count) {
-        sink.slots[b.used] = setup;
+        if (sink.stream)
+            stream_record(sink.slots + b.used, setup);
+        else
+            sink.slots[b.used] = setup;
         planes = sink.slot_planes + std::size_t(b.used) * std::size_t(sink.plane_count);
         ++b.used;
     } else {
@@ -251,6 +289,7 @@ void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::u
     if (scratch.batches.size() < nb) scratch.batches.resize(nb);
     if (scratch.bins.size() < nb) scratch.bins.resize(nb);
     out.triangles.resize_uninitialized(count);
+    const bool stream = count * sizeof(TriangleSetup) > stream_records_above;
     out.planes.resize_uninitialized(count * std::size_t(plane_count));
     pool.run(static_cast<int>(nb), [&](int bi, int) {
         GeometryBatch& b = scratch.batches[std::size_t(bi)];
@@ -267,10 +306,12 @@ void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::u
                                static_cast<std::uint32_t>(last - first),
                                plane_count,
                                planes_needed,
+                               stream,
                                b,
                                bins,
                                grid};
         detail::run_batch<V>(sv, indices, first, last, state, clip, region, sink);
+        if (stream) detail::end_streaming();
     });
     const std::span<GeometryBatch> batches(scratch.batches.data(), nb);
     for (const GeometryBatch& b : batches)

@@ -45,6 +45,22 @@ std::unique_ptr<BinnedDraw> RenderPass::take_spare_draw() {
     return d;
 }
 
+namespace {
+
+// Image2D::fill on all of the pass's workers, in bands of one tile row: a 1920×1080 RGBA32F
+// target is 33 MB, which one thread alone writes in about as long as the pass's whole front end
+// takes on a small scene. Each band is the same std::fill, so the image is the same.
+template <class T>
+void fill_parallel(ThreadPool& pool, Image2D<T>& image, const T& value) {
+    const int bands = (image.height + tile_size - 1) / tile_size;
+    pool.run(bands, [&](int b, int) {
+        const int y0 = b * tile_size, y1 = std::min(image.height, y0 + tile_size);
+        std::fill(image.row(y0), image.row(y0) + std::size_t(y1 - y0) * std::size_t(image.width), value);
+    });
+}
+
+}  // namespace
+
 void RenderPass::clear(const glm::vec4& color, float depth) {
     clear_color(color);
     clear_depth(depth);
@@ -52,14 +68,14 @@ void RenderPass::clear(const glm::vec4& color, float depth) {
 
 void RenderPass::clear_color(const glm::vec4& color) {
     finish();
-    if (fb_.color) fb_.color->fill(color);
+    if (fb_.color) fill_parallel(pool_, *fb_.color, color);
     // Fixed-point targets store the clamped, rounded value; sRGB targets encode it (§17.4.3 / §17.3.7).
-    if (fb_.color8) fb_.color8->fill(fb_.srgb8 ? linear_to_srgb8_alpha8(color) : vec4_to_rgba8(color));
+    if (fb_.color8) fill_parallel(pool_, *fb_.color8, fb_.srgb8 ? linear_to_srgb8_alpha8(color) : vec4_to_rgba8(color));
 }
 
 void RenderPass::clear_depth(float depth) {
     finish();
-    if (fb_.depth) fb_.depth->fill(std::clamp(depth, 0.0f, 1.0f));
+    if (fb_.depth) fill_parallel(pool_, *fb_.depth, std::clamp(depth, 0.0f, 1.0f));
 }
 
 void RenderPass::release(BinnedDraw& d) {

@@ -116,7 +116,7 @@ EdgeFunction make_edge(std::int64_t xj, std::int64_t yj, std::int64_t xk, std::i
 }  // namespace
 
 bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const PixelRect& region,
-                    TriangleSetup& out, bool* culled, const ClippedFrom* parent) {
+                    TriangleSetup& out, bool* culled, const ClippedFrom* parent, bool inv_w_plane) {
     if (culled) *culled = false;
     // Positions must be finite and inside the range the 64-bit edge functions are exact for.
     constexpr float max_coord = 1 << 20;
@@ -171,12 +171,12 @@ bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const 
     if (parent && parent->solver.valid) {
         // A clipped piece: the whole triangle's planes (1/w is the plane of f/w for f = 1).
         out.z = parent->solver.solve_depth(parent->clip, state.viewport, out.ref_x, out.ref_y);
-        out.inv_w = parent->solver.solve_over_w(1.0f, 1.0f, 1.0f, out.ref_x, out.ref_y);
+        out.inv_w = inv_w_plane ? parent->solver.solve_over_w(1.0f, 1.0f, 1.0f, out.ref_x, out.ref_y) : Plane{};
     } else {
         // Planes from the unsnapped window positions, as llvmpipe computes its interpolants.
         const PlaneSolver solver(v);
         out.z = solver.solve(v[0].z, v[1].z, v[2].z);
-        out.inv_w = solver.solve(v[0].inv_w, v[1].inv_w, v[2].inv_w);
+        out.inv_w = inv_w_plane ? solver.solve(v[0].inv_w, v[1].inv_w, v[2].inv_w) : Plane{};
     }
     out.z_min = std::min({v[0].z, v[1].z, v[2].z});
     out.z_max = std::max({v[0].z, v[1].z, v[2].z});

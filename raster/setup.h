@@ -140,7 +140,9 @@ struct ClippedFrom {
 // viewport ∩ scissor; it is clamped to 16-bit pixel coordinates). Returns false when it produces no fragment: culled, zero snapped area,
 // non-finite, or no pixel centre of `region` inside its bounding box. `culled` tells why.
 // `parent` is set for a piece of a clipped triangle (and ignored when its solver is singular).
+// `inv_w_plane` = false (a depth-only draw, which interpolates nothing): out.inv_w is left zero.
 bool setup_triangle(const WindowVertex (&v)[3], const RasterState& state, const PixelRect& region,
-                    TriangleSetup& out, bool* culled = nullptr, const ClippedFrom* parent = nullptr);
+                    TriangleSetup& out, bool* culled = nullptr, const ClippedFrom* parent = nullptr,
+                    bool inv_w_plane = true);
 
 }  // namespace rk
