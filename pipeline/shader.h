@@ -211,6 +211,7 @@ concept LaneShader = RebindableVaryings<V> && requires(const FS& fs, const Lanes
 // interpolate varyings or run any shading at all — only coverage and the depth test/write —
 // which is why GPUs render shadow maps so much faster than colour passes.
 struct DepthOnly {
+    static constexpr bool multisample = true;  // a depth pre-pass may fill a multisample depth buffer
     template <class V>
     void operator()(const V&, const FragmentIn&, FragmentOut&) const {}
 };
