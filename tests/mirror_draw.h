@@ -128,9 +128,9 @@ inline GlFrame render_rk(const GlFrameSpec& spec, const std::vector<GlDraw>& dra
         f.color.resize(color8.texels.size());
         for (std::size_t i = 0; i < f.color.size(); ++i) f.color[i] = rgba8_to_vec4(color8.texels[i]);
     } else {
-        f.color = target.color.texels;
+        f.color.assign(target.color.texels.begin(), target.color.texels.end());
     }
-    f.depth = target.depth.texels;
+    f.depth.assign(target.depth.texels.begin(), target.depth.texels.end());
     return f;
 }
 
@@ -168,7 +168,7 @@ inline oracle::GlMultisampleFrame render_rk_multisample(const GlFrameSpec& spec,
     const SamplePattern pattern = sample_pattern(samples);
     for (int s = 0; s < samples; ++s)
         f.positions.emplace_back(pattern.at[std::size_t(s)].sx / 16.0f, pattern.at[std::size_t(s)].sy / 16.0f);
-    f.sample_depth = depth.texels;
+    f.sample_depth.assign(depth.texels.begin(), depth.texels.end());
     f.resolved.width = w;
     f.resolved.height = h;
     if (spec.unorm8) {
@@ -177,10 +177,10 @@ inline oracle::GlMultisampleFrame render_rk_multisample(const GlFrameSpec& spec,
         resolve_box(color8, samples, false, out);
         for (const Rgba8& c : out.texels) f.resolved.color.push_back(rgba8_to_vec4(c));
     } else {
-        f.sample_color = color.texels;
+        f.sample_color.assign(color.texels.begin(), color.texels.end());
         Image2D<glm::vec4> out(w, h);
         resolve_box(color, samples, out);
-        f.resolved.color = out.texels;
+        f.resolved.color.assign(out.texels.begin(), out.texels.end());
     }
     return f;
 }

@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -631,13 +632,13 @@ void main() {
         const int i0 = int(std::floor(mc.str.x * map_size)), j0 = int(std::floor(mc.str.y * map_size));
         const double ref = mc.str.z - 0.003;
         std::optional<bool> first;
-        const std::vector<float>* const maps[2] = {&map.depth.texels, &gl_map.depth};
-        for (const std::vector<float>* depth : maps)
+        const std::span<const float> maps[2] = {map.depth.texels, gl_map.depth};
+        for (const std::span<const float> depth : maps)
             for (int dj = -1; dj <= 1; ++dj)
                 for (int di = -1; di <= 1; ++di) {
                     const int i = i0 + di, j = j0 + dj;
                     const bool in = i >= 0 && j >= 0 && i < map_size && j < map_size;
-                    const bool pass = ref <= (in ? (*depth)[std::size_t(j) * map_size + i] : 1.0f);
+                    const bool pass = ref <= (in ? depth[std::size_t(j) * map_size + i] : 1.0f);
                     if (first && *first != pass) return true;
                     first = pass;
                 }

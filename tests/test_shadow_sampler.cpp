@@ -47,7 +47,7 @@ DepthTexture depth_texture(int w, int h, const std::vector<float>& texels, unsig
                            unsigned compare_func, float border = 1.0f) {
     DepthTexture t;
     t.image = Image2D<float>(w, h);
-    t.image.texels = texels;
+    t.image.texels.assign(texels.begin(), texels.end());
     t.gl.format = TexelFormat::depth32f;
     t.gl.width = w;
     t.gl.height = h;

@@ -564,7 +564,7 @@ oracle::GlTexture to_gl(const Texture2D<glm::vec4>& tex, const Sampler& s) {
     oracle::GlTexture g;
     g.width = tex.width();
     g.height = tex.height();
-    for (const Image2D<glm::vec4>& level : tex.levels) g.levels.push_back(level.texels);
+    for (const Image2D<glm::vec4>& level : tex.levels) g.levels.emplace_back(level.texels.begin(), level.texels.end());
     g.wrap_s = gl_wrap(s.wrap_s);
     g.wrap_t = gl_wrap(s.wrap_t);
     g.min_filter = gl_filter(s.min_filter);
