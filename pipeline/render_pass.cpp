@@ -68,15 +68,45 @@ void RenderPass::clear(const glm::vec4& color, float depth) {
 }
 
 void RenderPass::clear_color(const glm::vec4& color) {
-    finish();
-    if (fb_.color) fill_parallel(pool_, *fb_.color, color);
+    if (!draws_.empty()) finish();
+    pending_.color = fb_.color || fb_.color8;
+    pending_.color_value = color;
     // Fixed-point targets store the clamped, rounded value; sRGB targets encode it (§17.4.3 / §17.3.7).
-    if (fb_.color8) fill_parallel(pool_, *fb_.color8, fb_.srgb8 ? linear_to_srgb8_alpha8(color) : vec4_to_rgba8(color));
+    pending_.color8_value = fb_.srgb8 ? linear_to_srgb8_alpha8(color) : vec4_to_rgba8(color);
 }
 
 void RenderPass::clear_depth(float depth) {
-    finish();
-    if (fb_.depth) fill_parallel(pool_, *fb_.depth, std::clamp(depth, 0.0f, 1.0f));
+    if (!draws_.empty()) finish();
+    pending_.depth = fb_.depth != nullptr;
+    pending_.depth_value = std::clamp(depth, 0.0f, 1.0f);
+}
+
+namespace {
+
+// Fills the pixels [x0, x1) × [y0, y1) of an attachment; a multisample attachment holds
+// `samples` texels per pixel side by side in its rows (raster/framebuffer.h).
+template <class T>
+void fill_rect(Image2D<T>& image, const PixelRect& r, int samples, const T& value) {
+    for (int y = r.y0; y < r.y1; ++y) std::fill(image.row(y) + r.x0 * samples, image.row(y) + r.x1 * samples, value);
+}
+
+}  // namespace
+
+void RenderPass::clear_rect(const PixelRect& rect) {
+    if (pending_.color) {
+        if (fb_.color) fill_rect(*fb_.color, rect, fb_.samples, pending_.color_value);
+        if (fb_.color8) fill_rect(*fb_.color8, rect, fb_.samples, pending_.color8_value);
+    }
+    if (pending_.depth) fill_rect(*fb_.depth, rect, fb_.samples, pending_.depth_value);
+}
+
+void RenderPass::apply_pending_clear() {
+    if (pending_.color) {
+        if (fb_.color) fill_parallel(pool_, *fb_.color, pending_.color_value);
+        if (fb_.color8) fill_parallel(pool_, *fb_.color8, pending_.color8_value);
+    }
+    if (pending_.depth) fill_parallel(pool_, *fb_.depth, pending_.depth_value);
+    pending_ = PendingClear{};
 }
 
 void RenderPass::release(BinnedDraw& d) {
@@ -88,7 +118,10 @@ void RenderPass::release(BinnedDraw& d) {
 }
 
 void RenderPass::finish() {
-    if (draws_.empty()) return;
+    if (draws_.empty()) {  // nothing to draw: a pending clear in one pass over each attachment
+        apply_pending_clear();
+        return;
+    }
     const auto start = std::chrono::steady_clock::now();
     const int tiles = static_cast<int>(grid_.count());
     // One counter set per worker, each on its own cache lines.
@@ -108,6 +141,7 @@ void RenderPass::finish() {
         std::size_t triangles = 0;
         for (const auto& d : draws_) triangles += d->tile_begin[std::size_t(t) + 1] - d->tile_begin[std::size_t(t)];
         const int band = fill_band_rows(triangles);
+        clear_rect(rect);
         for (int y0 = rect.y0; y0 < rect.y1; y0 += band) {
             const PixelRect part{rect.x0, y0, rect.x1, std::min(y0 + band, rect.y1)};
             for (const auto& d : draws_) {
@@ -117,6 +151,7 @@ void RenderPass::finish() {
         }
         worker_stats[std::size_t(worker)].stats += stats;
     });
+    pending_ = PendingClear{};
     for (const WorkerStats& s : worker_stats) stats_ += s.stats;
     for (auto& d : draws_) {
         release(*d);

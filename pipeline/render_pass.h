@@ -12,6 +12,11 @@
 // one worker thread at a time and processes its triangles in submission order, so the output
 // is bit-identical for any thread count. The framebuffer is complete only after finish(); a
 // pass can then record and finish the next frame, reusing its storage.
+//
+// A clear, like a draw, takes effect in finish(): each tile fills its own rectangle just before
+// its first draw, while the rectangle is in the cache (as llvmpipe clears per tile), instead of a
+// separate pass over the whole attachment that the tiles then read back from memory. The texels
+// written are the same, so the frame is too.
 #pragma once
 
 #include "pipeline/binning.h"
@@ -44,7 +49,7 @@ public:
     RenderPass& operator=(const RenderPass&) = delete;
 
     // glClear of the whole colour and/or depth attachment (draws recorded before it are
-    // finished first, so order is kept).
+    // finished first, so order is kept; the clear itself is applied by the next finish()).
     void clear(const glm::vec4& color, float depth = 1.0f);
     void clear_color(const glm::vec4& color);
     void clear_depth(float depth);
@@ -68,6 +73,15 @@ private:
     // frame after frame (as a GL context does) allocates and page-faults its bins only once.
     std::unique_ptr<BinnedDraw> take_spare_draw();
     static void release(BinnedDraw& d);  // empties a draw record, keeping its storage
+    // The clear values waiting for the next finish(), already in the attachments' formats.
+    struct PendingClear {
+        bool color = false, depth = false;
+        glm::vec4 color_value{0.0f};
+        Rgba8 color8_value{};
+        float depth_value = 1.0f;
+    };
+    void clear_rect(const PixelRect& rect);  // the pending clear inside one tile
+    void apply_pending_clear();              // the pending clear of the whole framebuffer
 
     Framebuffer fb_;
     ThreadPool pool_;
@@ -75,6 +89,7 @@ private:
     GeometryScratch scratch_;
     std::vector<std::unique_ptr<BinnedDraw>> draws_;
     std::vector<std::unique_ptr<BinnedDraw>> spare_;
+    PendingClear pending_;
     PassStats stats_;
 };
 
