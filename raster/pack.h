@@ -128,6 +128,19 @@ inline Pack gather(const float* base, PackInt index, PackMask m, Pack fallback) 
 inline Pack lane_index() { return {_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7)}; }
 inline PackInt max(PackInt a, PackInt b) { return {_mm256_max_epi32(a.v, b.v)}; }
 inline PackInt min(PackInt a, PackInt b) { return {_mm256_min_epi32(a.v, b.v)}; }
+// base[index[i]] and base[index[i] + 1] per lane (two neighbouring texels of a row). With
+// AVX-512 one gather of eight 64-bit pairs, split into the low and high floats: half the loads
+// of two float gathers, from the same cache lines.
+inline void gather_pairs(const float* base, PackInt index, Pack& first, Pack& second) {
+#if defined(__AVX512F__)
+    const __m512i pairs = _mm512_castpd_si512(_mm512_i32gather_pd(index.v, base, 4));
+    first = {_mm256_castsi256_ps(_mm512_cvtepi64_epi32(pairs))};
+    second = {_mm256_castsi256_ps(_mm512_cvtepi64_epi32(_mm512_srli_epi64(pairs, 32)))};
+#else
+    first = {_mm256_i32gather_ps(base, index.v, 4)};
+    second = {_mm256_i32gather_ps(base + 1, index.v, 4)};
+#endif
+}
 
 #else  // the portable fallback: the same operations lane by lane
 
@@ -244,6 +257,10 @@ inline Pack gather(const float* base, PackInt index, PackMask m, Pack fallback) 
     return Pack::map([&](int i) { return m.v[i] ? base[index.v[i]] : fallback.v[i]; });
 }
 inline Pack lane_index() { return Pack::map([](int i) { return static_cast<float>(i); }); }
+inline void gather_pairs(const float* base, PackInt index, Pack& first, Pack& second) {
+    first = Pack::map([&](int i) { return base[index.v[i]]; });
+    second = Pack::map([&](int i) { return base[index.v[i] + 1]; });
+}
 inline PackInt max(PackInt a, PackInt b) { return PackInt::map([&](int i) { return std::max(a.v[i], b.v[i]); }); }
 inline PackInt min(PackInt a, PackInt b) { return PackInt::map([&](int i) { return std::min(a.v[i], b.v[i]); }); }
 

@@ -138,14 +138,36 @@ inline Pack texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F
         const Pack x = u * w - Pack(0.5f), y = v * h - Pack(0.5f);
         const PackInt iu = detail::texel_floor(x), iv = detail::texel_floor(y);
         const Pack alpha = x - floor(x), beta = y - floor(y);
-        const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width), i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
         const PackInt j0 = detail::wrap_texel<WrapT>(iv, map.height), j1 = detail::wrap_texel<WrapT>(iv + 1, map.height);
+        Pack t00, t10, t01, t11;  // D_t at (i0, j0), (i1, j0), (i0, j1), (i1, j1)
+        if (WrapS == Wrap::clamp_to_edge && WrapT != Wrap::clamp_to_border && map.width >= 2) {
+            // Both columns from one pair load per row. With i = clamp(iu, 0, W − 2), the pair holds
+            // columns i and i + 1, and the clamped columns of the footprint are among them:
+            //   iu ≤ −1:          i0 = i1 = 0 = i
+            //   0 ≤ iu ≤ W − 2:   i0 = iu = i, i1 = i + 1
+            //   iu ≥ W − 1:       i0 = i1 = W − 1 = i + 1
+            // so D_t(i0) is the pair's second texel where iu > W − 2, else its first, and D_t(i1) is
+            // its first where iu < 0, else its second: the same texels as fetch_texel's, bit for bit.
+            const PackInt i = min(max(iu, PackInt(0)), PackInt(map.width - 2));
+            const PackMask right = iu > PackInt(map.width - 2), left = iu < PackInt(0);
+            Pack a0, b0, a1, b1;
+            gather_pairs(map.texels.data(), j0 * PackInt(map.width) + i, a0, b0);
+            gather_pairs(map.texels.data(), j1 * PackInt(map.width) + i, a1, b1);
+            t00 = select(right, b0, a0), t10 = select(left, a0, b0);
+            t01 = select(right, b1, a1), t11 = select(left, a1, b1);
+        } else {
+            const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width), i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
+            t00 = detail::fetch_texel<WrapS, WrapT>(map, i0, j0, s.border_depth);
+            t10 = detail::fetch_texel<WrapS, WrapT>(map, i1, j0, s.border_depth);
+            t01 = detail::fetch_texel<WrapS, WrapT>(map, i0, j1, s.border_depth);
+            t11 = detail::fetch_texel<WrapS, WrapT>(map, i1, j1, s.border_depth);
+        }
         const Pack one(1.0f);
         Pack r(0.0f);
-        r = r + ((one - alpha) * (one - beta)) * compare(detail::fetch_texel<WrapS, WrapT>(map, i0, j0, s.border_depth));
-        r = r + (alpha * (one - beta)) * compare(detail::fetch_texel<WrapS, WrapT>(map, i1, j0, s.border_depth));
-        r = r + ((one - alpha) * beta) * compare(detail::fetch_texel<WrapS, WrapT>(map, i0, j1, s.border_depth));
-        r = r + (alpha * beta) * compare(detail::fetch_texel<WrapS, WrapT>(map, i1, j1, s.border_depth));
+        r = r + ((one - alpha) * (one - beta)) * compare(t00);
+        r = r + (alpha * (one - beta)) * compare(t10);
+        r = r + ((one - alpha) * beta) * compare(t01);
+        r = r + (alpha * beta) * compare(t11);
         return r;
     }
 }

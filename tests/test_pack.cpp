@@ -227,4 +227,13 @@ TEST_CASE("the compiled shadow sampler equals texture_shadow per lane") {
     check(FixedShadowSampler<Filter::linear, Wrap::clamp_to_border, Wrap::clamp_to_border, CompareFunc::less>{0.5f});
     check(FixedShadowSampler<Filter::nearest, Wrap::clamp_to_border, Wrap::repeat, CompareFunc::greater>{});
     check(FixedShadowSampler<Filter::linear, Wrap::mirrored_repeat, Wrap::repeat, CompareFunc::gequal>{});
+    // Clamp to edge in s takes both columns from one pair load per row; a map one texel wide
+    // (no pair inside a row) takes the texel loads.
+    check(FixedShadowSampler<Filter::linear, Wrap::clamp_to_edge, Wrap::repeat, CompareFunc::less>{});
+    map = Image2D<float>(1, 7);
+    for (float& t : map.texels) t = u(rng);
+    check(FixedShadowSampler<Filter::linear, Wrap::clamp_to_edge, Wrap::clamp_to_edge, CompareFunc::lequal>{});
+    map = Image2D<float>(2, 3);
+    for (float& t : map.texels) t = u(rng);
+    check(FixedShadowSampler<Filter::linear, Wrap::clamp_to_edge, Wrap::clamp_to_edge, CompareFunc::lequal>{});
 }
