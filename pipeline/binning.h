@@ -24,7 +24,9 @@ struct TileGrid {
 // One batch's bins. Its triangles are numbered locally in emission order; the first `slots` of
 // them are the draw's records first_slot + k, the rest (clipping can make more triangles than a
 // batch has slots) are records spill_first + (k − slots).
-struct BatchBins {
+// Batches run side by side on different workers and write their bins' vectors once per triangle,
+// so each batch's struct has cache lines of its own (no false sharing between neighbours).
+struct alignas(64) BatchBins {
     struct Entry {
         std::uint32_t tile, local;
     };

@@ -39,8 +39,10 @@ inline constexpr std::size_t batch_triangles = 2048;  // primitives per batch (t
 // Draws whose records exceed this many bytes store them with non-temporal stores (below).
 inline constexpr std::size_t stream_records_above = std::size_t(32) << 20;
 
-// What one batch produced besides the records in its own slots.
-struct GeometryBatch {
+// What one batch produced besides the records in its own slots. Like BatchBins, on cache lines
+// of its own: its counters change once per triangle while the neighbouring batch runs on
+// another worker.
+struct alignas(64) GeometryBatch {
     std::vector<TriangleSetup> spill;  // triangles past the batch's slots (clipping made more)
     std::vector<Plane> spill_planes;
     std::uint32_t used = 0;  // slots written
