@@ -3,6 +3,7 @@
 // median, min and max wall time, the median process CPU time, throughput and page faults — and
 // printed in its machine-readable RESULT format, so tools/bench_vs_glbench.sh can put the two
 // side by side. A workload whose check values differ from the reference's fails the command.
+#include "bench/cpu_pairing.h"
 #include "bench/workloads.h"
 #include "tools/bench_msaa.h"
 #include "tools/cli_errors.h"
@@ -70,7 +71,7 @@ Timing time_frames(const std::function<void()>& frame, int warmup, int frames) {
 CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
     CLI::App* cmd = app.add_subcommand("bench", "time the benchmark workloads W0-W4 and verify their check values");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--only", a.only, "comma-separated workloads: W0,W1,W1_8,W2,W3,W4,MSAA (default all)");
+    cmd->add_option("--only", a.only, "comma-separated workloads: W0,W1,W1_8,W2,W3,W4,MSAA,CPU (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
     cmd->footer(
@@ -83,10 +84,11 @@ CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
 void run_bench(const BenchArgs& a) {
     std::vector<bench::WorkloadGroup> groups = bench::bench_workloads();
     groups.push_back(msaa_workload_group());  // after the reference's W0–W4
+    groups.push_back(bench::cpu_pairing_group());
     const std::vector<std::string> only = split_list(a.only);
     for (const std::string& name : only)
         if (std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.name == name; }))
-            throw UsageError("bench: unknown workload '" + name + "' (workloads: W0, W1, W1_8, W2, W3, W4, MSAA)");
+            throw UsageError("bench: unknown workload '" + name + "' (workloads: W0, W1, W1_8, W2, W3, W4, MSAA, CPU)");
     const int threads = a.threads > 0 ? a.threads : std::max(1, int(std::thread::hardware_concurrency()));
     std::printf("rasterkit bench: threads = %d, frames = %d (median reported), warmup = %d\n", threads, a.frames,
                 a.warmup);

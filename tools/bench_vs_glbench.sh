@@ -41,3 +41,15 @@ for id in $(awk '$1=="gl"{print $2}' "$log/all" | awk '!seen[$0]++'); do
         "$(awk -v a="$gl" -v b="$rk" 'BEGIN{print a / b}')" "$rkcpu" "$glcpu" \
         "$(awk -v a="$glcpu" -v b="$rkcpu" 'BEGIN{print a / b}')"
 done
+# What the machine's two CPUs gave each other during the run (tools/bench/cpu_pairing.h): the
+# two-thread throughput over the one-thread one, 2.00 for separate cores, about 1 for two
+# hyperthreads of one core.
+if [ "$rk_threads" -ge 2 ]; then
+    "$rasterkit" bench --only CPU --frames 10 | grep '^RESULT,CPU_' > "$log/cpu"
+    for loop in l1 fma; do
+        one=$(awk -F, -v id="CPU_${loop}_1" '$2==id {print $8}' "$log/cpu")
+        two=$(awk -F, -v id="CPU_${loop}_2" '$2==id {print $8}' "$log/cpu")
+        [ -n "$one" ] && [ -n "$two" ] && printf "CPU pairing, %s loop: two threads give %.2f× one thread's throughput\n" \
+            "$loop" "$(awk -v a="$two" -v b="$one" 'BEGIN{print a / b}')"
+    done
+fi
