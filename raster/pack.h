@@ -133,9 +133,13 @@ inline PackInt min(PackInt a, PackInt b) { return {_mm256_min_epi32(a.v, b.v)}; 
 // of two float gathers, from the same cache lines.
 inline void gather_pairs(const float* base, PackInt index, Pack& first, Pack& second) {
 #if defined(__AVX512F__)
-    const __m512i pairs = _mm512_castpd_si512(_mm512_i32gather_pd(index.v, base, 4));
-    first = {_mm256_castsi256_ps(_mm512_cvtepi64_epi32(pairs))};
-    second = {_mm256_castsi256_ps(_mm512_cvtepi64_epi32(_mm512_srli_epi64(pairs, 32)))};
+    // The masked and zero-masked forms (all lanes on): g++ 12 warns that the unmasked ones'
+    // undefined pass-through "may be used uninitialized".
+    const __m512i pairs =
+        _mm512_castpd_si512(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xff), index.v, base, 4));
+    first = {_mm256_castsi256_ps(_mm512_maskz_cvtepi64_epi32(__mmask8(0xff), pairs))};
+    const __m512i high = _mm512_maskz_srli_epi64(__mmask8(0xff), pairs, 32);
+    second = {_mm256_castsi256_ps(_mm512_maskz_cvtepi64_epi32(__mmask8(0xff), high))};
 #else
     first = {_mm256_i32gather_ps(base, index.v, 4)};
     second = {_mm256_i32gather_ps(base + 1, index.v, 4)};

@@ -156,7 +156,8 @@ inline Pack texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F
             t00 = select(right, b0, a0), t10 = select(left, a0, b0);
             t01 = select(right, b1, a1), t11 = select(left, a1, b1);
         } else {
-            const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width), i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
+            const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width);
+            const PackInt i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
             t00 = detail::fetch_texel<WrapS, WrapT>(map, i0, j0, s.border_depth);
             t10 = detail::fetch_texel<WrapS, WrapT>(map, i1, j0, s.border_depth);
             t01 = detail::fetch_texel<WrapS, WrapT>(map, i0, j1, s.border_depth);

@@ -92,7 +92,8 @@ TEST_CASE("a clear applied per tile gives the texels of a clear of the whole att
         for (bool srgb : {false, true}) {
             CAPTURE(srgb);
             Image2D<Rgba8> c8(width, height, Rgba8{1, 2, 3, 4});
-            Image2D<Rgba8> want8(width, height, srgb ? linear_to_srgb8_alpha8(clear_value) : vec4_to_rgba8(clear_value));
+            const Rgba8 stored = srgb ? linear_to_srgb8_alpha8(clear_value) : vec4_to_rgba8(clear_value);
+            Image2D<Rgba8> want8(width, height, stored);
             Framebuffer fb{nullptr, nullptr};
             fb.color8 = &c8;
             fb.srgb8 = srgb;
