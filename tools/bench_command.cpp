@@ -1,9 +1,13 @@
-// rasterkit bench: the benchmark workloads W0–W4 (tools/bench/workloads.h), timed the way the
+// rasterkit bench: the benchmark workloads W0–W4 (tools/bench/workloads.h), the MSAA frames, the
+// final frame of every built-in scene (tools/bench/scene_workloads.h) and, with --model, a model
+// file's frame (tools/bench_model.h), timed the way the
 // OpenGL reference benchmark times them on llvmpipe — warm-up frames, then timed frames, the
 // median, min and max wall time, the median process CPU time, throughput and page faults — and
 // printed in its machine-readable RESULT format, so tools/bench_vs_glbench.sh can put the two
 // side by side. A workload whose check values differ from the reference's fails the command.
+#include "bench/scene_workloads.h"
 #include "bench/workloads.h"
+#include "tools/bench_model.h"
 #include "tools/bench_msaa.h"
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
@@ -68,33 +72,72 @@ Timing time_frames(const std::function<void()>& frame, int warmup, int frames) {
 }  // namespace
 
 CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
-    CLI::App* cmd = app.add_subcommand("bench", "time the benchmark workloads W0-W4 and verify their check values");
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "time the benchmark workloads W0-W4, MSAA, the scenes' final frames and a model's, and verify them");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--only", a.only, "comma-separated workloads: W0,W1,W1_8,W2,W3,W4,MSAA (default all)");
+    cmd->add_option("--only", a.only,
+                    "comma-separated groups: W0,W1,W1_8,W2,W3,W4,MSAA, scenes (all built-in scenes) or one\n"
+                    "scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--model", a.model, "model file (.gltf, .glb, .obj) for the group model, framed and lit as\n"
+                                        "`render --model` does; without it that group is skipped")
+        ->type_name("FILE");
+    // Hidden (no group): the scene and model frames at one other size, so a test stays fast.
+    cmd->add_option("--size", a.size, "scene and model frames at WIDTHxHEIGHT only")->group("");
     cmd->footer(
         "\nPrints one line per measurement and a machine-readable line\n"
         "RESULT,<id>,<threads>,<median_ms>,<min_ms>,<max_ms>,<cpu_ms>,<thr1>,<unit1>,<thr2>,<unit2>,<faults>\n"
-        "Exit status 1 when a workload's check values differ from the reference's.");
+        "Scene frames S_<scene>_<frame>_<512|1080> and model frames M_<file>_<512|1080> must equal the\n"
+        "reference path's frame bit for bit. Exit status 1 when a check fails.");
     return cmd;
 }
 
+namespace {
+
+bool selected(const std::vector<std::string>& only, const bench::WorkloadGroup& g) {
+    return only.empty() || std::find(only.begin(), only.end(), g.name) != only.end() ||
+           (!g.family.empty() && std::find(only.begin(), only.end(), g.family) != only.end());
+}
+
+}  // namespace
+
 void run_bench(const BenchArgs& a) {
+    const std::vector<std::string> only = split_list(a.only);
+    std::vector<bench::FrameSize> sizes = bench::standard_frame_sizes();
+    if (!a.size.empty()) {
+        const auto [w, h] = parse_size(a.size);
+        sizes = {bench::custom_frame_size(w, h)};
+    }
     std::vector<bench::WorkloadGroup> groups = bench::bench_workloads();
     groups.push_back(msaa_workload_group());  // after the reference's W0–W4
-    const std::vector<std::string> only = split_list(a.only);
+    for (bench::WorkloadGroup& g : bench::scene_workload_groups(sizes)) groups.push_back(std::move(g));
+    const bool model_wanted = only.empty() || std::find(only.begin(), only.end(), "model") != only.end();
+    std::string names;
+    for (const bench::WorkloadGroup& g : groups) {
+        if (!g.family.empty() && names.find(", " + g.family) == std::string::npos) names += ", " + g.family;
+        names += ", " + g.name;
+    }
+    names = names.substr(2) + ", model";
     for (const std::string& name : only)
-        if (std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.name == name; }))
-            throw UsageError("bench: unknown workload '" + name + "' (workloads: W0, W1, W1_8, W2, W3, W4, MSAA)");
+        if (name != "model" && std::none_of(groups.begin(), groups.end(),
+                                            [&](const auto& g) { return g.name == name || g.family == name; }))
+            throw UsageError("bench: unknown workload '" + name + "' (workloads: " + names + ")");
+    if (!a.model.empty()) {
+        // Loaded before anything is timed: a missing or broken file fails at once.
+        groups.push_back(model_workload_group(a.model, sizes));
+    } else if (!only.empty() && model_wanted) {
+        throw UsageError("bench: --only model needs --model FILE (e.g. tests/data/models/features.glb)");
+    }
     const int threads = a.threads > 0 ? a.threads : std::max(1, int(std::thread::hardware_concurrency()));
     std::printf("rasterkit bench: threads = %d, frames = %d (median reported), warmup = %d\n", threads, a.frames,
                 a.warmup);
     std::fflush(stdout);
     std::vector<std::string> failures;
     for (const bench::WorkloadGroup& g : groups) {
-        if (!only.empty() && std::find(only.begin(), only.end(), g.name) == only.end()) continue;
-        for (const bench::Measurement& m : g.make(threads)) {
+        if (!selected(only, g)) continue;
+        for (bench::Measurement& m : g.make(threads)) {
+            if (m.prepare) m.prepare(m);
             const Timing t = time_frames(m.frame, a.warmup, a.frames);
             const double thr1 = m.work1 / (t.median_ms * 1e-3), thr2 = m.work2 / (t.median_ms * 1e-3);
             const std::string check = m.check();
@@ -109,6 +152,9 @@ void run_bench(const BenchArgs& a) {
             if (!check.empty()) failures.push_back(m.id + ": " + check);
         }
     }
+    if (a.model.empty() && model_wanted)
+        std::printf("  model: skipped (add --model FILE to time a model's frame, e.g. "
+                    "--model tests/data/models/features.glb)\n");
     if (!failures.empty()) {
         std::string all = failures.front();
         if (failures.size() > 1) all += " (and " + std::to_string(failures.size() - 1) + " more failed checks)";

@@ -71,12 +71,15 @@ struct InfoArgs {
 CLI::App* add_info_command(CLI::App& app, InfoArgs& args);
 void run_info(const InfoArgs& args);
 
-// rasterkit bench — the benchmark workloads W0–W4, timed, with their check values verified.
+// rasterkit bench — the benchmark workloads W0–W4, MSAA, the built-in scenes' final frames and a
+// model's frame, timed, with their check values verified.
 struct BenchArgs {
     int threads = 0;
     std::string only;  // comma-separated group names; empty = all
     int frames = 30;
     int warmup = 3;
+    std::string model;  // --model FILE: the model group's frame; empty = that group is skipped
+    std::string size;   // hidden --size WxH: the scene and model frames at this size only (tests)
 };
 CLI::App* add_bench_command(CLI::App& app, BenchArgs& args);
 void run_bench(const BenchArgs& args);

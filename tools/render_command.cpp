@@ -9,6 +9,7 @@
 #include "tools/cli_options.h"
 #include "tools/commands.h"
 #include "tools/frame_output.h"
+#include "tools/frame_source.h"
 #include "tools/memory_budget.h"
 #include "tools/progress_bar.h"
 #include "tools/stats_report.h"
@@ -25,9 +26,6 @@
 namespace rk::cli {
 
 namespace {
-
-constexpr int default_height = 512;
-constexpr int default_model_samples = 4;  // --samples of a model render
 
 const char* const render_footer = R"(
 Input: a built-in scene (default: basic; see `rasterkit scenes`) or --model FILE (.gltf, .glb, .obj).
@@ -51,21 +49,6 @@ Examples:
   rasterkit render --model helmet.glb --samples 8 --out helmet.png
   rasterkit render --model helmet.glb --background none --out helmet.png --out helmet.exr
   rasterkit render --model helmet.glb --turntable-frames 96 --frames 1-96x4 --skip-existing --out t/h_####.jpg)";
-
-// What the frames are rendered from: a built-in scene or a model file behind the same interface,
-// and the request each frame starts from (its time is set per frame).
-struct FrameSource {
-    std::unique_ptr<pbr::PrefilteredEnvironment> environment;  // --env, prefiltered; outlives the scene
-    std::unique_ptr<Scene> scene;
-    FrameRequest request;
-    double load_ms = 0.0;  // reading and preparing the model
-};
-
-std::string aov_list_text() {
-    std::string s;
-    for (const std::string& n : standard_aov_names()) s += (s.empty() ? "" : ", ") + n;
-    return s + ", all";
-}
 
 void check_flag_combinations(const RenderArgs& a, bool is_model) {
     if (is_model && !a.frame.empty())
@@ -126,100 +109,6 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
             throw UsageError("--out " + out +
                              ": '#' is a frame-number pattern; give --frames A-B to render a sequence");
     }
-}
-
-// The model file as a ModelScene: loaded and prepared once, rendered per frame from the chosen
-// view, orbiting with time.
-FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height) {
-    for (const std::string& name : aovs)
-        if (name != "all" &&
-            std::find(standard_aov_names().begin(), standard_aov_names().end(), name) == standard_aov_names().end())
-            throw UsageError("--aov " + name + ": a model has no such AOV (it has: " + aov_list_text() + ")");
-    const auto start = std::chrono::steady_clock::now();
-    Model model = load_model(a.model);
-    if (a.up_axis == "z") turn_z_up_to_y_up(model);
-    const int gltf_camera = find_model_camera(model, a.camera.camera);
-    if (a.size.empty()) {
-        // The file's camera knows its picture's shape: keep it (at the default height).
-        const float aspect = gltf_camera >= 0 ? model.cameras[std::size_t(gltf_camera)].aspect : 0.0f;
-        height = default_height;
-        width = aspect > 0.0f ? std::clamp(static_cast<int>(std::lround(default_height * aspect)), 1, max_image_size)
-                              : default_height;
-    }
-    const auto has = [&](const char* n) {
-        return std::find(aovs.begin(), aovs.end(), n) != aovs.end() ||
-               std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
-    };
-    FrameSource source;
-    ModelRenderOptions options;
-    if (!a.env.empty()) {
-        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(
-            pbr::prefilter_environment(bounded_environment(read_environment(a.env))));
-        options.environment = source.environment.get();
-    }
-    options.environment_intensity = a.env_intensity;
-    options.environment_rotation_degrees = a.env_rotation;
-    if (!a.background.empty()) {
-        const glm::vec4 bg = parse_background(a.background);
-        options.background = glm::vec3(bg);
-        options.background_alpha = bg.a;
-    }
-    options.stage = a.stage;
-    options.samples = a.samples.value_or(default_model_samples);
-    options.alpha_to_coverage = a.alpha_to_coverage;
-    options.normal_aov = has("normal");
-    options.position_aov = has("position");
-    options.albedo_aov = has("albedo");
-    auto scene = std::make_unique<ModelScene>(model, options);
-    source.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-    const BoundingSphere sphere = scene->renderer().bounds();
-    const float reach = a.stage ? scene->renderer().stage_reach() : sphere.radius;
-    Camera used;
-    const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height), &used);
-    // After the flags were found usable, so that a usage error stays the only line on stderr.
-    for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
-    if (a.camera.print_camera)
-        std::cout << (gltf_camera >= 0 ? "--camera " + std::to_string(gltf_camera) : camera_flags_text(used)) << "\n";
-    // Orbit about what the camera looks at: the --target, else the model's centre.
-    const glm::vec3 pivot = a.camera.target.empty() ? sphere.centre : parse_vec3("--target", a.camera.target);
-    scene->set_view(view, pivot);
-    // The turntable: the default speed unless a camera was given (then none), or as the flags say.
-    const bool camera_given = gltf_camera >= 0 || !a.camera.eye.empty() || a.camera.any_orbit();
-    float speed = camera_given ? 0.0f : model_orbit_degrees_per_second;
-    if (a.turntable_speed) speed = *a.turntable_speed;
-    if (a.turntable_frames) speed = float(360.0 * a.fps / *a.turntable_frames);
-    glm::vec3 axis(0.0f, 1.0f, 0.0f);
-    if (!a.turntable_axis.empty()) {
-        axis = parse_vec3("--turntable-axis", a.turntable_axis);
-        if (!(glm::length(axis) > 0.0f)) throw UsageError("--turntable-axis must not be 0,0,0");
-        axis = glm::normalize(axis);
-    }
-    scene->set_turntable(speed, axis);
-    source.scene = std::move(scene);
-    source.request.width = width;
-    source.request.height = height;
-    source.request.threads = a.threads;
-    return source;
-}
-
-FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& aovs, int width, int height) {
-    FrameSource source;
-    source.scene = find_scene(a.scene);
-    if (!source.scene) {
-        std::string names;
-        for (const std::string& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
-        throw UsageError("--scene " + a.scene + ": no such scene (scenes: " + names + ")");
-    }
-    FrameRequest& request = source.request;
-    request.frame = a.frame;
-    request.camera = a.camera.camera;
-    if (a.camera.any_look_at()) request.custom_camera = scene_camera(a.camera);
-    request.width = width;
-    request.height = height;
-    request.threads = a.threads;
-    request.aovs = !aovs.empty();  // without --aov no file holds one (an EXR holds colour and Z)
-    return source;
 }
 
 RenderedFrame render_at(const FrameSource& source, double time) {

@@ -7,10 +7,10 @@
 // frame ends with glFinish) and the work per frame for the throughput columns. Its check renders
 // one more frame after the timed ones and compares fragment counts and mean colours.
 //
-// Hook for more frame sources: a group is just a name and a function making measurements, so
-// a built-in scene's final frame or a loaded model's frame is one more entry appended to
-// bench_workloads()'s list (tools/bench_command.cpp), e.g. a group "scenes" whose frame calls
-// Scene::render into a reused image and whose check compares with the reference frames.
+// More frame sources are more groups: the final frame of every built-in scene
+// (bench/scene_workloads.h, a group per scene, together selected as "scenes") and a loaded model's
+// frame (tools/bench_model.h, group "model"). Their check is stricter: the frame must equal the
+// readable reference path's bit for bit (bench/frame_comparison.h).
 #pragma once
 
 #include <functional>
@@ -26,14 +26,19 @@ struct Measurement {
     std::string unit1;            // e.g. "Mfrag/s"
     double work2 = 0.0;           // 0 = no second column
     std::string unit2;
-    // Renders one more frame and compares it with the reference's check values: empty when
-    // they match, else a one-line description of what differs.
+    // Compares a frame with the reference's check values — one more frame rendered after the
+    // timed ones (W0–W4), or the last timed frame (scenes, model): empty when they match, else a
+    // one-line description of what differs.
     std::function<std::string()> check;
+    // Optional, run once before the warm-up frames, untimed: e.g. renders the reference frame the
+    // check compares with, and sets work1/work2 from its counters.
+    std::function<void(Measurement&)> prepare;
 };
 
 struct WorkloadGroup {
-    std::string name;  // W0, W1, W1_8, W2, W3, W4 (what --only selects)
+    std::string name;    // W0, W1, W1_8, W2, W3, W4, MSAA, a scene's name, model (what --only selects)
     std::function<std::vector<Measurement>(int threads)> make;
+    std::string family = {};  // another name --only selects it by, shared by several groups: "scenes"
 };
 
 // W0–W4 in the reference benchmark's order.

@@ -1,0 +1,36 @@
+// What `rasterkit render` renders its frames from — a built-in scene or a model file behind the
+// one Scene interface — made from the render command's flags. `rasterkit bench` makes its model
+// frames through the same function, so it times exactly the frame `render --model` draws.
+#pragma once
+
+#include "pipeline/techniques/pbr/environment.h"
+#include "scenes/scene.h"
+#include "tools/commands.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rk::cli {
+
+inline constexpr int default_height = 512;        // --size's default height (and width)
+inline constexpr int default_model_samples = 4;   // --samples of a model render
+
+// The scene and the request each frame starts from (its time is set per frame).
+struct FrameSource {
+    std::unique_ptr<pbr::PrefilteredEnvironment> environment;  // --env, prefiltered; outlives the scene
+    std::unique_ptr<Scene> scene;
+    FrameRequest request;
+    double load_ms = 0.0;  // reading and preparing the model
+};
+
+// The model file a.model as a ModelScene: loaded and prepared once, rendered per frame from the
+// chosen view, orbiting with time. Without a.size, width and height become the file camera's
+// shape at the default height. Throws UsageError for flags that do not fit the model and
+// rk::ModelError for a file that cannot be read.
+FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height);
+
+// The built-in scene a.scene. Throws UsageError for an unknown scene or camera flags.
+FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& aovs, int width, int height);
+
+}  // namespace rk::cli
