@@ -39,8 +39,9 @@ endforeach()
 
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
 
-# Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads.
-foreach(t test_coverage test_lane_paths)
+# Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
+# the benchmark's scene frames and their check.
+foreach(t test_coverage test_lane_paths test_bench_scene_frames)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE rasterkit_bench)
   endif()

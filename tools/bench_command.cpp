@@ -80,8 +80,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
                     "scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--model", a.model, "model file (.gltf, .glb, .obj) for the group model, framed and lit as\n"
-                                        "`render --model` does; without it that group is skipped")
+    cmd->add_option("--model", a.model,
+                    "model file (.gltf, .glb, .obj) for the group model, framed and lit as\n"
+                    "`render --model` does; without it that group is skipped")
         ->type_name("FILE");
     // Hidden (no group): the scene and model frames at one other size, so a test stays fast.
     cmd->add_option("--size", a.size, "scene and model frames at WIDTHxHEIGHT only")->group("");
@@ -153,8 +154,9 @@ void run_bench(const BenchArgs& a) {
         }
     }
     if (a.model.empty() && model_wanted)
-        std::printf("  model: skipped (add --model FILE to time a model's frame, e.g. "
-                    "--model tests/data/models/features.glb)\n");
+        std::printf(
+            "  model: skipped (add --model FILE to time a model's frame, e.g. "
+            "--model tests/data/models/features.glb)\n");
     if (!failures.empty()) {
         std::string all = failures.front();
         if (failures.size() > 1) all += " (and " + std::to_string(failures.size() - 1) + " more failed checks)";

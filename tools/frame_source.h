@@ -13,8 +13,8 @@
 
 namespace rk::cli {
 
-inline constexpr int default_height = 512;        // --size's default height (and width)
-inline constexpr int default_model_samples = 4;   // --samples of a model render
+inline constexpr int default_height = 512;       // --size's default height (and width)
+inline constexpr int default_model_samples = 4;  // --samples of a model render
 
 // The scene and the request each frame starts from (its time is set per frame).
 struct FrameSource {

@@ -22,8 +22,8 @@ namespace {
 //              draws the most (3586 triangles, 479,470 fragments at 512², against 268 to 2656
 //              triangles of the other four).
 constexpr std::array final_frame_table{
-    FinalFrame{"basic", "default"},      FinalFrame{"fireplace", "default"}, FinalFrame{"shadow", "shadows"},
-    FinalFrame{"landscape", "final"},    FinalFrame{"raster-stages", "tiles"},
+    FinalFrame{"basic", "default"},   FinalFrame{"fireplace", "default"},   FinalFrame{"shadow", "shadows"},
+    FinalFrame{"landscape", "final"}, FinalFrame{"raster-stages", "tiles"},
 };
 
 // Sets the reference lanes flag for the lifetime of the object and restores the previous value.

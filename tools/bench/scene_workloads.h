@@ -42,8 +42,7 @@ std::string final_frame_of(const Scene& scene);
 // A measurement of scene->render(request) on `threads` threads, checked against the reference
 // path as above. `extra_check`, when given, also inspects the last timed frame (empty = fine).
 Measurement scene_frame_measurement(std::string id, std::shared_ptr<const Scene> scene, FrameRequest request,
-                                    int threads,
-                                    std::function<std::string(const RenderedFrame&)> extra_check = {});
+                                    int threads, std::function<std::string(const RenderedFrame&)> extra_check = {});
 
 // One group per built-in scene (builtin_scene_names() order), each measuring its final frame
 // at every size in `sizes`. A group constructs its scene only when it runs.

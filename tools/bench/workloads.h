@@ -36,7 +36,7 @@ struct Measurement {
 };
 
 struct WorkloadGroup {
-    std::string name;    // W0, W1, W1_8, W2, W3, W4, MSAA, a scene's name, model (what --only selects)
+    std::string name;  // W0, W1, W1_8, W2, W3, W4, MSAA, a scene's name, model (what --only selects)
     std::function<std::vector<Measurement>(int threads)> make;
     std::string family = {};  // another name --only selects it by, shared by several groups: "scenes"
 };

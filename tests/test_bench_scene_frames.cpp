@@ -1,0 +1,177 @@
+// The scene and model frames of `rasterkit bench` (tools/bench/scene_workloads.h): the bit-for-bit
+// comparison that makes a fast wrong frame fail (bench/frame_comparison.h), the measurement that
+// applies it to a scene, and the table of each built-in scene's final frame.
+#include "bench/frame_comparison.h"
+#include "bench/scene_workloads.h"
+#include "pipeline/fragment_stage.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+using namespace rk;
+using namespace rk::bench;
+
+namespace {
+
+RenderedFrame gradient_frame(int w, int h) {
+    RenderedFrame f;
+    f.color = Image2D<glm::vec4>(w, h);
+    f.depth = Image2D<float>(w, h, 1.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            f.color.at(x, y) = glm::vec4(float(x) / float(w), float(y) / float(h), 0.25f, 1.0f);
+            f.depth.at(x, y) = 0.5f + 0.001f * float(x + y);
+        }
+    return f;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// A scene whose frame differs by one unit in the last place at pixel (3, 2) unless the reference
+// lanes are on: what a wrong fast path looks like to the benchmark.
+class DriftingScene : public Scene {
+public:
+    explicit DriftingScene(bool drift) : drift_(drift) {}
+    std::string name() const override { return "drifting"; }
+    std::string description() const override { return "test scene"; }
+    std::vector<NamedItem> frames() const override { return {{"only", "the frame"}}; }
+    std::vector<NamedItem> cameras() const override { return {{"fixed", "the camera"}}; }
+    RenderedFrame render(const FrameRequest& r) const override {
+        RenderedFrame f = gradient_frame(r.width, r.height);
+        if (drift_ && !reference_lanes()) f.color.at(3, 2).g = std::nextafter(f.color.at(3, 2).g, 1.0f);
+        PassStats s;
+        s.fragments_shaded = std::uint64_t(r.width) * std::uint64_t(r.height);
+        s.triangles_submitted = 2;
+        f.passes.push_back({"colour", s});
+        return f;
+    }
+
+private:
+    bool drift_;
+};
+
+std::string run_measurement(Measurement m, int frames) {
+    REQUIRE(m.prepare);
+    m.prepare(m);
+    for (int i = 0; i < frames; ++i) m.frame();
+    return m.check();
+}
+
+}  // namespace
+
+TEST_CASE("equal frames compare equal") { CHECK(compare_frames(gradient_frame(9, 7), gradient_frame(9, 7)).empty()); }
+
+TEST_CASE("one colour channel one unit in the last place off is reported with its pixel") {
+    const RenderedFrame reference = gradient_frame(9, 7);
+    RenderedFrame frame = reference;
+    frame.color.at(4, 5).b = std::nextafter(0.25f, 1.0f);
+    const std::string d = compare_frames(reference, frame);
+    INFO(d);
+    CHECK(contains(d, "colour: 1 of 63 pixels differ, the first at (4, 5)"));
+    CHECK(contains(d, "0.25000003, 1), reference (0.444444448, 0.714285731, 0.25, 1)"));  // printed exactly
+    CHECK(!contains(d, "depth"));
+}
+
+TEST_CASE("depth differences are counted and the first in row order (bottom row first) is named") {
+    const RenderedFrame reference = gradient_frame(9, 7);
+    RenderedFrame frame = reference;
+    frame.depth.at(8, 1) = 0.0f;
+    frame.depth.at(2, 6) = 0.0f;
+    frame.depth.at(0, 3) = 0.0f;
+    const std::string d = compare_frames(reference, frame);
+    INFO(d);
+    CHECK(contains(d, "depth: 3 of 63 pixels differ, the first at (8, 1)"));
+    CHECK(!contains(d, "colour"));
+}
+
+TEST_CASE("the comparison is of bits: -0 differs from +0, the same NaN is equal") {
+    RenderedFrame reference = gradient_frame(4, 4);
+    reference.color.at(0, 0).a = std::nanf("");
+    RenderedFrame frame = reference;
+    CHECK(compare_frames(reference, frame).empty());
+    reference.color.at(1, 1).r = 0.0f;
+    frame.color.at(1, 1).r = -0.0f;
+    CHECK(contains(compare_frames(reference, frame), "colour: 1 of 16 pixels differ, the first at (1, 1)"));
+}
+
+TEST_CASE("frames of different sizes differ") {
+    const std::string d = compare_frames(gradient_frame(8, 8), gradient_frame(8, 4));
+    CHECK(contains(d, "colour: 8x4, reference 8x8"));
+    CHECK(contains(d, "depth: 8x4, reference 8x8"));
+}
+
+TEST_CASE("a scene frame measurement fails when the fast path's frame differs from the reference's") {
+    FrameRequest request;
+    request.width = 16, request.height = 8;
+    const std::string drift = run_measurement(
+        scene_frame_measurement("S_drifting_only_16x8", std::make_shared<DriftingScene>(true), request, 2), 2);
+    INFO(drift);
+    CHECK(contains(drift, "colour: 1 of 128 pixels differ, the first at (3, 2)"));
+    CHECK(!reference_lanes());  // restored after the reference frame
+
+    Measurement same = scene_frame_measurement("S_steady", std::make_shared<DriftingScene>(false), request, 2);
+    CHECK(run_measurement(same, 1).empty());
+}
+
+TEST_CASE("a scene frame measurement takes its throughput from the reference frame's counters") {
+    FrameRequest request;
+    request.width = 20, request.height = 10;
+    Measurement m = scene_frame_measurement("S_steady", std::make_shared<DriftingScene>(false), request, 2);
+    m.prepare(m);
+    CHECK(m.work1 == 200.0 / 1e6);  // 20 × 10 fragments shaded, in millions
+    CHECK(m.work2 == 2.0 / 1e6);    // two triangles
+    CHECK(m.unit1 == "Mfrag/s");
+    CHECK(m.unit2 == "Mtri/s");
+}
+
+TEST_CASE("a scene frame measurement without a timed frame fails its check") {
+    FrameRequest request;
+    request.width = request.height = 4;
+    CHECK(contains(run_measurement(scene_frame_measurement("S", std::make_shared<DriftingScene>(false), request, 1), 0),
+                   "no timed frame"));
+}
+
+TEST_CASE("every built-in scene has one final frame, and it is one of the scene's frames") {
+    const std::vector<std::string> names = builtin_scene_names();
+    for (const FinalFrame& f : final_frames()) {
+        CAPTURE(f.scene);
+        CHECK(std::count(names.begin(), names.end(), std::string(f.scene)) == 1);
+        CHECK(std::count_if(final_frames().begin(), final_frames().end(),
+                            [&](const FinalFrame& g) { return std::string(g.scene) == f.scene; }) == 1);
+    }
+    for (const std::string& name : names) {
+        CAPTURE(name);
+        const auto scene = find_scene(name);
+        REQUIRE(scene);
+        CHECK(std::any_of(final_frames().begin(), final_frames().end(),
+                          [&](const FinalFrame& f) { return name == f.scene; }));
+        const std::string frame = final_frame_of(*scene);
+        const std::vector<NamedItem> frames = scene->frames();
+        CHECK(std::any_of(frames.begin(), frames.end(), [&](const NamedItem& i) { return i.name == frame; }));
+    }
+}
+
+TEST_CASE("a scene without a row in the table is timed at its first frame") {
+    CHECK(final_frame_of(DriftingScene(false)) == "only");
+}
+
+TEST_CASE("the scene groups: one per built-in scene, of family scenes, ids naming scene, frame and size") {
+    const auto groups = scene_workload_groups({custom_frame_size(8, 6)});
+    REQUIRE(groups.size() == builtin_scene_names().size());
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+        CHECK(groups[i].name == builtin_scene_names()[i]);
+        CHECK(groups[i].family == "scenes");
+    }
+    const auto basic = std::find_if(groups.begin(), groups.end(), [](const auto& g) { return g.name == "basic"; });
+    REQUIRE(basic != groups.end());
+    const std::vector<Measurement> ms = basic->make(2);
+    REQUIRE(ms.size() == 1);
+    CHECK(ms[0].id == "S_basic_default_8x6");
+    const std::vector<FrameSize> standard = standard_frame_sizes();
+    REQUIRE(standard.size() == 2);
+    CHECK((standard[0].width == 512 && standard[0].height == 512 && standard[0].tag == "512"));
+    CHECK((standard[1].width == 1920 && standard[1].height == 1080 && standard[1].tag == "1080"));
+}
