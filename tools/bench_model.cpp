@@ -8,7 +8,9 @@
 
 #include "tools/frame_source.h"
 
+#include <cctype>
 #include <filesystem>
+#include <memory>
 
 namespace rk::cli {
 
