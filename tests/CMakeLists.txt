@@ -58,7 +58,8 @@ endif()
 # 17 Dec 2026, 2 cores, two tests at a time). Tests not listed take under 10 s there.
 set(RASTERKIT_TEST_COSTS
     test_lane_paths 137 test_landscape 70 cli_model_look 66 cli_commands 40 test_fireplace 27 cli_bad_flags 21
-    cli_bad_models 20 cli_output_safety 18 test_adversarial 15 test_shadow 14 test_model_loading 13)
+    cli_bad_models 20 cli_output_safety 18 test_adversarial 15 test_shadow 14 test_model_loading 13
+    cli_bench_frames 21)
 while(RASTERKIT_TEST_COSTS)
   list(POP_FRONT RASTERKIT_TEST_COSTS name cost)
   if(TEST ${name})

@@ -2,8 +2,9 @@
 # frame print their RESULT line with a passing check (the frame on two threads equals the
 # reference path's on one, bit for bit), `--only` selects all scenes, one scene or the model, and
 # a bad --model is a one-line error with a non-zero exit before anything is timed. The hidden
-# --size 64x64 keeps this fast: at the benchmark's own sizes (512² and 1920×1080) one frame of
-# each scene takes 25.6 s of wall time in the Release build on a loaded machine.
+# --size 64x64 keeps this fast: at the benchmark's own sizes (512² and 1920×1080),
+# `bench --only scenes --frames 1 --warmup 0` took 25.6 s of wall time in the Release build and
+# 125 s under ASan + UBSan (-O1, clang 14), load average 6-7; this script takes 5.4 s and 21 s.
 source "$(dirname "$0")/common.bash"
 
 B=(bench --frames 1 --warmup 0 --threads 2 --size 64x64)
