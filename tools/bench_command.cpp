@@ -5,6 +5,7 @@
 // median, min and max wall time, the median process CPU time, throughput and page faults — and
 // printed in its machine-readable RESULT format, so tools/bench_vs_glbench.sh can put the two
 // side by side. A workload whose check values differ from the reference's fails the command.
+#include "bench/cpu_pairing.h"
 #include "bench/scene_workloads.h"
 #include "bench/workloads.h"
 #include "tools/bench_model.h"
@@ -76,8 +77,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
         "bench", "time the benchmark workloads W0-W4, MSAA, the scenes' final frames and a model's, and verify them");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--only", a.only,
-                    "comma-separated groups: W0,W1,W1_8,W2,W3,W4,MSAA, scenes (all built-in scenes) or one\n"
-                    "scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
+                    "comma-separated groups: W0,W1,W1_8,W2,W3,W4,MSAA,CPU, scenes (all built-in scenes) or\n"
+                    "one scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--model", a.model,
@@ -112,6 +113,7 @@ void run_bench(const BenchArgs& a) {
     }
     std::vector<bench::WorkloadGroup> groups = bench::bench_workloads();
     groups.push_back(msaa_workload_group());  // after the reference's W0–W4
+    groups.push_back(bench::cpu_pairing_group());
     for (bench::WorkloadGroup& g : bench::scene_workload_groups(sizes)) groups.push_back(std::move(g));
     const bool model_wanted = only.empty() || std::find(only.begin(), only.end(), "model") != only.end();
     std::string names;
