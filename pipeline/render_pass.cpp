@@ -118,9 +118,11 @@ void RenderPass::finish() {
         worker_stats[std::size_t(worker)].stats += stats;
     });
     for (const WorkerStats& s : worker_stats) stats_ += s.stats;
-    for (auto& d : draws_) {
-        release(*d);
-        spare_.push_back(std::move(d));
+    // Back to front: take_spare_draw pops the last, so the next frame's first draw gets this
+    // frame's first draw's storage, and each draw's records keep the capacity that draw needs.
+    for (auto it = draws_.rbegin(); it != draws_.rend(); ++it) {
+        release(**it);
+        spare_.push_back(std::move(*it));
     }
     draws_.clear();
     stats_.raster_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

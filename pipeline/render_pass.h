@@ -59,6 +59,8 @@ public:
     void finish();
 
     const PassStats& stats() const { return stats_; }
+    // Zeroes the counters: a pass kept from frame to frame reports each frame's on its own.
+    void reset_stats() { stats_ = PassStats{}; }
     const Framebuffer& framebuffer() const { return fb_; }
 
 private:

@@ -10,6 +10,8 @@
 //   - below the water the kept side of the plane flips and the oblique near plane still has the
 //     mirrored eye on its negative side;
 //   - every frame renders for every camera; frames are bit-identical for 1 and 2 threads.
+//   - a frame on the passes and targets kept from earlier frames (of other sizes, cameras, kinds,
+//     times, with or without AOVs) equals the same frame from a new scene, bit for bit.
 #include "scenes/landscape/heightfield.h"
 #include "scenes/landscape/landscape_scene.h"
 #include "scenes/landscape/landscape_shaders.h"
@@ -387,4 +389,63 @@ TEST_CASE("the final frame is bit-identical for 1 and 2 threads") {
     const RenderedFrame b = render("final", 96, "", 2);
     CHECK(a.color.texels == b.color.texels);
     CHECK(a.depth.texels == b.depth.texels);
+}
+
+// The scene keeps its passes, render targets and meshes from one frame to the next of the same
+// size and thread count (scenes/landscape/landscape_targets.h). Nothing of one frame may show in
+// the next: a frame rendered after frames at another size, from another camera, of another kind,
+// at another time and without AOVs equals, bit for bit, the same request rendered first by a new
+// scene (whose targets are new).
+TEST_CASE("kept passes and targets: a frame equals the same frame from a new scene, whatever was rendered before") {
+    FrameRequest req;
+    req.frame = "final";
+    req.width = 72;
+    req.height = 56;  // not square: width and height must not be swapped anywhere
+    req.time = 0.2;
+    req.threads = 2;
+    const RenderedFrame reference = make_landscape_scene()->render(req);
+
+    const auto same = [](const RenderedFrame& a, const RenderedFrame& b) {
+        bool aovs = a.aovs.size() == b.aovs.size();
+        for (std::size_t k = 0; aovs && k < a.aovs.size(); ++k)
+            aovs = a.aovs[k].first == b.aovs[k].first && a.aovs[k].second.texels == b.aovs[k].second.texels;
+        return a.color.texels == b.color.texels && a.depth.texels == b.depth.texels && aovs;
+    };
+    const Scene& scene = landscape();
+    CHECK(same(scene.render(req), reference));
+    CHECK(same(scene.render(req), reference));  // the second frame on the kept passes
+
+    FrameRequest other = req;
+    other.width = 64;  // another size: new targets, then back to the first size
+    other.height = 64;
+    const RenderedFrame small = scene.render(other);
+    CHECK(small.color.width == 64);
+    CHECK(same(scene.render(req), reference));
+
+    other = req;  // the same size with another camera, frame kind and time
+    other.camera = "underwater";
+    other.time = 1.5;
+    const RenderedFrame under = scene.render(other);
+    CHECK_FALSE(under.color.texels == reference.color.texels);  // the check above can fail
+    other.camera = "grazing";
+    other.frame = "reflection-discard";
+    scene.render(other);
+    other.frame = "water-mul";
+    scene.render(other);
+    CHECK(same(scene.render(req), reference));
+
+    // Without AOVs: the passes without the extra draw buffers give the same colour and depth;
+    // and the passes with them are still right afterwards.
+    FrameRequest plain = req;
+    plain.aovs = false;
+    const RenderedFrame without = scene.render(plain);
+    CHECK(without.aovs.empty());
+    CHECK(without.color.texels == reference.color.texels);
+    CHECK(without.depth.texels == reference.depth.texels);
+    CHECK(same(scene.render(req), reference));
+
+    // Another thread count makes new passes: the frame is still the same.
+    FrameRequest one = req;
+    one.threads = 1;
+    CHECK(same(scene.render(one), reference));
 }

@@ -7,6 +7,7 @@
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/techniques/texture_space.h"
 #include "scenes/landscape/landscape_shaders.h"
+#include "scenes/landscape/landscape_targets.h"
 #include "scenes/landscape/rocket.h"
 #include "scenes/landscape/terrain_patches.h"
 #include "scenes/landscape/terrain_textures.h"
@@ -215,28 +216,28 @@ public:
         const FrameSpec& spec = find_frame(req.frame);
         const Camera cam = request_camera(req);
         const ReflectionMatrices m = reflection_matrices(cam, aspect(req), setup_.water_height);
+        // One render at a time: the passes and targets are the scene's, kept between frames.
+        const std::lock_guard<std::mutex> lock(targets_mutex_);
+        LandscapeTargets& t = targets(req);
         RenderedFrame f;
 
         // Pass 1: the shadow map (every patch, the camera's level of detail).
-        PassStats shadow_stats;
-        const ShadowMap shadow = render_shadow_map(m, cam, shadow_map_size(req), req.threads, shadow_stats);
-        f.passes.push_back({"shadow map", shadow_stats});
+        f.passes.push_back({"shadow map", render_shadow_map(m, cam, t)});
+        const ShadowMap& shadow = t.shadow;
 
         // Pass 2: the reflection map.
-        Image2D<glm::vec4> reflection(req.width, req.height);
-        Image2D<float> reflection_depth(req.width, req.height);
-        PassStats reflection_stats;
-        render_reflection(m, cam, spec.clip, shadow, req, reflection, reflection_depth, reflection_stats);
+        const Image2D<glm::vec4>& reflection = t.reflection;
+        const PassStats reflection_stats = render_reflection(m, cam, spec.clip, shadow, req, t);
         if (spec.kind == FrameKind::reflection_map || spec.kind == FrameKind::reflection_depth) {
             // The frame is the reflection pass itself: it is the frame's last pass.
             f.passes.push_back({"reflection", reflection_stats});
-            f.depth = reflection_depth;
+            f.depth = t.reflection_depth;
             if (spec.kind == FrameKind::reflection_map) {
                 f.color = reflection;
             } else {
-                f.color = depth_as_grey(reflection_depth);
+                f.color = depth_as_grey(t.reflection_depth);
             }
-            f.aovs.emplace_back("reflection.depth", reflection_depth);
+            f.aovs.emplace_back("reflection.depth", t.reflection_depth);
             f.aovs.emplace_back("reflection.height", reflection_height(m, cam, spec.clip, req));
             return f;
         }
@@ -245,53 +246,60 @@ public:
         // Passes 3–5 into the camera's view, in three render passes over the same colour and depth
         // buffers that differ in their extra draw buffers (the EXR channels): the terrain writes
         // its path lengths to one, the water its src0, R and src1 to two others, and the rocket,
-        // sky and trail none, so that each channel holds what its own pass wrote.
-        f.color = Image2D<glm::vec4>(req.width, req.height);
-        f.depth = Image2D<float>(req.width, req.height);
-        Image2D<glm::vec4> path(req.width, req.height, glm::vec4(-1.0f));  // −1: no terrain here
-        Image2D<glm::vec4> water_add(req.width, req.height, glm::vec4(0.0f));
-        Image2D<glm::vec4> water_mul(req.width, req.height, glm::vec4(0.0f));
+        // sky and trail none, so that each channel holds what its own pass wrote. A caller that
+        // reads no AOVs gets passes without those draw buffers: the colour and depth are the same.
+        const bool aovs = req.aovs;
+        if (aovs) {
+            t.path.fill(glm::vec4(-1.0f));  // −1: no terrain here
+            t.water_add.fill(glm::vec4(0.0f));
+            t.water_mul.fill(glm::vec4(0.0f));
+        }
         const ViewSetup camera_view = direct_view(m, cam);
         PassStats camera_stats;
         {
-            Framebuffer fb{&f.color, &f.depth};
-            fb.extra_color[0] = &path;
-            RenderPass pass(fb, req.threads);
+            Framebuffer fb{&t.color, &t.depth};
+            if (aovs) fb.extra_color[0] = &t.path;
+            RenderPass& pass = t.pass(t.terrain_pass[aovs], fb);
             pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
-            TerrainMesh mesh;
-            select_patches(camera_view, cam, mesh);
+            select_patches(camera_view, cam, t.camera_mesh);
             if (spec.kind == FrameKind::water_buffer) {
-                draw_terrain_black(pass, camera_view, mesh);
+                draw_terrain_black(pass, camera_view, t.camera_mesh);
             } else {
-                draw_terrain(pass, camera_view, mesh, shadow, spec.terrain, false);
+                draw_terrain(pass, camera_view, t.camera_mesh, shadow, spec.terrain, false);
             }
             pass.finish();
             camera_stats += pass.stats();
         }
-        add_rgb(f, "terrain", f.color);
+        if (aovs) add_rgb(f, "terrain", t.color);
         if (spec.water) {
-            Framebuffer fb{&f.color, &f.depth};
-            fb.extra_color[0] = &water_add;
-            fb.extra_color[1] = &water_mul;
-            RenderPass pass(fb, req.threads);
+            Framebuffer fb{&t.color, &t.depth};
+            if (aovs) {
+                fb.extra_color[0] = &t.water_add;
+                fb.extra_color[1] = &t.water_mul;
+            }
+            RenderPass& pass = t.pass(t.water_pass[aovs], fb);
             draw_water(pass, camera_view, reflection, m.rvp_to_tex, cam.eye, spec.water_output, spec.lookup);
             pass.finish();
             camera_stats += pass.stats();
         }
         if (spec.kind == FrameKind::composite) {
-            RenderPass pass(Framebuffer{&f.color, &f.depth}, req.threads);
+            RenderPass& pass = t.pass(t.overlay_pass, Framebuffer{&t.color, &t.depth});
             draw_rocket(pass, camera_view);
             draw_sky(pass, camera_view);
-            if (spec.trail) draw_trail(pass, camera_view, req.time, glm::vec2(req.width, req.height));
+            if (spec.trail) draw_trail(pass, camera_view, req.time, glm::vec2(req.width, req.height), t);
             pass.finish();
             camera_stats += pass.stats();
         }
         f.passes.push_back({"camera", camera_stats});
+        f.color = t.color;
+        f.depth = t.depth;
 
-        add_rgb(f, "reflection", reflection);
-        add_channel_aovs(f, path, {"path.eye", "path.sun", "path.length"});
-        add_channel_aovs(f, water_add, {"water.add.R", "water.add.G", "water.add.B", "water.fresnel"});
-        add_channel_aovs(f, water_mul, {"water.mul.R", "water.mul.G", "water.mul.B"});
+        if (aovs) {
+            add_rgb(f, "reflection", reflection);
+            add_channel_aovs(f, t.path, {"path.eye", "path.sun", "path.length"});
+            add_channel_aovs(f, t.water_add, {"water.add.R", "water.add.G", "water.add.B", "water.fresnel"});
+            add_channel_aovs(f, t.water_mul, {"water.mul.R", "water.mul.G", "water.mul.B"});
+        }
         return f;
     }
 
@@ -334,10 +342,21 @@ private:
         return std::clamp(4 * std::max(req.width, req.height), 256, setup_.shadow_map_size);
     }
 
-    ShadowMap render_shadow_map(const ReflectionMatrices& m, const Camera& cam, int size, int threads,
-                                PassStats& stats) const {
-        ShadowMap map = make_shadow_map(size, directional_light_matrices(setup_.sun_direction, assets().bounds));
-        TerrainMesh mesh;
+    // The light pass into the targets' shadow map: ShadowPass's state and vertex shader (the
+    // casters' depth, no fragment shader), on a render pass kept between frames.
+    struct LightDepthShader {
+        using Varyings = NoVaryings;
+        glm::mat4 light_mvp;
+        template <class Vertex>
+        void operator()(const Vertex& in, VertexOut<Varyings>& out) const {
+            out.position = light_mvp * glm::vec4(in.position, 1.0f);
+        }
+    };
+
+    PassStats render_shadow_map(const ReflectionMatrices& m, const Camera& cam, LandscapeTargets& t) const {
+        ShadowMap& map = t.shadow;
+        map.light = directional_light_matrices(setup_.sun_direction, assets().bounds);
+        TerrainMesh& mesh = t.shadow_mesh;
         PatchSelection sel;
         sel.cull = false;
         sel.lod_eye = cam.eye;
@@ -360,22 +379,28 @@ private:
         sel.light_direction = setup_.sun_direction;
         sel.caster_margin = 4.0f * texel;
         assets().patches.build(sel, mesh);
-        ShadowPass pass(map, {}, CullFace::none, threads);
-        // The displaced grid as positions (the shadow pass takes any vertex with a position).
-        struct Position {
-            glm::vec3 position;
-        };
-        std::vector<Position> positions(mesh.vertices.size());
+        RenderPass& pass = t.pass(t.shadow_pass, Framebuffer{nullptr, &map.depth});
+        pass.clear_depth(1.0f);
+        // The displaced grid as positions (the light pass takes any vertex with a position).
+        std::vector<CasterVertex>& positions = t.caster_positions;
+        positions.resize(mesh.vertices.size());
         for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
             const GridVertex& v = mesh.vertices[k];
             const glm::vec2 xz = assets().field.world_xz(v.i, v.j);
             positions[k].position = {xz.x, assets().field.at(int(v.i), int(v.j)) - v.drop, xz.y};
         }
-        pass.draw(std::span<const Position>(positions), std::span<const std::uint32_t>(mesh.indices));
-        pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices));
+        RenderState state;
+        state.depth.test = true;
+        state.depth.func = CompareFunc::less;
+        state.raster.cull = CullFace::none;
+        // The model matrix is the identity, multiplied in as ShadowPass::draw does.
+        const LightDepthShader vs{map.view_projection() * glm::mat4(1.0f)};
+        pass.draw(std::span<const CasterVertex>(positions), std::span<const std::uint32_t>(mesh.indices), vs,
+                  DepthOnly{}, state);
+        pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices), vs,
+                  DepthOnly{}, state);
         pass.finish();
-        stats += pass.stats();
-        return map;
+        return pass.stats();
     }
 
     ViewSetup direct_view(const ReflectionMatrices& m, const Camera& cam) const {
@@ -475,10 +500,12 @@ private:
                   SkyShader{v.sky_inverse_vp, v.eye, -setup_.sun_direction, SkyColors{}}, s);
     }
 
-    void draw_trail(RenderPass& pass, const ViewSetup& v, double time, glm::vec2 viewport) const {
-        std::vector<Particle> particles = rocket_trail(flight_, 700, time, 5u);
+    void draw_trail(RenderPass& pass, const ViewSetup& v, double time, glm::vec2 viewport,
+                    LandscapeTargets& t) const {
+        std::vector<Particle>& particles = t.particles;
+        particles = rocket_trail(flight_, 700, time, 5u);
         sort_back_to_front(particles, v.view);
-        ParticleBuffers buffers;
+        ParticleBuffers& buffers = t.particle_buffers;
         const ParticleFragmentShader fs{&assets().puff, puff_sampler(), rocket_smoke_color,
                                         ParticleOutput::premultiplied_mix};
         const glm::mat4 vp = v.projection * v.view;
@@ -514,20 +541,18 @@ private:
                   WaterVertexShader{v.projection * v.view}, fs, s);
     }
 
-    void render_reflection(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip, const ShadowMap& shadow,
-                           const FrameRequest& req, Image2D<glm::vec4>& color, Image2D<float>& depth,
-                           PassStats& stats) const {
+    PassStats render_reflection(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip,
+                                const ShadowMap& shadow, const FrameRequest& req, LandscapeTargets& t) const {
         const ViewSetup v = mirrored_view(m, cam, clip);
-        RenderPass pass(Framebuffer{&color, &depth}, req.threads);
+        RenderPass& pass = t.pass(t.reflection_pass, Framebuffer{&t.reflection, &t.reflection_depth});
         pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
-        TerrainMesh mesh;
-        select_patches(v, cam, mesh);
-        draw_terrain(pass, v, mesh, shadow, TerrainOutput::absorbed, v.discard);
+        select_patches(v, cam, t.reflection_mesh);
+        draw_terrain(pass, v, t.reflection_mesh, shadow, TerrainOutput::absorbed, v.discard);
         draw_rocket(pass, v);
         draw_sky(pass, v);
-        draw_trail(pass, v, req.time, glm::vec2(req.width, req.height));
+        draw_trail(pass, v, req.time, glm::vec2(req.width, req.height), t);
         pass.finish();
-        stats = pass.stats();
+        return pass.stats();
     }
 
     // The world height of what each pixel of the reflection map shows (+∞ for the sky): the
@@ -596,9 +621,22 @@ private:
         return *assets_;
     }
 
+    // The targets and passes for this request's size and thread count, kept from the last frame
+    // when it had the same (LandscapeTargets). Called with targets_mutex_ held.
+    LandscapeTargets& targets(const FrameRequest& req) const {
+        const int shadow = shadow_map_size(req);
+        if (!targets_ || !targets_->fits(req.width, req.height, req.threads, shadow)) {
+            targets_.reset();  // the old ones' memory first
+            targets_ = std::make_unique<LandscapeTargets>(req.width, req.height, req.threads, shadow);
+        }
+        return *targets_;
+    }
+
     LandscapeSetup setup_;
     mutable std::once_flag assets_once_;
     mutable std::unique_ptr<const Assets> assets_;
+    mutable std::mutex targets_mutex_;
+    mutable std::unique_ptr<LandscapeTargets> targets_;
     std::vector<FrameSpec> frames_;
     std::vector<NamedCamera> cameras_;
     RocketFlight flight_;

@@ -1,0 +1,83 @@
+// What the landscape keeps from one frame to the next of the same size: the render targets, the
+// render passes over them (their thread pools, record storage and bins) and the scratch vectors
+// the meshes and billboards are built in. Every pass still renders anew each frame — only the
+// memory is kept, so a sequence of frames allocates and page-faults it once instead of once per
+// frame (at 512² that was about 160 MB of fresh memory per frame, docs/landscape.md).
+//
+// A pass's framebuffer is fixed when the pass is made, so the camera view has one pass per set of
+// attachments: with the extra draw buffers that feed the EXR channels (path lengths, the water's
+// inputs) and without them, for a caller that reads no AOVs.
+#pragma once
+
+#include "pipeline/render_pass.h"
+#include "pipeline/techniques/shadow_pass.h"
+#include "scenes/landscape/terrain_patches.h"
+#include "scenes/particles.h"
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <vector>
+
+namespace rk {
+
+// A shadow caster's position, as the light pass reads it.
+struct CasterVertex {
+    glm::vec3 position;
+};
+
+struct LandscapeTargets {
+    // What the targets were made for: a request with another size or thread count gets new ones.
+    int width = 0, height = 0, threads = 0, shadow_size = 0;
+
+    LandscapeTargets(int w, int h, int thread_count, int shadow_map_size)
+        : width(w),
+          height(h),
+          threads(thread_count),
+          shadow_size(shadow_map_size),
+          reflection(w, h),
+          reflection_depth(w, h),
+          color(w, h),
+          depth(w, h),
+          path(w, h),
+          water_add(w, h),
+          water_mul(w, h) {
+        shadow.depth = Image2D<float>(shadow_map_size, shadow_map_size, 1.0f);
+    }
+    bool fits(int w, int h, int thread_count, int shadow_map_size) const {
+        return w == width && h == height && thread_count == threads && shadow_map_size == shadow_size;
+    }
+
+    // Pass 1: the sun's shadow map (its light matrices are set each frame).
+    ShadowMap shadow;
+    std::unique_ptr<RenderPass> shadow_pass;
+    TerrainMesh shadow_mesh;
+    std::vector<CasterVertex> caster_positions;
+
+    // Pass 2: the reflection map.
+    Image2D<glm::vec4> reflection;
+    Image2D<float> reflection_depth;
+    std::unique_ptr<RenderPass> reflection_pass;
+    TerrainMesh reflection_mesh;
+
+    // Passes 3–5: the camera's view and the extra draw buffers of its EXR channels.
+    Image2D<glm::vec4> color;
+    Image2D<float> depth;
+    Image2D<glm::vec4> path, water_add, water_mul;
+    std::unique_ptr<RenderPass> terrain_pass[2], water_pass[2];  // [1]: with the extra draw buffers
+    std::unique_ptr<RenderPass> overlay_pass;                    // rocket, sky and trail
+    TerrainMesh camera_mesh;
+
+    // The trail's particles and billboards (both views).
+    std::vector<Particle> particles;
+    ParticleBuffers particle_buffers;
+
+    // The pass over `fb` in `slot`, made on first use.
+    RenderPass& pass(std::unique_ptr<RenderPass>& slot, const Framebuffer& fb) {
+        if (!slot) slot = std::make_unique<RenderPass>(fb, threads);
+        slot->reset_stats();
+        return *slot;
+    }
+};
+
+}  // namespace rk
