@@ -109,35 +109,66 @@ struct TerrainShader {
             r[k] = xz / textures->rock_period;
             s[k] = xz / textures->sand_period;
         }
+        // The material weights first. Slope: cos θ = n·y, sin θ = √(1 − cos²θ); grass below
+        // min_rock, rock above min_rock + margin, smoothstep between. Sand up to water_height +
+        // beach_margin, then linearly within one unit to grass/rock.
+        glm::vec3 n[4];
+        float rockiness[4], land[4];
+        bool live[4];
+        bool need_grass = false, need_rock = false, need_sand = false;
+        for (int k = 0; k < 4; ++k) {
+            const TerrainVaryings& in = q.in[k];
+            live[k] = !q.is_helper(k) && !(Discard && glm::dot(glm::vec4(in.world, 1.0f), clip_plane) < 0.0f);
+            n[k] = glm::normalize(in.normal);
+            const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - n[k].y * n[k].y));
+            rockiness[k] = smoothstep(min_rock, min_rock + rock_margin, sin_theta);
+            land[k] = std::clamp(in.world.y - (water_height + beach_margin), 0.0f, 1.0f);
+            if (!live[k]) continue;
+            need_sand = need_sand || land[k] < 1.0f;
+            need_grass = need_grass || (land[k] > 0.0f && rockiness[k] < 1.0f);
+            need_rock = need_rock || (land[k] > 0.0f && rockiness[k] > 0.0f);
+        }
+        // A texture whose weight in the mix below is exactly 0 is not read: mix(x, y, a) =
+        // x·(1 − a) + y·a, and for a texel x ≥ 0 (finite) x·0 = +0 and +0 + y = y, so reading
+        // it or taking 0 for it gives the same bits (no fused multiply-add is formed: the
+        // build uses -ffp-contract=off). Most of the terrain is plain grass or plain rock
+        // above the beach, where this reads one texture of three. Its quad's λ is needed only
+        // when some lane reads it.
         const glm::ivec2 size(textures->grass.width(), textures->grass.height());
-        const float lg = texture_lambda(sampler, lod_from_derivatives(size, dFdx(g), dFdy(g)));
-        const float lr = texture_lambda(sampler, lod_from_derivatives(size, dFdx(r), dFdy(r)));
-        const float ls = texture_lambda(sampler, lod_from_derivatives(size, dFdx(s), dFdy(s)));
+        const auto lambda = [&](const glm::vec2(&c)[4]) {
+            return texture_lambda(sampler, lod_from_derivatives(size, dFdx(c), dFdy(c)));
+        };
+        const float lg = need_grass ? lambda(g) : 0.0f;
+        const float lr = need_rock ? lambda(r) : 0.0f;
+        const float ls = need_sand ? lambda(s) : 0.0f;
         for (int k = 0; k < 4; ++k) {
             if (q.is_helper(k)) continue;
             const TerrainVaryings& in = q.in[k];
             FragmentOut& o = out.lane[k];
-            if (Discard && glm::dot(glm::vec4(in.world, 1.0f), clip_plane) < 0.0f) {
+            if (!live[k]) {
                 o.discard();
                 continue;
             }
-            const glm::vec3 n = glm::normalize(in.normal);
-            // Slope: cos θ = n·y, sin θ = √(1 − cos²θ); grass below min_rock, rock above
-            // min_rock + margin, smoothstep between.
-            const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - n.y * n.y));
-            const float rockiness = smoothstep(min_rock, min_rock + rock_margin, sin_theta);
-            const glm::vec3 grass(texture_at_lambda(textures->grass, sampler, g[k], lg));
-            const glm::vec3 rock(texture_at_lambda(textures->rock, sampler, r[k], lr));
-            const glm::vec3 sand(texture_at_lambda(textures->sand, sampler, s[k], ls));
-            // Sand up to water_height + beach_margin, then linearly within one unit to grass/rock.
-            const float land = std::clamp(in.world.y - (water_height + beach_margin), 0.0f, 1.0f);
-            const glm::vec3 albedo = glm::mix(sand, glm::mix(grass, rock, rockiness), land);
+            const bool upper = land[k] > 0.0f;
+            const glm::vec3 grass = upper && rockiness[k] < 1.0f
+                                        ? glm::vec3(texture_at_lambda(textures->grass, sampler, g[k], lg))
+                                        : glm::vec3(0.0f);
+            const glm::vec3 rock = upper && rockiness[k] > 0.0f
+                                       ? glm::vec3(texture_at_lambda(textures->rock, sampler, r[k], lr))
+                                       : glm::vec3(0.0f);
+            const glm::vec3 sand =
+                land[k] < 1.0f ? glm::vec3(texture_at_lambda(textures->sand, sampler, s[k], ls)) : glm::vec3(0.0f);
+            const glm::vec3 albedo = glm::mix(sand, glm::mix(grass, rock, rockiness[k]), land[k]);
 
-            const float n_dot_l = glm::dot(n, -sun.direction);
+            const float n_dot_l = glm::dot(n[k], -sun.direction);
+            // Facing away from the sun, max(n·l, 0)·visibility is ±0 for any visibility in [0, 1]
+            // (the sign is n·l's): the shadow map is not read there.
             const float visibility =
-                shadow_visibility(shadow->depth, shadow_sampler, 2, in.shadow_coord, shadow_bias(bias, n_dot_l));
+                n_dot_l > 0.0f
+                    ? shadow_visibility(shadow->depth, shadow_sampler, 2, in.shadow_coord, shadow_bias(bias, n_dot_l))
+                    : 1.0f;
             const glm::vec3 light =
-                sun.irradiance * (std::max(n_dot_l, 0.0f) * visibility) + sun.ambient * (0.5f + 0.5f * n.y);
+                sun.irradiance * (std::max(n_dot_l, 0.0f) * visibility) + sun.ambient * (0.5f + 0.5f * n[k].y);
             const glm::vec3 lit = albedo * light;
             // Absorption: the camera ray's and the sun ray's submerged lengths.
             const float d_eye = underwater_length_to_eye(in.world, eye, water_height);
