@@ -15,6 +15,7 @@
 #include "raster/texture.h"
 #include "scenes/landscape/heightfield.h"
 #include "scenes/landscape/terrain_patches.h"
+#include "scenes/landscape/terrain_sampling.h"
 #include "scenes/landscape/terrain_textures.h"
 #include "scenes/meshes.h"
 
@@ -138,6 +139,12 @@ struct TerrainShader {
         const auto lambda = [&](const glm::vec2(&c)[4]) {
             return texture_lambda(sampler, lod_from_derivatives(size, dFdx(c), dFdy(c)));
         };
+        // The lookup with the sampler's state known at compile time when it is the terrain's
+        // (terrain_sampling.h: the same bits as texture_at_lambda).
+        const bool fixed_state = repeat_trilinear(sampler);
+        const auto read = [&](const Texture2D<glm::vec4>& tex, glm::vec2 st, float lod) {
+            return glm::vec3(fixed_state ? terrain_texture(tex, st, lod) : texture_at_lambda(tex, sampler, st, lod));
+        };
         const float lg = need_grass ? lambda(g) : 0.0f;
         const float lr = need_rock ? lambda(r) : 0.0f;
         const float ls = need_sand ? lambda(s) : 0.0f;
@@ -150,14 +157,9 @@ struct TerrainShader {
                 continue;
             }
             const bool upper = land[k] > 0.0f;
-            const glm::vec3 grass = upper && rockiness[k] < 1.0f
-                                        ? glm::vec3(texture_at_lambda(textures->grass, sampler, g[k], lg))
-                                        : glm::vec3(0.0f);
-            const glm::vec3 rock = upper && rockiness[k] > 0.0f
-                                       ? glm::vec3(texture_at_lambda(textures->rock, sampler, r[k], lr))
-                                       : glm::vec3(0.0f);
-            const glm::vec3 sand =
-                land[k] < 1.0f ? glm::vec3(texture_at_lambda(textures->sand, sampler, s[k], ls)) : glm::vec3(0.0f);
+            const glm::vec3 grass = upper && rockiness[k] < 1.0f ? read(textures->grass, g[k], lg) : glm::vec3(0.0f);
+            const glm::vec3 rock = upper && rockiness[k] > 0.0f ? read(textures->rock, r[k], lr) : glm::vec3(0.0f);
+            const glm::vec3 sand = land[k] < 1.0f ? read(textures->sand, s[k], ls) : glm::vec3(0.0f);
             const glm::vec3 albedo = glm::mix(sand, glm::mix(grass, rock, rockiness[k]), land[k]);
 
             const float n_dot_l = glm::dot(n[k], -sun.direction);
