@@ -467,7 +467,8 @@ TEST_CASE("the terrain's fixed-state texture lookup equals texture_at_lambda bit
     generate_mipmaps(odd);
     const Sampler sampler = terrain_sampler();
     REQUIRE(repeat_trilinear(sampler));
-    const Texture2D<glm::vec4>* all[] = {&textures.grass, &textures.rock, &textures.sand, &odd};
+    REQUIRE(repeat_trilinear(WaterShader::sampler_waves()));  // the water's waves use the lookup too
+    const Texture2D<glm::vec4>* all[] = {&textures.grass, &textures.rock, &textures.sand, &textures.waves, &odd};
     for (const Texture2D<glm::vec4>* tex : all) {
         int mismatches = 0, lookups = 0;
         const float q = float(tex->level_count() - 1);
@@ -480,7 +481,7 @@ TEST_CASE("the terrain's fixed-state texture lookup equals texture_at_lambda bit
                     mismatches += std::memcmp(&a, &b, sizeof a) != 0;
                     ++lookups;
                 }
-        CHECK(lookups > 2000);
+        CHECK(lookups > 10000);  // 10,332 for the 6 × 10 texture, 16,236 for the 64² ones
         CHECK(mismatches == 0);
     }
     // The fast path is only taken for that state.

@@ -296,7 +296,8 @@ struct WaterShader {
         for (int k = 0; k < 4; ++k) {
             if (q.is_helper(k)) continue;
             const glm::vec3 p = q.in[k].world;
-            const glm::vec3 t(texture_at_lambda(textures->waves, sampler_waves(), w[k], lw));
+            // sampler_waves() is the terrain's: terrain_texture is its lookup (terrain_sampling.h).
+            const glm::vec3 t(terrain_texture(textures->waves, w[k], lw));
             // Tangent space (x, y, z-up) → world (x, z, y-up), tilted by wave_strength.
             const glm::vec3 n = glm::normalize(glm::vec3(wave_strength * t.x, t.z, wave_strength * t.y));
             const glm::vec3 v = glm::normalize(eye - p);  // towards the eye
