@@ -250,6 +250,7 @@ public:
         // reads no AOVs gets passes without those draw buffers: the colour and depth are the same.
         const bool aovs = req.aovs;
         if (aovs) {
+            t.make_aov_buffers();
             t.path.fill(glm::vec4(-1.0f));  // −1: no terrain here
             t.water_add.fill(glm::vec4(0.0f));
             t.water_mul.fill(glm::vec4(0.0f));

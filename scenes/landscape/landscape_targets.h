@@ -38,10 +38,7 @@ struct LandscapeTargets {
           reflection(w, h),
           reflection_depth(w, h),
           color(w, h),
-          depth(w, h),
-          path(w, h),
-          water_add(w, h),
-          water_mul(w, h) {
+          depth(w, h) {
         shadow.depth = Image2D<float>(shadow_map_size, shadow_map_size, 1.0f);
     }
     bool fits(int w, int h, int thread_count, int shadow_map_size) const {
@@ -63,7 +60,7 @@ struct LandscapeTargets {
     // Passes 3–5: the camera's view and the extra draw buffers of its EXR channels.
     Image2D<glm::vec4> color;
     Image2D<float> depth;
-    Image2D<glm::vec4> path, water_add, water_mul;
+    Image2D<glm::vec4> path, water_add, water_mul;  // made by the first frame that asks for AOVs
     std::unique_ptr<RenderPass> terrain_pass[2], water_pass[2];  // [1]: with the extra draw buffers
     std::unique_ptr<RenderPass> overlay_pass;                    // rocket, sky and trail
     TerrainMesh camera_mesh;
@@ -71,6 +68,15 @@ struct LandscapeTargets {
     // The trail's particles and billboards (both views).
     std::vector<Particle> particles;
     ParticleBuffers particle_buffers;
+
+    // The extra draw buffers, made on first use: a caller that reads no AOVs never pays for them
+    // (at 1920×1080 they are 100 MB).
+    void make_aov_buffers() {
+        if (!path.empty()) return;
+        path = Image2D<glm::vec4>(width, height);
+        water_add = Image2D<glm::vec4>(width, height);
+        water_mul = Image2D<glm::vec4>(width, height);
+    }
 
     // The pass over `fb` in `slot`, made on first use.
     RenderPass& pass(std::unique_ptr<RenderPass>& slot, const Framebuffer& fb) {
