@@ -10,16 +10,22 @@
 //   - below the water the kept side of the plane flips and the oblique near plane still has the
 //     mirrored eye on its negative side;
 //   - every frame renders for every camera; frames are bit-identical for 1 and 2 threads.
+//   - the terrain's lookup with its sampler state fixed equals texture_at_lambda bit for bit;
+//   - a frame on the passes and targets kept from earlier frames (of other sizes, cameras, kinds,
+//     times, with or without AOVs) equals the same frame from a new scene, bit for bit.
 #include "scenes/landscape/heightfield.h"
 #include "scenes/landscape/landscape_scene.h"
 #include "scenes/landscape/landscape_shaders.h"
 #include "scenes/landscape/terrain_patches.h"
+#include "scenes/landscape/terrain_sampling.h"
+#include "scenes/landscape/terrain_textures.h"
 #include "scenes/scene.h"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -387,4 +393,99 @@ TEST_CASE("the final frame is bit-identical for 1 and 2 threads") {
     const RenderedFrame b = render("final", 96, "", 2);
     CHECK(a.color.texels == b.color.texels);
     CHECK(a.depth.texels == b.depth.texels);
+}
+
+// The scene keeps its passes, render targets and meshes from one frame to the next of the same
+// size and thread count (scenes/landscape/landscape_targets.h). Nothing of one frame may show in
+// the next: a frame rendered after frames at another size, from another camera, of another kind,
+// at another time and without AOVs equals, bit for bit, the same request rendered first by a new
+// scene (whose targets are new).
+TEST_CASE("kept passes and targets: a frame equals the same frame from a new scene, whatever was rendered before") {
+    FrameRequest req;
+    req.frame = "final";
+    req.width = 72;
+    req.height = 56;  // not square: width and height must not be swapped anywhere
+    req.time = 0.2;
+    req.threads = 2;
+    const RenderedFrame reference = make_landscape_scene()->render(req);
+
+    const auto same = [](const RenderedFrame& a, const RenderedFrame& b) {
+        bool aovs = a.aovs.size() == b.aovs.size();
+        for (std::size_t k = 0; aovs && k < a.aovs.size(); ++k)
+            aovs = a.aovs[k].first == b.aovs[k].first && a.aovs[k].second.texels == b.aovs[k].second.texels;
+        return a.color.texels == b.color.texels && a.depth.texels == b.depth.texels && aovs;
+    };
+    const Scene& scene = landscape();
+    CHECK(same(scene.render(req), reference));
+    CHECK(same(scene.render(req), reference));  // the second frame on the kept passes
+
+    FrameRequest other = req;
+    other.width = 64;  // another size: new targets, then back to the first size
+    other.height = 64;
+    const RenderedFrame small = scene.render(other);
+    CHECK(small.color.width == 64);
+    CHECK(same(scene.render(req), reference));
+
+    other = req;  // the same size with another camera, frame kind and time
+    other.camera = "underwater";
+    other.time = 1.5;
+    const RenderedFrame under = scene.render(other);
+    CHECK_FALSE(under.color.texels == reference.color.texels);  // the check above can fail
+    other.camera = "grazing";
+    other.frame = "reflection-discard";
+    scene.render(other);
+    other.frame = "water-mul";
+    scene.render(other);
+    CHECK(same(scene.render(req), reference));
+
+    // Without AOVs: the passes without the extra draw buffers give the same colour and depth;
+    // and the passes with them are still right afterwards.
+    FrameRequest plain = req;
+    plain.aovs = false;
+    const RenderedFrame without = scene.render(plain);
+    CHECK(without.aovs.empty());
+    CHECK(without.color.texels == reference.color.texels);
+    CHECK(without.depth.texels == reference.depth.texels);
+    CHECK(same(scene.render(req), reference));
+
+    // Another thread count makes new passes: the frame is still the same.
+    FrameRequest one = req;
+    one.threads = 1;
+    CHECK(same(scene.render(one), reference));
+}
+
+// terrain_sampling.h claims the same bits as the general lookup for the terrain's sampler state.
+// Checked over coordinates inside, far outside and below zero (REPEAT), λ from magnification to
+// past the last level (every level pair and both single-level cases), on the scene's textures
+// (power-of-two sides: the masked wrap) and on a small texture with sides 6 × 10 (the modulo).
+TEST_CASE("the terrain's fixed-state texture lookup equals texture_at_lambda bit for bit") {
+    const TerrainTextures textures = make_terrain_textures(64);
+    Texture2D<glm::vec4> odd;
+    odd.levels.emplace_back(6, 10);
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 6; ++x) odd.levels[0].at(x, y) = glm::vec4(0.1f * float(x), 0.07f * float(y), 0.3f, 1.0f);
+    generate_mipmaps(odd);
+    const Sampler sampler = terrain_sampler();
+    REQUIRE(repeat_trilinear(sampler));
+    REQUIRE(repeat_trilinear(WaterShader::sampler_waves()));  // the water's waves use the lookup too
+    const Texture2D<glm::vec4>* all[] = {&textures.grass, &textures.rock, &textures.sand, &textures.waves, &odd};
+    for (const Texture2D<glm::vec4>* tex : all) {
+        int mismatches = 0, lookups = 0;
+        const float q = float(tex->level_count() - 1);
+        for (float lambda = -1.0f; lambda <= q + 1.0f; lambda += 0.37f)
+            for (float s = -37.3f; s < 40.0f; s += 1.93f)
+                for (float t = -21.1f; t < 25.0f; t += 2.71f) {
+                    const glm::vec2 st(s + 0.013f * lambda, t - 0.021f * lambda);
+                    const glm::vec4 a = terrain_texture(*tex, st, lambda);
+                    const glm::vec4 b = texture_at_lambda(*tex, sampler, st, lambda);
+                    mismatches += std::memcmp(&a, &b, sizeof a) != 0;
+                    ++lookups;
+                }
+        CHECK(lookups > 10000);  // 10,332 for the 6 × 10 texture, 16,236 for the 64² ones
+        CHECK(mismatches == 0);
+    }
+    // The fast path is only taken for that state.
+    Sampler clamp = sampler;
+    clamp.wrap_t = Wrap::clamp_to_edge;
+    CHECK_FALSE(repeat_trilinear(clamp));
 }
