@@ -2,34 +2,16 @@
 // invariant that early depth testing is invisible.
 #include "pipeline/render_pass.h"
 
+#include "color_triangles.h"
+
 #include <doctest/doctest.h>
 
 #include <random>
 
 using namespace rk;
+using namespace rk::test;
 
 namespace {
-
-struct Vtx {
-    glm::vec4 position;
-    glm::vec4 color;
-};
-
-struct ColorV {
-    glm::vec4 color;
-};
-
-struct PassVS {
-    using Varyings = ColorV;
-    void operator()(const Vtx& v, VertexOut<ColorV>& out) const {
-        out.position = v.position;
-        out.varyings.color = v.color;
-    }
-};
-
-struct OpaqueFS {
-    void operator()(const ColorV& in, const FragmentIn&, FragmentOut& out) const { out.color0 = in.color; }
-};
 
 // The same shader, declared as one that may discard: forces the late depth test.
 struct LateFS {

@@ -8,35 +8,17 @@
 #include "pipeline/render_pass.h"
 #include "random_draws.h"
 
+#include "color_triangles.h"
+
 #include <doctest/doctest.h>
 
 #include <random>
 
 using namespace rk;
+using namespace rk::test;
 using rk::test::random_vec;
 
 namespace {
-
-struct Vtx {
-    glm::vec4 position;
-    glm::vec4 color;
-};
-
-struct ColorV {
-    glm::vec4 color;
-};
-
-struct PassVS {
-    using Varyings = ColorV;
-    void operator()(const Vtx& v, VertexOut<ColorV>& out) const {
-        out.position = v.position;
-        out.varyings.color = v.color;
-    }
-};
-
-struct ColorFS {
-    void operator()(const ColorV& in, const FragmentIn&, FragmentOut& out) const { out.color0 = in.color; }
-};
 
 // Triangles around the view volume: about half of them cross a clip plane (x, y in [-2.5, 2.5]
 // against −w ≤ x, y ≤ w with w in [0.5, 1.5]; z too), so clipping makes several pieces of many.
@@ -69,7 +51,7 @@ Frame render(const std::vector<Vtx>& v, int threads) {
     s.depth.test = true;
     s.blend = blend_alpha();  // order-dependent: a triangle out of order changes the frame
     s.raster.cull = CullFace::back;
-    pass.draw(std::span<const Vtx>(v), {}, PassVS{}, ColorFS{}, s);
+    pass.draw(std::span<const Vtx>(v), {}, PassVS{}, OpaqueFS{}, s);
     pass.finish();
     f.stats = pass.stats();
     return f;
@@ -196,7 +178,7 @@ TEST_CASE("a bad index names the first bad triangle in submission order") {
         RenderTarget rt(64, 64);
         RenderPass pass(rt.fb(), threads);
         CHECK_THROWS_WITH_AS(pass.draw(std::span<const Vtx>(scene), std::span<const std::uint32_t>(indices),
-                                       PassVS{}, ColorFS{}, RenderState{}),
+                                       PassVS{}, OpaqueFS{}, RenderState{}),
                              ("index 999999 of triangle " + std::to_string(batch_triangles + 9) + " is past the " +
                               std::to_string(scene.size()) + " vertices")
                                  .c_str(),

@@ -5,35 +5,17 @@
 // wrong conversion for an 8-bit target would fail them.
 #include "pipeline/render_pass.h"
 
+#include "color_triangles.h"
+
 #include <doctest/doctest.h>
 
 #include <cstring>
 #include <random>
 
 using namespace rk;
+using namespace rk::test;
 
 namespace {
-
-struct Vtx {
-    glm::vec4 position;
-    glm::vec4 color;
-};
-
-struct ColorV {
-    glm::vec4 color;
-};
-
-struct PassVS {
-    using Varyings = ColorV;
-    void operator()(const Vtx& v, VertexOut<ColorV>& out) const {
-        out.position = v.position;
-        out.varyings.color = v.color;
-    }
-};
-
-struct OpaqueFS {
-    void operator()(const ColorV& in, const FragmentIn&, FragmentOut& out) const { out.color0 = in.color; }
-};
 
 // Triangles in the left part of the frame only: the tiles on the right have none.
 std::vector<Vtx> left_triangles(int triangles, unsigned seed) {
