@@ -104,6 +104,14 @@ public:
     void finish() { pass_.finish(); }
     const PassStats& stats() const { return pass_.stats(); }
 
+    // The next frame of a pass kept from frame to frame (its record storage and bins are then
+    // allocated once): clears the map to 1 again and zeroes the counters. Each draw reads the
+    // light's matrices from the map, so a light that moved only needs map.light set first.
+    void begin_frame() {
+        pass_.clear_depth(1.0f);
+        pass_.reset_stats();
+    }
+
 private:
     template <class Vertex>
     struct DepthVertexShader {

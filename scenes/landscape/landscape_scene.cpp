@@ -343,17 +343,7 @@ private:
         return std::clamp(4 * std::max(req.width, req.height), 256, setup_.shadow_map_size);
     }
 
-    // The light pass into the targets' shadow map: ShadowPass's state and vertex shader (the
-    // casters' depth, no fragment shader), on a render pass kept between frames.
-    struct LightDepthShader {
-        using Varyings = NoVaryings;
-        glm::mat4 light_mvp;
-        template <class Vertex>
-        void operator()(const Vertex& in, VertexOut<Varyings>& out) const {
-            out.position = light_mvp * glm::vec4(in.position, 1.0f);
-        }
-    };
-
+    // The light pass into the targets' shadow map, on a ShadowPass kept between frames.
     PassStats render_shadow_map(const ReflectionMatrices& m, const Camera& cam, LandscapeTargets& t) const {
         ShadowMap& map = t.shadow;
         map.light = directional_light_matrices(setup_.sun_direction, assets().bounds);
@@ -380,8 +370,10 @@ private:
         sel.light_direction = setup_.sun_direction;
         sel.caster_margin = 4.0f * texel;
         assets().patches.build(sel, mesh);
-        RenderPass& pass = t.pass(t.shadow_pass, Framebuffer{nullptr, &map.depth});
-        pass.clear_depth(1.0f);
+        if (!t.shadow_pass)
+            t.shadow_pass = std::make_unique<ShadowPass>(map, PolygonOffset{}, CullFace::none, t.threads);
+        ShadowPass& pass = *t.shadow_pass;
+        pass.begin_frame();
         // The displaced grid as positions (the light pass takes any vertex with a position).
         std::vector<CasterVertex>& positions = t.caster_positions;
         positions.resize(mesh.vertices.size());
@@ -390,16 +382,8 @@ private:
             const glm::vec2 xz = assets().field.world_xz(v.i, v.j);
             positions[k].position = {xz.x, assets().field.at(int(v.i), int(v.j)) - v.drop, xz.y};
         }
-        RenderState state;
-        state.depth.test = true;
-        state.depth.func = CompareFunc::less;
-        state.raster.cull = CullFace::none;
-        // The model matrix is the identity, multiplied in as ShadowPass::draw does.
-        const LightDepthShader vs{map.view_projection() * glm::mat4(1.0f)};
-        pass.draw(std::span<const CasterVertex>(positions), std::span<const std::uint32_t>(mesh.indices), vs,
-                  DepthOnly{}, state);
-        pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices), vs,
-                  DepthOnly{}, state);
+        pass.draw(std::span<const CasterVertex>(positions), std::span<const std::uint32_t>(mesh.indices));
+        pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices));
         pass.finish();
         return pass.stats();
     }

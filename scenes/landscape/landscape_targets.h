@@ -47,7 +47,7 @@ struct LandscapeTargets {
 
     // Pass 1: the sun's shadow map (its light matrices are set each frame).
     ShadowMap shadow;
-    std::unique_ptr<RenderPass> shadow_pass;
+    std::unique_ptr<ShadowPass> shadow_pass;  // over `shadow`, made by the first frame
     TerrainMesh shadow_mesh;
     std::vector<CasterVertex> caster_positions;
 
