@@ -2,14 +2,12 @@
 // finishing steps (bounds, the no-triangles check). Images are decoded by scenes/image_files.
 #include "scenes/model.h"
 
+#include "scenes/image_files/input_file.h"
 #include "scenes/image_files/texture_decoding.h"
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <utility>
 
@@ -181,18 +179,7 @@ std::string one_line(std::string_view text, std::size_t max_length) {
 }
 
 std::optional<std::string> read_file(const std::string& path, std::vector<std::uint8_t>& bytes) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (status.type() == fs::file_type::not_found) return "no such file";
-    if (ec) return "cannot access the file: " + ec.message();
-    if (status.type() == fs::file_type::directory) return "is a directory";
-    if (status.type() != fs::file_type::regular) return "is not a regular file";
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::string("cannot open the file: ") + std::strerror(errno);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (in.bad()) return "read error";
-    return std::nullopt;
+    return read_input_file(path, bytes);
 }
 
 std::string directory_of(const std::string& path) {

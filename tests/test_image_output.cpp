@@ -457,3 +457,29 @@ TEST_CASE("image sizes are bounded by 16384 with a clear error") {
     CHECK_THROWS_AS(Image2D<float>(-5, 16), std::invalid_argument);
     CHECK_THROWS_AS(RenderTarget(100000, 100000), std::invalid_argument);
 }
+
+TEST_CASE("declared size: the HDR and EXR bounds hold for the best-compressed real files") {
+    // A flat image is what each codec compresses most: OpenImageIO's run-length coded RGBE and
+    // EXR's DWAA (one DC value per 8 × 8 block, deflated) and ZIP.
+    const Image2D<glm::vec4> flat(2048, 1024, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+    const std::vector<std::uint8_t> hdr = encode_plain_image("flat.hdr", flat);
+    MESSAGE("a flat 2048x1024 HDR takes " << hdr.size() << " bytes: " << 2048.0 * 1024.0 / double(hdr.size())
+                                          << " pixels per byte (the bound allows 16)");
+    CHECK(2048u * 1024u <= max_encodable_pixels(EncodedFormat::hdr, hdr.size()));
+    for (const char* compression : {"dwaa", "zip"}) {
+        ExrOptions options;
+        options.compression = compression;
+        const std::vector<std::uint8_t> exr = encode_exr("flat.exr", &flat, {}, true, options);
+        MESSAGE("a flat 2048x1024 half EXR (" << std::string(compression) << ") takes " << exr.size() << " bytes: "
+                                               << 2048.0 * 1024.0 / double(exr.size())
+                                               << " pixels per byte (the bound allows 33024)");
+        CHECK(2048u * 1024u <= max_encodable_pixels(EncodedFormat::exr, exr.size()));
+        ImageHeader header;
+        std::string error;
+        REQUIRE(read_float_image_header("flat.exr", exr, header, error));
+        CHECK(header.width == 2048);
+        CHECK(header.height == 1024);
+        CHECK(header.channels == 4);
+    }
+    CHECK(max_encodable_pixels(EncodedFormat::hdr, 423) == 6768);  // the 423-byte bomb declared 16384²
+}

@@ -338,6 +338,6 @@ TEST_CASE("--env: an EXR environment read back through the module, halved to a b
     o.environment = &prefiltered;
     check_rgb(render(model_of(lit(glm::vec3(1.0f), 0.0f, 1.0f)), o).color.at(16, 16), glm::vec3(1.0f), 1.5e-5);
     CHECK_THROWS_WITH_AS(read_environment((dir / "missing.exr").string()),
-                         doctest::Contains("cannot open the environment file"), std::runtime_error);
+                         doctest::Contains("missing.exr: no such file"), std::runtime_error);
     std::filesystem::remove_all(dir);
 }

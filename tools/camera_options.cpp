@@ -61,6 +61,20 @@ void check_orbit_values(const CameraFlags& f) {
         throw UsageError("--eye cannot be combined with --azimuth/--elevation/--distance/--zoom (they place the eye)");
 }
 
+// An orbit's distance must survive float arithmetic: a huge --distance (or a tiny --zoom) puts
+// the eye where the fitted depth range overflows, a huge --zoom puts it onto the target. Either
+// is reported as what was asked, not as the camera's later symptom (up parallel to the view
+// direction, eye = target).
+void check_orbit_distance(const CameraFlags& f, const Camera& c, float d) {
+    if (!f.distance && !f.zoom) return;
+    if (c.problem().empty() && std::isfinite(c.near_plane) && std::isfinite(c.far_plane) && c.near_plane > 0.0f)
+        return;
+    const std::string flag = f.distance ? "--distance " + format_number(*f.distance) : "--zoom " + format_number(*f.zoom);
+    throw UsageError(flag + ": the eye would be " + format_number(d) + " from the target, " +
+                     (d > glm::length(c.target) + 1.0f ? "too far" : "too close") +
+                     " to render in float precision");
+}
+
 std::string camera_list(const Model& model) {
     if (model.cameras.empty()) return "it has no cameras";
     std::string list = "cameras:";
@@ -153,6 +167,7 @@ ModelView model_view(const CameraFlags& flags, const Model& model, int gltf_came
     apply_flags(flags, c);
     // Only a target given: keep the automatic camera's offset from it.
     if (flags.eye.empty() && !flags.target.empty()) c.eye = c.target + offset;
+    float orbit_distance = 0.0f;
     if (flags.any_orbit()) {
         // The orbit about the target: d = (cos e sin a, sin e, cos e cos a) in the up-axis frame
         // (+Y up; the model was turned to +Y up by --up-axis).
@@ -161,6 +176,7 @@ ModelView model_view(const CameraFlags& flags, const Model& model, int gltf_came
         const float framed = glm::length(offset);
         const float d = flags.distance ? *flags.distance : framed / flags.zoom.value_or(1.0f);
         c.eye = c.target + d * glm::vec3(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a));
+        orbit_distance = d;
     }
     if (!flags.near_plane || !flags.far_plane) {
         Camera fitted = c;
@@ -168,6 +184,7 @@ ModelView model_view(const CameraFlags& flags, const Model& model, int gltf_came
         if (!flags.near_plane) c.near_plane = fitted.near_plane;
         if (!flags.far_plane) c.far_plane = std::max(fitted.far_plane, c.near_plane * 2.0f);
     }
+    check_orbit_distance(flags, c, orbit_distance);
     check(c);
     if (printed) *printed = c;
     return look_at_view(c, aspect);

@@ -17,4 +17,9 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Text a command was asked to print (stdout) that could not be written — a full disk, a closed
+// stdout — is an I/O error: flushes stdout and throws std::runtime_error "standard output: cannot
+// write: <reason>" if any write to it failed.
+void check_standard_output();
+
 }  // namespace rk::cli

@@ -4,9 +4,12 @@
 #include "tools/cli_errors.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string_view>
 
 namespace rk::cli {
@@ -24,6 +27,20 @@ std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
     return s;
+}
+
+// The whole of `s` as a float: any decimal or hexadecimal float strtof reads, including one
+// too small to be a normal float (1e-45 is the smallest subnormal; strtof reports ERANGE for
+// it, and std::stof throws), but not one too large (±HUGE_VALF) or not finite.
+bool parse_float(const std::string& s, float& out) {
+    if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return false;
+    char* end = nullptr;
+    errno = 0;
+    const float v = std::strtof(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || !std::isfinite(v)) return false;
+    if (errno == ERANGE && std::abs(v) >= 1.0f) return false;  // overflow
+    out = v;
+    return true;
 }
 
 }  // namespace
@@ -54,13 +71,7 @@ glm::vec3 parse_vec3(const std::string& flag, const std::string& text) {
         if ((i < 2) != (comma != std::string_view::npos)) break;
         const std::string item(trim(rest.substr(0, comma)));
         rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
-        std::size_t used = 0;
-        try {
-            v[i] = std::stof(item, &used);
-        } catch (const std::exception&) {
-            used = std::string::npos;
-        }
-        if (used != item.size() || item.empty() || !std::isfinite(v[i])) break;
+        if (!parse_float(item, v[i])) break;
         if (i == 2) return v;
     }
     throw UsageError(flag + " " + text + ": expected three finite numbers x,y,z, e.g. 0,1.5,4");

@@ -5,9 +5,15 @@
 #include "tools/flag_suggestion.h"
 #include "tools/rasterkit_main.h"
 
-#include <iostream>
+#include "scenes/model.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
 #include <new>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace rk::cli {
 
@@ -30,15 +36,27 @@ std::string command_name(const CLI::App& app) {
     return "rasterkit";
 }
 
-// CLI11's messages quote the arguments as given, and an argument may hold a newline or another
-// control character: the message stays one line (found by tests/fuzz/fuzz_cli).
-std::string one_line(std::string s) {
-    for (char& c : s)
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-    return s;
-}
+// Every message is one line: a flag value or a path it quotes may hold a newline or another
+// control character (found by tests/fuzz/fuzz_cli), so the whole message goes through the
+// function that keeps model files' messages on one line.
+std::string one_line(const std::string& message) { return detail::one_line(message, 2000); }
 
 }  // namespace
+
+void check_standard_output() {
+    errno = 0;
+    std::cout.flush();  // (synchronised with stdio: a flush of stdout, which sets errno if it fails)
+    int err = errno;
+    const bool flushed = std::fflush(stdout) == 0;
+    if (err == 0) err = errno;
+    if (flushed && !std::ferror(stdout) && std::cout.good()) return;
+    // A write that failed before (a buffer filled mid-command) left no errno: a closed stdout
+    // still tells why.
+    struct stat st {};
+    if (err == 0 && ::fstat(STDOUT_FILENO, &st) != 0) err = errno;
+    throw std::runtime_error(std::string("standard output: cannot write: ") +
+                             (err != 0 ? std::strerror(err) : "write error"));
+}
 
 CommandLine::CommandLine() {
     app.footer(main_footer);
@@ -70,7 +88,7 @@ std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* con
         // A typo in a flag's name explains most other parse errors ("--ot x.png" → "--out is
         // required"): it is reported first.
         if (const std::optional<std::string> unknown = find_unknown_argument(cl.app, argc, argv)) {
-            err << *unknown << "\n";
+            err << one_line(*unknown) << "\n";
         } else {
             const std::string where = command_name(cl.app);
             err << where << ": " << one_line(e.what()) << " (see " << where << " --help)\n";
@@ -88,16 +106,17 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
         if (*cl.info) run_info(cl.info_args);
         if (*cl.bench) run_bench(cl.bench_args);
         if (*cl.matrices) run_matrices(cl.matrices_args);
+        check_standard_output();
         return exit_success;
     } catch (const UsageError& e) {
-        err << "rasterkit: " << e.what() << "\n";
+        err << "rasterkit: " << one_line(e.what()) << "\n";
         return exit_usage_error;
     } catch (const std::bad_alloc&) {
         err << "rasterkit: out of memory (a smaller --size may fit)\n";
         return exit_io_error;
     } catch (const std::exception& e) {
         // rk::ModelError, image output errors: what() is "<file>: <what is wrong>".
-        err << "rasterkit: " << e.what() << "\n";
+        err << "rasterkit: " << one_line(e.what()) << "\n";
         return exit_io_error;
     }
 }
@@ -105,7 +124,16 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
 int rasterkit_main(int argc, char** argv) {
     remove_temporaries_on_interrupt();
     CommandLine cl;
-    if (const std::optional<int> done = parse_command_line(cl, argc, argv, std::cout, std::cerr)) return *done;
+    if (const std::optional<int> done = parse_command_line(cl, argc, argv, std::cout, std::cerr)) {
+        if (*done != exit_success) return *done;
+        try {  // --help, --version: their text was asked for
+            check_standard_output();
+        } catch (const std::runtime_error& e) {
+            std::cerr << "rasterkit: " << e.what() << "\n";
+            return exit_io_error;
+        }
+        return *done;
+    }
     return run_command_line(cl, std::cerr);
 }
 

@@ -35,7 +35,7 @@ struct RenderArgs {
     float env_intensity = 1.0f;
     std::string tonemap;  // empty = khronos-neutral for a model, none for a built-in scene
     float exposure = 0.0f;
-    std::string exr_compression = "zip";
+    std::string exr_compression;  // empty: zip
     std::string up_axis = "y";
     std::string background;                // empty = the renderer's dark grey
     std::optional<float> turntable_speed;  // degrees per second

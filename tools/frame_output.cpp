@@ -6,9 +6,13 @@
 #include "tools/cli_errors.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <unordered_map>
 
 namespace rk::cli {
 
@@ -240,6 +244,24 @@ bool is_display_referred(const std::string& path) {
     return is_output_extension(path) && !has_extension(path, ".exr") && !has_extension(path, ".hdr");
 }
 
+bool needs_oiio_module(const std::string& path) { return is_output_extension(path) && !has_extension(path, ".png"); }
+
+std::optional<std::string> source_date_epoch_time() {
+    const char* text = std::getenv("SOURCE_DATE_EPOCH");
+    if (!text) return std::nullopt;
+    const std::string_view value(text);
+    long long seconds = -1;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
+    std::tm utc{};
+    const std::time_t t = static_cast<std::time_t>(seconds);
+    char buffer[32];
+    if (ec != std::errc() || end != value.data() + value.size() || seconds < 0 || !::gmtime_r(&t, &utc) ||
+        std::strftime(buffer, sizeof buffer, "%Y:%m:%d %H:%M:%S", &utc) == 0)
+        throw UsageError("SOURCE_DATE_EPOCH=" + std::string(value) +
+                         ": expected a whole number of seconds since 1970-01-01 00:00 UTC");
+    return std::string(buffer);
+}
+
 namespace {
 
 // Whether display_colour changes anything: without a tone mapper and an exposure it is a copy.
@@ -281,17 +303,16 @@ void check_output_path(const std::string& path) {
 
 void check_distinct_files(const std::vector<std::string>& paths) {
     // Compared as the files they name: "d/./y.png", "d/y.png" and a link to it are one file.
-    std::vector<std::pair<std::string, std::string>> seen;  // (file, path as given)
+    std::unordered_map<std::string, const std::string*> seen;  // file -> the path as given
     for (const std::string& path : paths) {
         std::error_code ec;
         const fs::path absolute = fs::absolute(followed_links(path), ec);
         std::string file = fs::weakly_canonical(absolute, ec).string();
         if (ec) file = absolute.lexically_normal().string();
-        for (const auto& [other_file, other_path] : seen)
-            if (other_file == file)
-                throw UsageError("--out " + path + ": two outputs would write the same file" +
-                                 (other_path == path ? std::string() : " (also written as " + other_path + ")"));
-        seen.emplace_back(file, path);
+        const auto [at, added] = seen.emplace(std::move(file), &path);
+        if (!added)
+            throw UsageError("--out " + path + ": two outputs would write the same file" +
+                             (*at->second == path ? std::string() : " (also written as " + *at->second + ")"));
     }
 }
 

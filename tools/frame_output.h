@@ -13,6 +13,7 @@
 #include "scenes/image_files/image_output.h"
 #include "scenes/scene.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,14 @@ struct OutputOptions {
 // through the OpenImageIO module.
 bool is_output_extension(const std::string& path);
 bool is_display_referred(const std::string& path);
+// Every format but PNG is written through the OpenImageIO module (oiio_module.h).
+bool needs_oiio_module(const std::string& path);
+
+// The capDate of EXR output: with SOURCE_DATE_EPOCH set (seconds since 1970-01-01 UTC, the
+// variable reproducible-builds tools honour) that time, so that two renders of one frame are the
+// same bytes; without it none (OpenImageIO writes the time of writing). A UsageError for a value
+// that is not a whole number of seconds >= 0.
+std::optional<std::string> source_date_epoch_time();
 
 // The colour a display-referred file shows: exposure and tone curve applied to the straight colour.
 Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputOptions& output);

@@ -24,7 +24,8 @@ std::string aov_list_text() {
 
 }  // namespace
 
-FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height) {
+FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height,
+                         const EnvironmentFile* environment) {
     for (const std::string& name : aovs)
         if (name != "all" &&
             std::find(standard_aov_names().begin(), standard_aov_names().end(), name) == standard_aov_names().end())
@@ -48,7 +49,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     ModelRenderOptions options;
     if (!a.env.empty()) {
         source.environment = std::make_unique<pbr::PrefilteredEnvironment>(
-            pbr::prefilter_environment(bounded_environment(read_environment(a.env))));
+            pbr::prefilter_environment(bounded_environment(
+                environment ? read_environment(*environment) : read_environment(a.env))));
         options.environment = source.environment.get();
     }
     options.environment_intensity = a.env_intensity;
@@ -73,8 +75,10 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height), &used);
     // After the flags were found usable, so that a usage error stays the only line on stderr.
     for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
-    if (a.camera.print_camera)
+    if (a.camera.print_camera) {
         std::cout << (gltf_camera >= 0 ? "--camera " + std::to_string(gltf_camera) : camera_flags_text(used)) << "\n";
+        check_standard_output();  // before rendering: the camera was asked for
+    }
     // Orbit about what the camera looks at: the --target, else the model's centre.
     const glm::vec3 pivot = a.camera.target.empty() ? sphere.centre : parse_vec3("--target", a.camera.target);
     scene->set_view(view, pivot);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "pipeline/techniques/pbr/environment.h"
+#include "scenes/model_environment.h"
 #include "scenes/scene.h"
 #include "tools/commands.h"
 
@@ -27,8 +28,10 @@ struct FrameSource {
 // The model file a.model as a ModelScene: loaded and prepared once, rendered per frame from the
 // chosen view, orbiting with time. Without a.size, width and height become the file camera's
 // shape at the default height. Throws UsageError for flags that do not fit the model and
-// rk::ModelError for a file that cannot be read.
-FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height);
+// rk::ModelError for a file that cannot be read. `environment` is the --env file opened already
+// (render opens it first, to count it in the memory check); null: a.env is opened here.
+FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height,
+                         const EnvironmentFile* environment = nullptr);
 
 // The built-in scene a.scene. Throws UsageError for an unknown scene or camera flags.
 FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& aovs, int width, int height);

@@ -57,17 +57,28 @@ std::uint64_t frame_bytes(int width, int height, int aov_channels, bool exr) {
     return pixels * (render + 2 * writer) + slack;
 }
 
+std::uint64_t address_space_left() {
+    rlimit as{};
+    if (::getrlimit(RLIMIT_AS, &as) != 0 || as.rlim_cur == RLIM_INFINITY) return 0;
+    const std::uint64_t mapped = mapped_bytes();
+    return as.rlim_cur > mapped ? as.rlim_cur - mapped : 1;  // 1: none left (0 means no limit)
+}
+
 std::uint64_t available_bytes() {
     std::uint64_t best = meminfo_available();
     const std::uint64_t max = read_number("/sys/fs/cgroup/memory.max");
     const std::uint64_t current = read_number("/sys/fs/cgroup/memory.current");
     if (max != unknown && current != unknown) best = std::min(best, max > current ? max - current : 0);
-    rlimit as{};
-    if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
-        const std::uint64_t mapped = mapped_bytes();
-        best = std::min<std::uint64_t>(best, as.rlim_cur > mapped ? as.rlim_cur - mapped : 0);
-    }
+    if (const std::uint64_t left = address_space_left()) best = std::min(best, left);
     return best == unknown ? 0 : best;
+}
+
+void check_module_fits(const std::string& path, const std::string& what, std::uint64_t left) {
+    if (left == 0 || left >= oiio_module_address_space) return;
+    const auto mib = [](std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; };
+    throw std::runtime_error(path + ": " + what + " needs the OpenImageIO module, which maps about " +
+                             mib(oiio_module_address_space) + " of address space, but the memory limit (ulimit -v) leaves " +
+                             mib(left));
 }
 
 void check_fits(const std::string& size_text, std::uint64_t needed, std::uint64_t available) {

@@ -18,6 +18,19 @@ std::uint64_t frame_bytes(int width, int height, int aov_channels, bool exr);
 // limit (RLIMIT_AS, `ulimit -v`) minus what is mapped already. 0 if none is known.
 std::uint64_t available_bytes();
 
+// The address space the OpenImageIO module maps when it is loaded: its libraries (OpenImageIO
+// and the 260 it links: OpenVDB, GDAL, ICU's data, codecs) take 0.43 GiB on Debian 12
+// (docs/robustness.md), so 0.5 GiB with a margin. Under an address-space limit (`ulimit -v`)
+// with less left, dlopen fails to map a library — or a library's initialiser crashes.
+inline constexpr std::uint64_t oiio_module_address_space = 512ull << 20;
+
+// RLIMIT_AS minus what is mapped already; 0 if there is no such limit.
+std::uint64_t address_space_left();
+
+// Throws std::runtime_error "<path>: <what> needs the OpenImageIO module, which maps about 512 MiB
+// ..." when an address-space limit leaves less than oiio_module_address_space.
+void check_module_fits(const std::string& path, const std::string& what, std::uint64_t left);
+
 // Throws std::runtime_error "--size WxH: the frame needs about N GiB of memory, but only M GiB
 // are available" when `needed` exceeds `available` (0 = unknown: no check).
 void check_fits(const std::string& size_text, std::uint64_t needed, std::uint64_t available);

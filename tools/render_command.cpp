@@ -1,5 +1,6 @@
 // rasterkit render: one frame or a sequence, of a built-in scene or a model file.
 #include "scenes/image_files/image_output.h"
+#include "scenes/image_files/oiio_module.h"
 #include "scenes/model.h"
 #include "scenes/model_environment.h"
 #include "scenes/model_scene.h"
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <iostream>
 
 namespace rk::cli {
@@ -89,6 +91,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
     const bool any_exr =
         std::any_of(a.outputs.begin(), a.outputs.end(), [](const std::string& p) { return has_extension(p, ".exr"); });
     if (a.half && !any_exr) throw UsageError("--half applies to .exr output only (PNG is always 8-bit)");
+    if (!a.exr_compression.empty() && !any_exr)
+        throw UsageError("--exr-compression applies to .exr output only (the other formats have their own)");
     if (!is_model && (!a.env.empty() || a.env_rotation != 0.0f || a.env_intensity != 1.0f))
         throw UsageError(
             "--env, --env-rotation and --env-intensity light a --model (a built-in scene has its own lights)");
@@ -242,7 +246,8 @@ void run_render(const RenderArgs& a) {
     OutputOptions output;
     output.tone_map = tone_map_named(a.tonemap.empty() ? (is_model ? "khronos-neutral" : "none") : a.tonemap);
     output.exposure_ev = a.exposure;
-    output.exr.compression = a.exr_compression;
+    output.exr.compression = a.exr_compression.empty() ? "zip" : a.exr_compression;
+    output.exr.date_time = source_date_epoch_time();
     output.straight_alpha = !a.background.empty() && parse_background(a.background).a < 1.0f;
 
     int width = default_height, height = default_height;
@@ -256,7 +261,33 @@ void run_render(const RenderArgs& a) {
     };
     // A missing output folder is found before the model is even loaded.
     for (const std::string& p : paths_of(frames.front())) check_output_path(p);
-    check_distinct_files(planned_files(paths_of(frames.front()), aovs));
+    // Every frame's files, before the first frame renders: f_#.png and f_##.png name one file
+    // only from frame 10 on, and frame 11's x#.png is frame 1's x1#.png.
+    {
+        std::vector<std::string> files;
+        for (const int n : frames)
+            for (std::string& f : planned_files(paths_of(n), aovs)) files.push_back(std::move(f));
+        check_distinct_files(files);
+    }
+    // The OpenImageIO module, when a file needs it, is loaded before anything is rendered: a
+    // module that cannot be loaded (or not mapped, under a memory limit) costs no render, and
+    // the memory check below sees what it maps.
+    {
+        std::vector<std::pair<std::string, std::string>> users;  // (file, what it needs the module for)
+        for (const std::string& p : a.outputs)
+            if (needs_oiio_module(p))
+                users.emplace_back(p, has_extension(p, ".exr") ? "writing EXR"
+                                                                : "writing " + std::filesystem::path(p).extension().string());
+        if (is_model && !a.env.empty())
+            users.emplace_back(a.env, "reading " + std::filesystem::path(a.env).extension().string());
+        if (!users.empty()) {
+            check_module_fits(users.front().first, users.front().second, address_space_left());
+            oiio_module(users.front().first, users.front().second);
+        }
+    }
+    // The environment's header, before it is decoded: its size counts in the memory check.
+    std::optional<EnvironmentFile> environment;
+    if (is_model && !a.env.empty()) environment = open_environment(a.env);
 
     // Before loading or allocating anything: a frame that cannot fit is refused, not killed.
     {
@@ -271,10 +302,16 @@ void run_render(const RenderArgs& a) {
             samples > 1 ? std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
                               (20u + (aov_channels > 0 ? 48u : 0u))
                         : 0u;
-        check_fits(std::to_string(width) + "x" + std::to_string(height),
-                   frame_bytes(width, height, aov_channels, exr) + ms_bytes, available_bytes());
+        std::string what = std::to_string(width) + "x" + std::to_string(height);
+        if (environment)
+            what += " with --env " + a.env + " (" + std::to_string(environment->header.width) + "x" +
+                    std::to_string(environment->header.height) + ")";
+        check_fits(what,
+                   frame_bytes(width, height, aov_channels, exr) + ms_bytes +
+                       (environment ? environment->decoding_bytes() : 0u),
+                   available_bytes());
     }
-    const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, aovs, width, height);
+    const FrameSource source = is_model ? model_source(a, aovs, width, height, environment ? &*environment : nullptr) : scene_source(a, aovs, width, height);
 
     ProgressBar progress(int(frames.size()));
     for (std::size_t k = 0; k < frames.size(); ++k) {

@@ -17,6 +17,13 @@
 //         pixels per 1.5 bytes, and stb fills the whole logical screen however small the first
 //         frame is:  w·h ≤ 2731 · bytes.
 //   BMP   stb reads uncompressed rows of at least 1 bit per pixel:  w·h ≤ 8 · bytes.
+//   HDR   Radiance RGBE: a scanline is flat (4 bytes per pixel) or run-length coded per
+//         component, where a run of at most 127 equal bytes takes 2 bytes: 4 · 2 bytes per 127
+//         pixels (OpenImageIO's reader knows no older run coding):  w·h ≤ 16 · bytes.
+//   EXR   the codec that compresses most is DWAA/DWAB's: one half-float DC value (2 bytes) per
+//         8 × 8 block of a channel, deflated (≤ 1032:1, as PNG), the AC coefficients of a flat
+//         block costing less (ZIP: 2 bytes per pixel deflated; RLE, PIZ, B44 compress less):
+//         w·h ≤ 64 · 1032 / 2 · bytes = 33024 · bytes.
 #pragma once
 
 #include <cstddef>
@@ -24,7 +31,7 @@
 
 namespace rk {
 
-enum class EncodedFormat : std::uint8_t { png, jpeg, gif, bmp };
+enum class EncodedFormat : std::uint8_t { png, jpeg, gif, bmp, hdr, exr };
 
 // The most pixels a `format` file of `bytes` bytes can encode (see above).
 constexpr std::uint64_t max_encodable_pixels(EncodedFormat format, std::size_t bytes) {
@@ -34,6 +41,8 @@ constexpr std::uint64_t max_encodable_pixels(EncodedFormat format, std::size_t b
         case EncodedFormat::jpeg: return 64u * 8u * n;
         case EncodedFormat::gif: return 2731u * n;
         case EncodedFormat::bmp: return 8u * n;
+        case EncodedFormat::hdr: return 16u * n;
+        case EncodedFormat::exr: return 33024u * n;
     }
     return 0;
 }

@@ -134,7 +134,8 @@ std::vector<std::uint8_t> encode_exr(const std::string& path, const Image2D<glm:
                            pixels.data(),
                            options.compression.c_str(),
                            options.world_to_camera ? &(*options.world_to_camera)[0][0] : nullptr,
-                           options.world_to_ndc ? &(*options.world_to_ndc)[0][0] : nullptr};
+                           options.world_to_ndc ? &(*options.world_to_ndc)[0][0] : nullptr,
+                           options.date_time ? options.date_time->c_str() : nullptr};
     std::vector<std::uint8_t> bytes;
     RkByteSink sink{&bytes, append_bytes};
     char error[512] = "";
@@ -175,6 +176,20 @@ std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Imag
     if (!oiio.encode_image(&image, name.c_str(), &sink, error, sizeof error))
         throw std::runtime_error(path + ": cannot write: " + error);
     return out;
+}
+
+bool read_float_image_header(const std::string& path, std::span<const std::uint8_t> encoded, ImageHeader& out,
+                             std::string& error) {
+    const RkOiioModule& oiio = oiio_module(path, "reading " + std::filesystem::path(path).extension().string());
+    const std::string name = "memory" + lower(std::filesystem::path(path).extension().string());
+    RkImageHeader header{};
+    char message[512] = "";
+    if (!oiio.read_header(encoded.data(), encoded.size(), name.c_str(), &header, message, sizeof message)) {
+        error = message;
+        return false;
+    }
+    out = ImageHeader{header.width, header.height, header.channels};
+    return true;
 }
 
 bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,

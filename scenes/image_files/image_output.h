@@ -36,11 +36,13 @@ std::vector<std::uint8_t> encode_png_gray(const Image2D<float>& channel, float l
 // attachment is passed as {"Z", &depth}: the raw depth-buffer value, as GL stores it. `half`
 // stores every channel but Z as half float. `path` is named in errors (a missing module, a
 // channel of another size).
-// EXR compression (zip by default, as before) and the standard camera attributes worldToCamera
-// and worldToNDC (glm matrices; their memory layout is Imath's M44f for the same transform).
+// EXR compression (zip by default, as before), the standard camera attributes worldToCamera
+// and worldToNDC (glm matrices; their memory layout is Imath's M44f for the same transform) and
+// the capDate attribute ("YYYY:MM:DD HH:MM:SS"; without it, the time of writing).
 struct ExrOptions {
     std::string compression = "zip";  // zip, piz, dwaa, none
     std::optional<glm::mat4> world_to_camera, world_to_ndc;
+    std::optional<std::string> date_time;
 };
 std::vector<std::uint8_t> encode_exr(const std::string& path, const Image2D<glm::vec4>* color,
                                      std::span<const ExrChannel> extra = {}, bool half = false,
@@ -55,6 +57,14 @@ std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Imag
 // values that are not finite).
 bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,
                       std::string& error);
+
+// What such a file's header declares, read without decoding its pixels (so that its size can be
+// checked first). False with a one-line reason.
+struct ImageHeader {
+    int width = 0, height = 0, channels = 0;
+};
+bool read_float_image_header(const std::string& path, std::span<const std::uint8_t> encoded, ImageHeader& out,
+                             std::string& error);
 
 void write_png(const std::string& path, const Image2D<glm::vec4>& color);
 void write_png_gray(const std::string& path, const Image2D<float>& channel, float lo = 0.0f, float hi = 1.0f);

@@ -42,6 +42,12 @@ Loaded load() {
         if (!handle) {
             const char* why = ::dlerror();
             result.failure = why ? why : place.string() + ": dlopen failed";
+            // The loader's words for an mmap(2) refused under a memory limit (ulimit -v).
+            if (result.failure.find("failed to map segment") != std::string::npos ||
+                result.failure.find("cannot allocate memory") != std::string::npos ||
+                result.failure.find("Cannot allocate memory") != std::string::npos)
+                result.failure += " (out of memory: the module and its libraries need more address space than "
+                                  "the memory limit leaves)";
             return result;
         }
         using Entry = const RkOiioModule* (*)();

@@ -16,7 +16,7 @@
 
 extern "C" {
 
-inline constexpr int rk_oiio_abi_version = 2;
+inline constexpr int rk_oiio_abi_version = 3;
 
 // Where encoded bytes go; append returns 0 when it could not store them (out of memory).
 struct RkByteSink {
@@ -41,6 +41,12 @@ struct RkExrImage {
     const char* compression;         // "zip", "piz", "dwaa", "none"
     const float* world_to_camera;    // 16 floats (Imath's M44f layout = glm's) or null
     const float* world_to_ndc;       // 16 floats or null
+    const char* date_time;           // "YYYY:MM:DD HH:MM:SS" for the capDate attribute, or null: now
+};
+
+// What an image file's header declares.
+struct RkImageHeader {
+    int width, height, channels;
 };
 
 // Where decoded float pixels go: allocate returns width·height·4 floats (RGBA), or null.
@@ -67,6 +73,9 @@ struct RkOiioModule {
     // As decode_rgba8, to linear float RGBA as stored (HDR, EXR: radiance values; alpha 1 if none).
     int (*decode_rgba_float)(const unsigned char* data, std::size_t size, const char* name, int max_side,
                              RkFloatSink* sink, char* error, std::size_t error_size);
+    // Reads only the header of an image held in memory (`name` picks the reader, as above).
+    int (*read_header)(const unsigned char* data, std::size_t size, const char* name, RkImageHeader* header,
+                       char* error, std::size_t error_size);
     // `name` ("memory.jpg", "memory.tif", "memory.hdr") picks the writer.
     int (*encode_image)(const RkPlainImage* image, const char* name, RkByteSink* sink, char* error,
                         std::size_t error_size);

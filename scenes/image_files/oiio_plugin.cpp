@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -40,6 +41,9 @@ int encode_exr(const RkExrImage* image, RkByteSink* sink, char* error, std::size
         // matrix attribute OpenImageIO writes as given.
         if (image->world_to_camera) spec.attribute("worldtocamera", OIIO::TypeMatrix44, image->world_to_camera);
         if (image->world_to_ndc) spec.attribute("worldToNDC", OIIO::TypeMatrix44, image->world_to_ndc);
+        // OpenImageIO writes its DateTime as the EXR attribute capDate (the time of writing when
+        // none is given): a fixed one makes the file's bytes depend on the image alone.
+        if (image->date_time) spec.attribute("DateTime", image->date_time);
 
         std::vector<unsigned char> bytes;
         OIIO::Filesystem::IOVecOutput proxy(bytes);
@@ -76,6 +80,38 @@ int alpha_channel_of(const OIIO::ImageSpec& spec) {
     return -1;
 }
 
+// A reader of the image `reader` holds (`name`'s extension picks the format); null with
+// OIIO::geterror() set if it cannot be opened. Opening reads the header only.
+std::unique_ptr<OIIO::ImageInput> open_in_memory(OIIO::Filesystem::IOMemReader& reader, const char* name,
+                                                 bool straight_alpha) {
+    // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
+    // "oiio:ioproxy" attribute is honoured either way.)
+    OIIO::ImageSpec config;
+    if (straight_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
+    OIIO::Filesystem::IOProxy* proxy = &reader;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    return OIIO::ImageInput::open(name, &config);
+}
+
+int read_header(const unsigned char* data, std::size_t size, const char* name, RkImageHeader* header, char* error,
+                std::size_t error_size) {
+    try {
+        OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
+        auto in = open_in_memory(reader, name, false);
+        if (!in) {
+            set_error(error, error_size, OIIO::geterror());
+            return 0;
+        }
+        const OIIO::ImageSpec& spec = in->spec();
+        *header = RkImageHeader{spec.width, spec.height, spec.nchannels};
+        in->close();
+        return 1;
+    } catch (const std::exception& e) {
+        set_error(error, error_size, e.what());
+        return 0;
+    }
+}
+
 // Decodes an image held in memory to RGBA of T (unsigned char: the values as encoded, sRGB; float:
 // linear), through the sink's allocate. Grey is spread to RGB; a missing alpha is opaque. With
 // `straight_alpha` OpenImageIO is told not to premultiply (textures hold straight alpha).
@@ -84,13 +120,7 @@ int decode_rgba(const unsigned char* data, std::size_t size, const char* name, i
                 bool straight_alpha, char* error, std::size_t error_size) {
     try {
         OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
-        // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
-        // "oiio:ioproxy" attribute is honoured either way.)
-        OIIO::ImageSpec config;
-        if (straight_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
-        OIIO::Filesystem::IOProxy* proxy = &reader;
-        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-        auto in = OIIO::ImageInput::open(name, &config);
+        auto in = open_in_memory(reader, name, straight_alpha);
         if (!in) {
             set_error(error, error_size, OIIO::geterror());
             return 0;
@@ -178,7 +208,7 @@ int encode_image(const RkPlainImage* image, const char* name, RkByteSink* sink, 
     }
 }
 
-const RkOiioModule module{rk_oiio_abi_version, encode_exr, decode_rgba8, decode_rgba_float, encode_image};
+const RkOiioModule module{rk_oiio_abi_version, encode_exr, decode_rgba8, decode_rgba_float, read_header, encode_image};
 
 }  // namespace
 

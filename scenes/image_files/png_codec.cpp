@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <optional>
+#include <string>
 
 // stb_image: only the formats it is used for, only from memory, with its own size limit set to
 // the one rasterkit accepts (stb checks it before allocating).
@@ -56,18 +58,21 @@ bool starts_with(std::span<const std::uint8_t> b, std::initializer_list<std::uin
 // bytes — before it reads the data, so a 50-byte file declaring a 1.9 GB chunk costs a 2 GB
 // allocation (5 to 24 s under AddressSanitizer; found by fuzz_image). A chunk is its 4-byte
 // length, 4-byte type, the data and a 4-byte CRC (PNG §5.3): every chunk up to IEND must fit
-// in the file, or stb fails anyway once it runs out of data. Returns the first chunk's
-// declared length that does not fit, or 0.
-std::size_t png_chunk_past_end(std::span<const std::uint8_t> b) {
+// in the file, or stb fails anyway once it runs out of data — reading zeros past the end as a
+// chunk of type 0, "unknown PNG chunk type", which blames the file's content for its being cut
+// short. Returns why the chunks do not fit the file, or nothing.
+std::optional<std::string> png_chunks_problem(std::span<const std::uint8_t> b) {
     std::size_t i = 8;  // after the signature
     while (i + 8 <= b.size()) {
         const std::size_t length = std::size_t(b[i]) << 24 | std::size_t(b[i + 1]) << 16 |
                                    std::size_t(b[i + 2]) << 8 | std::size_t(b[i + 3]);
-        if (length > b.size() - i - 8) return std::max<std::size_t>(length, 1);
-        if (b[i + 4] == 'I' && b[i + 5] == 'E' && b[i + 6] == 'N' && b[i + 7] == 'D') return 0;
+        if (length > b.size() - i - 8)
+            return "a chunk declares " + std::to_string(std::max<std::size_t>(length, 1)) +
+                   " bytes, more than the file holds";
+        if (b[i + 4] == 'I' && b[i + 5] == 'E' && b[i + 6] == 'N' && b[i + 7] == 'D') return std::nullopt;
         i += 12 + length;
     }
-    return 0;  // truncated within a chunk header: stb reports it
+    return std::string("the file ends before its IEND chunk: it is truncated");
 }
 
 // stb_image appends each IDAT chunk to its buffer with memcpy; for an empty first IDAT that is
@@ -75,7 +80,7 @@ std::size_t png_chunk_past_end(std::span<const std::uint8_t> b) {
 // UBSan, stb_image.h:1663). An empty IDAT adds nothing (PNG §10.1: the compressed stream is the
 // concatenation of all IDAT chunks' data), so such chunks are left out of a copy of the file that
 // stb reads instead. Returns false, leaving `out` alone, when the file has none. Runs after
-// png_chunk_past_end, so every chunk up to IEND lies within the file.
+// png_chunks_problem, so every chunk up to IEND lies within the file.
 bool drop_empty_idat(std::span<const std::uint8_t> b, std::vector<std::uint8_t>& out) {
     const auto length_at = [&](std::size_t i) {
         return std::size_t(b[i]) << 24 | std::size_t(b[i + 1]) << 16 | std::size_t(b[i + 2]) << 8 | std::size_t(b[i + 3]);
@@ -117,9 +122,8 @@ bool decode_with_stb(std::span<const std::uint8_t> encoded, DecodedImage& out, s
         return false;
     }
     if (starts_with(encoded, {0x89, 'P'})) {
-        if (const std::size_t length = png_chunk_past_end(encoded)) {
-            error = "cannot decode the image: Corrupt PNG (a chunk declares " + std::to_string(length) +
-                    " bytes, more than the file holds)";
+        if (const std::optional<std::string> problem = png_chunks_problem(encoded)) {
+            error = "cannot decode the image: Corrupt PNG (" + *problem + ")";
             return false;
         }
     }

@@ -1,12 +1,10 @@
 #include "scenes/image_files/texture_decoding.h"
 
+#include "scenes/image_files/input_file.h"
 #include "scenes/image_files/jpeg_codec.h"
 #include "scenes/image_files/oiio_module.h"
 
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <new>
 #include <stdexcept>
 
@@ -57,15 +55,9 @@ bool decode_image_rgba8(std::span<const std::uint8_t> encoded, DecodedImage& out
 }
 
 bool read_image_file_rgba8(const std::string& path, DecodedImage& out, std::string& error) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-        error = "file not found";
-        return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (!in && !in.eof()) {
-        error = "read error";
+    std::vector<std::uint8_t> bytes;
+    if (const std::optional<std::string> why = read_input_file(path, bytes)) {
+        error = *why == "no such file" ? "file not found" : *why;
         return false;
     }
     if (stb_reads(bytes)) return decode_with_stb(bytes, out, error);

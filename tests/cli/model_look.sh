@@ -50,7 +50,7 @@ render_ok "--env-rotation 90" --env "$L/env.hdr" --env-rotation 90 --out "$L/env
 check "--env-rotation turns the light" files_differ "$L/env90.png" "$L/env.png"
 render_ok "--env-intensity 0.25" --env-intensity 0.25 --out "$L/dim.png"
 check "--env-intensity 0.25 is darker" brighter "$L/neutral.png" "$L/dim.png"
-expect_error 1 "no-such.hdr: cannot open the environment file" "missing environment" \
+expect_error 1 "no-such.hdr: no such file" "missing environment" \
   render --model "$M" --env "$SCRATCH/no-such.hdr" --out "$O"
 printf 'not an image' >"$SCRATCH/junk.hdr"
 expect_error 1 "junk.hdr: not a usable environment image" "junk environment" \
