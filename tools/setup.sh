@@ -11,6 +11,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   clang-14 libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of the fuzz targets (tests/fuzz)
   hyperfine                     # start-up and write timings (docs/robustness.md)
+  parallel                      # tools/render-farm.sh (GNU parallel), and its test
 )
 missing=()
 for p in "${packages[@]}"; do
