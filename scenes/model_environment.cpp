@@ -55,10 +55,9 @@ EnvironmentFile environment_from_bytes(const std::string& path, std::vector<std:
     const std::uint64_t pixels = std::uint64_t(h.width) * std::uint64_t(h.height);
     if (const std::optional<EncodedFormat> format = bounded_format(path);
         format && pixels > max_encodable_pixels(*format, file.bytes.size()))
-        throw environment_error(path, "not a usable environment image: its header declares " +
-                                          std::to_string(h.width) + "x" + std::to_string(h.height) +
-                                          " pixels, more than a file of " + std::to_string(file.bytes.size()) +
-                                          " bytes can hold");
+        throw environment_error(path, "not a usable environment image: its header declares " + std::to_string(h.width) +
+                                          "x" + std::to_string(h.height) + " pixels, more than a file of " +
+                                          std::to_string(file.bytes.size()) + " bytes can hold");
     return file;
 }
 

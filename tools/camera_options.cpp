@@ -67,12 +67,11 @@ void check_orbit_values(const CameraFlags& f) {
 // direction, eye = target).
 void check_orbit_distance(const CameraFlags& f, const Camera& c, float d) {
     if (!f.distance && !f.zoom) return;
-    if (c.problem().empty() && std::isfinite(c.near_plane) && std::isfinite(c.far_plane) && c.near_plane > 0.0f)
-        return;
-    const std::string flag = f.distance ? "--distance " + format_number(*f.distance) : "--zoom " + format_number(*f.zoom);
+    if (c.problem().empty() && std::isfinite(c.near_plane) && std::isfinite(c.far_plane) && c.near_plane > 0.0f) return;
+    const std::string flag =
+        f.distance ? "--distance " + format_number(*f.distance) : "--zoom " + format_number(*f.zoom);
     throw UsageError(flag + ": the eye would be " + format_number(d) + " from the target, " +
-                     (d > glm::length(c.target) + 1.0f ? "too far" : "too close") +
-                     " to render in float precision");
+                     (d > glm::length(c.target) + 1.0f ? "too far" : "too close") + " to render in float precision");
 }
 
 std::string camera_list(const Model& model) {

@@ -48,9 +48,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     FrameSource source;
     ModelRenderOptions options;
     if (!a.env.empty()) {
-        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(
-            pbr::prefilter_environment(bounded_environment(
-                environment ? read_environment(*environment) : read_environment(a.env))));
+        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(pbr::prefilter_environment(
+            bounded_environment(environment ? read_environment(*environment) : read_environment(a.env))));
         options.environment = source.environment.get();
     }
     options.environment_intensity = a.env_intensity;

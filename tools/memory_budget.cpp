@@ -77,8 +77,8 @@ void check_module_fits(const std::string& path, const std::string& what, std::ui
     if (left == 0 || left >= oiio_module_address_space) return;
     const auto mib = [](std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; };
     throw std::runtime_error(path + ": " + what + " needs the OpenImageIO module, which maps about " +
-                             mib(oiio_module_address_space) + " of address space, but the memory limit (ulimit -v) leaves " +
-                             mib(left));
+                             mib(oiio_module_address_space) +
+                             " of address space, but the memory limit (ulimit -v) leaves " + mib(left));
 }
 
 void check_fits(const std::string& size_text, std::uint64_t needed, std::uint64_t available) {

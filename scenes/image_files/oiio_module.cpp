@@ -46,8 +46,9 @@ Loaded load() {
             if (result.failure.find("failed to map segment") != std::string::npos ||
                 result.failure.find("cannot allocate memory") != std::string::npos ||
                 result.failure.find("Cannot allocate memory") != std::string::npos)
-                result.failure += " (out of memory: the module and its libraries need more address space than "
-                                  "the memory limit leaves)";
+                result.failure +=
+                    " (out of memory: the module and its libraries need more address space than "
+                    "the memory limit leaves)";
             return result;
         }
         using Entry = const RkOiioModule* (*)();

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -80,36 +79,40 @@ int alpha_channel_of(const OIIO::ImageSpec& spec) {
     return -1;
 }
 
-// A reader of the image `reader` holds (`name`'s extension picks the format); null with
-// OIIO::geterror() set if it cannot be opened. Opening reads the header only.
-std::unique_ptr<OIIO::ImageInput> open_in_memory(OIIO::Filesystem::IOMemReader& reader, const char* name,
-                                                 bool straight_alpha) {
-    // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
-    // "oiio:ioproxy" attribute is honoured either way.)
-    OIIO::ImageSpec config;
-    if (straight_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
-    OIIO::Filesystem::IOProxy* proxy = &reader;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    return OIIO::ImageInput::open(name, &config);
-}
-
-int read_header(const unsigned char* data, std::size_t size, const char* name, RkImageHeader* header, char* error,
-                std::size_t error_size) {
+// Opens the image held in memory (`name`'s extension picks the format; opening reads the
+// header only) and returns use(reader), or 0 with a message in `error` if it cannot be opened
+// or `use` throws.
+template <class Use>
+int with_image_in_memory(const unsigned char* data, std::size_t size, const char* name, bool straight_alpha,
+                         char* error, std::size_t error_size, Use&& use) {
     try {
         OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
-        auto in = open_in_memory(reader, name, false);
+        // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
+        // "oiio:ioproxy" attribute is honoured either way.)
+        OIIO::ImageSpec config;
+        if (straight_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
+        OIIO::Filesystem::IOProxy* proxy = &reader;
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        auto in = OIIO::ImageInput::open(name, &config);
         if (!in) {
             set_error(error, error_size, OIIO::geterror());
             return 0;
         }
-        const OIIO::ImageSpec& spec = in->spec();
-        *header = RkImageHeader{spec.width, spec.height, spec.nchannels};
-        in->close();
-        return 1;
+        return use(*in);
     } catch (const std::exception& e) {
         set_error(error, error_size, e.what());
         return 0;
     }
+}
+
+int read_header(const unsigned char* data, std::size_t size, const char* name, RkImageHeader* header, char* error,
+                std::size_t error_size) {
+    return with_image_in_memory(data, size, name, false, error, error_size, [&](OIIO::ImageInput& in) {
+        const OIIO::ImageSpec& spec = in.spec();
+        *header = RkImageHeader{spec.width, spec.height, spec.nchannels};
+        in.close();
+        return 1;
+    });
 }
 
 // Decodes an image held in memory to RGBA of T (unsigned char: the values as encoded, sRGB; float:
@@ -118,13 +121,8 @@ int read_header(const unsigned char* data, std::size_t size, const char* name, R
 template <class T, class Sink>
 int decode_rgba(const unsigned char* data, std::size_t size, const char* name, int max_side, Sink* sink,
                 bool straight_alpha, char* error, std::size_t error_size) {
-    try {
-        OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
-        auto in = open_in_memory(reader, name, straight_alpha);
-        if (!in) {
-            set_error(error, error_size, OIIO::geterror());
-            return 0;
-        }
+    return with_image_in_memory(data, size, name, straight_alpha, error, error_size, [&](OIIO::ImageInput& image) {
+        OIIO::ImageInput* in = &image;
         const OIIO::ImageSpec spec = in->spec();
         if (spec.width <= 0 || spec.height <= 0 || spec.width > max_side || spec.height > max_side ||
             spec.nchannels <= 0 || spec.nchannels > 64) {
@@ -158,10 +156,7 @@ int decode_rgba(const unsigned char* data, std::size_t size, const char* name, i
             dst[3] = alpha >= 0 ? src[alpha] : opaque;
         }
         return 1;
-    } catch (const std::exception& e) {
-        set_error(error, error_size, e.what());
-        return 0;
-    }
+    });
 }
 
 int decode_rgba8(const unsigned char* data, std::size_t size, const char* name, int max_side, RkPixelSink* sink,
