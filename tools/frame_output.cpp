@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace rk::cli {
 
@@ -303,12 +304,37 @@ void check_output_path(const std::string& path) {
 
 void check_distinct_files(const std::vector<std::string>& paths) {
     // Compared as the files they name: "d/./y.png", "d/y.png" and a link to it are one file.
+    // A sequence has many names (300000 for 100000 frames with an AOV, all checked before its
+    // first frame) in a few folders: each folder is made canonical and listed once, and only a
+    // name that the listing shows to be a symbolic link is followed.
+    struct Folder {
+        std::string canonical;
+        std::unordered_set<std::string> links;  // names of the symbolic links in it
+    };
+    std::unordered_map<std::string, Folder> folders;           // folder as given -> what it is
     std::unordered_map<std::string, const std::string*> seen;  // file -> the path as given
     for (const std::string& path : paths) {
         std::error_code ec;
-        const fs::path absolute = fs::absolute(followed_links(path), ec);
-        std::string file = fs::weakly_canonical(absolute, ec).string();
-        if (ec) file = absolute.lexically_normal().string();
+        const std::size_t slash = path.find_last_of('/');
+        const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+        const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+        auto [at_folder, new_folder] = folders.try_emplace(dir);
+        Folder& folder = at_folder->second;
+        if (new_folder) {
+            const fs::path absolute = fs::absolute(dir, ec);
+            folder.canonical = fs::weakly_canonical(absolute, ec).string();
+            if (ec) folder.canonical = absolute.lexically_normal().string();
+            for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+                if (it->is_symlink(ec)) folder.links.insert(it->path().filename().string());
+        }
+        std::string file;
+        if (name.empty() || name == "." || name == ".." || folder.links.count(name)) {
+            const fs::path followed = fs::absolute(followed_links(path), ec);
+            file = fs::weakly_canonical(followed, ec).string();
+            if (ec) file = followed.lexically_normal().string();
+        } else {
+            file = folder.canonical + (folder.canonical.ends_with('/') ? "" : "/") + name;
+        }
         const auto [at, added] = seen.emplace(std::move(file), &path);
         if (!added)
             throw UsageError("--out " + path + ": two outputs would write the same file" +

@@ -137,6 +137,46 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The OpenImageIO module, when an output or --env needs it, is loaded before anything is
+// rendered: a module that cannot be loaded (or not mapped, under a memory limit) costs no
+// render, and the memory check that follows sees what it maps.
+void load_oiio_module_first(const RenderArgs& a, bool is_model) {
+    std::vector<std::pair<std::string, std::string>> users;  // (file, what it needs the module for)
+    for (const std::string& p : a.outputs)
+        if (needs_oiio_module(p))
+            users.emplace_back(p, has_extension(p, ".exr") ? "writing EXR"
+                                                            : "writing " + std::filesystem::path(p).extension().string());
+    if (is_model && !a.env.empty())
+        users.emplace_back(a.env, "reading " + std::filesystem::path(a.env).extension().string());
+    if (users.empty()) return;
+    check_module_fits(users.front().first, users.front().second, address_space_left());
+    oiio_module(users.front().first, users.front().second);
+}
+
+// What the frame (and the environment's decoding) needs, against what the process may still get.
+void check_memory(const RenderArgs& a, bool is_model, const std::vector<std::string>& aovs, int width, int height,
+                  const EnvironmentFile* environment) {
+    const bool all = std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
+    const int aov_channels = all ? 10 : 3 * static_cast<int>(aovs.size());
+    const bool exr = std::any_of(a.outputs.begin(), a.outputs.end(),
+                                 [](const std::string& p) { return has_extension(p, ".exr"); });
+    // Multisampling adds the pass's images of `samples` values per pixel: colour, depth and
+    // the three RGBA32F draw buffers of the model's AOVs (16 + 4 + 48 B per sample).
+    const int samples = is_model ? a.samples.value_or(default_model_samples) : 1;
+    const std::uint64_t ms_bytes =
+        samples > 1 ? std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
+                          (20u + (aov_channels > 0 ? 48u : 0u))
+                    : 0u;
+    std::string what = std::to_string(width) + "x" + std::to_string(height);
+    if (environment)
+        what += " with --env " + a.env + " (" + std::to_string(environment->header.width) + "x" +
+                std::to_string(environment->header.height) + ")";
+    check_fits(what,
+               frame_bytes(width, height, aov_channels, exr) + ms_bytes +
+                   (environment ? environment->decoding_bytes() : 0u),
+               available_bytes());
+}
+
 }  // namespace
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
@@ -269,49 +309,16 @@ void run_render(const RenderArgs& a) {
             for (std::string& f : planned_files(paths_of(n), aovs)) files.push_back(std::move(f));
         check_distinct_files(files);
     }
-    // The OpenImageIO module, when a file needs it, is loaded before anything is rendered: a
-    // module that cannot be loaded (or not mapped, under a memory limit) costs no render, and
-    // the memory check below sees what it maps.
-    {
-        std::vector<std::pair<std::string, std::string>> users;  // (file, what it needs the module for)
-        for (const std::string& p : a.outputs)
-            if (needs_oiio_module(p))
-                users.emplace_back(p, has_extension(p, ".exr") ? "writing EXR"
-                                                                : "writing " + std::filesystem::path(p).extension().string());
-        if (is_model && !a.env.empty())
-            users.emplace_back(a.env, "reading " + std::filesystem::path(a.env).extension().string());
-        if (!users.empty()) {
-            check_module_fits(users.front().first, users.front().second, address_space_left());
-            oiio_module(users.front().first, users.front().second);
-        }
-    }
+    load_oiio_module_first(a, is_model);
     // The environment's header, before it is decoded: its size counts in the memory check.
     std::optional<EnvironmentFile> environment;
     if (is_model && !a.env.empty()) environment = open_environment(a.env);
 
     // Before loading or allocating anything: a frame that cannot fit is refused, not killed.
-    {
-        const bool all = std::find(aovs.begin(), aovs.end(), "all") != aovs.end();
-        const int aov_channels = all ? 10 : 3 * static_cast<int>(aovs.size());
-        const bool exr = std::any_of(a.outputs.begin(), a.outputs.end(),
-                                     [](const std::string& p) { return has_extension(p, ".exr"); });
-        // Multisampling adds the pass's images of `samples` values per pixel: colour, depth and
-        // the three RGBA32F draw buffers of the model's AOVs (16 + 4 + 48 B per sample).
-        const int samples = is_model ? a.samples.value_or(default_model_samples) : 1;
-        const std::uint64_t ms_bytes =
-            samples > 1 ? std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
-                              (20u + (aov_channels > 0 ? 48u : 0u))
-                        : 0u;
-        std::string what = std::to_string(width) + "x" + std::to_string(height);
-        if (environment)
-            what += " with --env " + a.env + " (" + std::to_string(environment->header.width) + "x" +
-                    std::to_string(environment->header.height) + ")";
-        check_fits(what,
-                   frame_bytes(width, height, aov_channels, exr) + ms_bytes +
-                       (environment ? environment->decoding_bytes() : 0u),
-                   available_bytes());
-    }
-    const FrameSource source = is_model ? model_source(a, aovs, width, height, environment ? &*environment : nullptr) : scene_source(a, aovs, width, height);
+    check_memory(a, is_model, aovs, width, height, environment ? &*environment : nullptr);
+    const FrameSource source = is_model ? model_source(a, aovs, width, height, environment ? &*environment : nullptr)
+                                        : scene_source(a, aovs, width, height);
+    environment.reset();  // decoded and prefiltered: the file's bytes are not needed any more
 
     ProgressBar progress(int(frames.size()));
     for (std::size_t k = 0; k < frames.size(); ++k) {
