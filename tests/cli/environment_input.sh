@@ -40,6 +40,20 @@ expect_error 1 "$E/bomb.hdr: not a usable environment image: its header declares
 ms=$((($(date +%s%N) - start) / 1000000))
 check "the bomb is refused in under 3 s (took $ms ms)" test "$ms" -lt 3000
 
+# ---- every environment file of the fuzz corpus: the valid ones light the model, each corrupt
+# one is one line and exit 1 (under the ASan build, with LeakSanitizer checking these paths) ---
+for f in "$TESTS"/fuzz/corpus/env/*; do
+  case $(basename "$f") in
+    grad* | flat_* | gray_* | tiled.*)
+      run render --model "$M" --size 8x8 --env "$f" --out "$SCRATCH/env-ok.png"
+      expect_status 0 "a valid environment, $(basename "$f")"
+      ;;
+    *)
+      expect_error 1 "$f: " "a corrupt environment, $(basename "$f")" render --model "$M" --size 8x8 --env "$f" --out "$O"
+      ;;
+  esac
+done
+
 # ---- a texture behind a link to /dev/zero: "is not a regular file", not "file not found" ---
 mkdir -p "$SCRATCH/panel"
 cp "$MODELS/panel.obj" "$MODELS/panel.mtl" "$SCRATCH/panel/"
