@@ -483,3 +483,26 @@ TEST_CASE("declared size: the HDR and EXR bounds hold for the best-compressed re
     }
     CHECK(max_encodable_pixels(EncodedFormat::hdr, 423) == 6768);  // the 423-byte bomb declared 16384²
 }
+
+TEST_CASE("EXR header: an attribute larger than the file is refused before OpenEXR allocates it") {
+    // Found by fuzz_env (a timeout under load): a 760-byte EXR whose first attribute declares
+    // 1,677,983,744 bytes, which OpenEXR 3.1 allocates before it finds the file too short.
+    std::ifstream in(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/env/timeout-exr-attribute-1.7gb.exr",
+                     std::ios::binary);
+    const std::vector<std::uint8_t> bomb{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    REQUIRE(bomb.size() == 760);
+    ImageHeader header;
+    std::string error;
+    CHECK_FALSE(read_float_image_header("bomb.exr", bomb, header, error));
+    CHECK(error == "its header attribute 'Exif:Imompression' declares 1677983744 bytes, more than the file holds");
+    Image2D<glm::vec4> image;
+    CHECK_FALSE(read_float_image("bomb.exr", bomb, image, error));
+    CHECK(error == "its header attribute 'Exif:Imompression' declares 1677983744 bytes, more than the file holds");
+    // A whole file's header passes, and one cut inside its header is "truncated".
+    const Image2D<glm::vec4> flat(16, 8, glm::vec4(0.25f));
+    const std::vector<std::uint8_t> exr = encode_exr("flat.exr", &flat);
+    CHECK(read_float_image_header("flat.exr", exr, header, error));
+    const std::vector<std::uint8_t> cut(exr.begin(), exr.begin() + 20);
+    CHECK_FALSE(read_float_image_header("cut.exr", cut, header, error));
+    CHECK(error.find("it is truncated") != std::string::npos);
+}

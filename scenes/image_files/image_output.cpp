@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <new>
 #include <stdexcept>
@@ -29,6 +30,50 @@ int append_bytes(void* context, const void* data, std::size_t size) {
         return 1;
     } catch (const std::bad_alloc&) {
         return 0;
+    }
+}
+
+// OpenEXR 3.1 allocates an attribute's value as its size field declares (up to 2 GiB) before it
+// reads it: a 760-byte header declaring a 1.7 GB attribute costs that allocation (3.5 s under
+// ASan; found by fuzz_env). A header is a list of attributes — name\0 type\0 int32 size, value —
+// ended by a null byte; a multi-part file has several, ended by an empty one (OpenEXR's file
+// layout). Every attribute must fit in the file. Returns why not, or nothing (also for a
+// file that is not an EXR: its reader says what is wrong).
+std::optional<std::string> exr_header_problem(std::span<const std::uint8_t> b) {
+    if (b.size() < 8 || b[0] != 0x76 || b[1] != 0x2f || b[2] != 0x31 || b[3] != 0x01) return std::nullopt;
+    const bool multipart = (b[5] & 0x10) != 0;  // version field bit 12
+    std::size_t i = 8;
+    const auto c_string = [&](std::string& out) {
+        const auto* end = static_cast<const std::uint8_t*>(std::memchr(b.data() + i, 0, b.size() - i));
+        if (!end) return false;
+        out.assign(reinterpret_cast<const char*>(b.data() + i), reinterpret_cast<const char*>(end));
+        i = std::size_t(end - b.data()) + 1;
+        return true;
+    };
+    const std::string truncated = "the file ends within its header: it is truncated";
+    while (true) {  // headers
+        if (i >= b.size()) return truncated;
+        if (b[i] == 0) {  // an empty header: the end of a multi-part file's headers
+            if (multipart && i > 8) return std::nullopt;
+            return std::string("the header holds no attributes");
+        }
+        while (true) {  // attributes
+            if (i >= b.size()) return truncated;
+            if (b[i] == 0) {
+                ++i;
+                break;
+            }
+            std::string name, type;
+            if (!c_string(name) || !c_string(type) || b.size() - i < 4) return truncated;
+            const std::uint32_t size = std::uint32_t(b[i]) | std::uint32_t(b[i + 1]) << 8 |
+                                       std::uint32_t(b[i + 2]) << 16 | std::uint32_t(b[i + 3]) << 24;
+            i += 4;
+            if (size > b.size() - i)
+                return "its header attribute '" + name + "' declares " + std::to_string(size) +
+                       " bytes, more than the file holds";
+            i += size;
+        }
+        if (!multipart) return std::nullopt;
     }
 }
 
@@ -180,6 +225,10 @@ std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Imag
 
 bool read_float_image_header(const std::string& path, std::span<const std::uint8_t> encoded, ImageHeader& out,
                              std::string& error) {
+    if (const std::optional<std::string> problem = exr_header_problem(encoded)) {
+        error = *problem;
+        return false;
+    }
     const RkOiioModule& oiio = oiio_module(path, "reading " + std::filesystem::path(path).extension().string());
     const std::string name = "memory" + lower(std::filesystem::path(path).extension().string());
     RkImageHeader header{};
@@ -194,6 +243,10 @@ bool read_float_image_header(const std::string& path, std::span<const std::uint8
 
 bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,
                       std::string& error) {
+    if (const std::optional<std::string> problem = exr_header_problem(encoded)) {
+        error = *problem;
+        return false;
+    }
     const RkOiioModule& oiio = oiio_module(path, "reading " + std::filesystem::path(path).extension().string());
     struct Target {
         Image2D<glm::vec4> file_order;
