@@ -2,6 +2,7 @@
 
 #include "scenes/image_files/declared_size.h"
 #include "scenes/image_files/input_file.h"
+#include "scenes/model.h"
 
 #include <optional>
 #include <stdexcept>
@@ -10,8 +11,10 @@ namespace rk {
 
 namespace {
 
+// One line, as a model file's errors (ModelError): a path, a decoder's message or a name it
+// quotes from the file may hold a newline (found by fuzz_env: an EXR attribute's name).
 std::runtime_error environment_error(const std::string& path, const std::string& why) {
-    return std::runtime_error(path + ": " + why);
+    return std::runtime_error(detail::one_line(path + ": " + why, 1000));
 }
 
 // The format whose bound applies, by the extension that also picks OpenImageIO's reader.
