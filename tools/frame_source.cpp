@@ -73,7 +73,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     Camera used;
     const ModelView view = model_view(a.camera, model, gltf_camera, sphere, reach, float(width) / float(height), &used);
     // After the flags were found usable, so that a usage error stays the only line on stderr.
-    for (const std::string& w : model.warnings) std::cerr << "rasterkit: warning: " << a.model << ": " << w << "\n";
+    for (const std::string& w : model.warnings)
+        std::cerr << "rasterkit: warning: " << detail::one_line(a.model + ": " + w, 2000) << "\n";
     if (a.camera.print_camera) {
         std::cout << (gltf_camera >= 0 ? "--camera " + std::to_string(gltf_camera) : camera_flags_text(used)) << "\n";
         check_standard_output();  // before rendering: the camera was asked for

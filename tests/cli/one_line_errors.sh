@@ -23,6 +23,15 @@ expect_error 2 "--eye a; b: expected three finite numbers" "newline in --eye" re
 expect_error 2 "--scene a; b: no such scene" "newline in matrices --scene" matrices --scene "$NL"
 expect_error 2 "unknown workload 'a; b'" "newline in bench --only" bench --only "$NL"
 expect_error 1 "a; b.glb: no such file" "newline in info FILE" info "$NL.glb"
+# A warning quotes the model's path too: panel.obj draws with one (its line elements are skipped).
+mkdir -p "$SCRATCH/nl"
+cp "$MODELS/panel.obj" "$SCRATCH/nl/pa${NL}nel.obj"
+cp "$MODELS/panel.mtl" "$MODELS/checker.png" "$SCRATCH/nl/"
+run render --model "$SCRATCH/nl/pa${NL}nel.obj" --size 8x8 --out "$SCRATCH/nl/p.png"
+expect_status 0 "a warning about a model whose name holds a newline"
+check "the warning is one line: $err" test "$(printf '%s\n' "$err" | wc -l)" -eq 1
+expect_stderr_has "rasterkit: warning: $SCRATCH/nl/paa; bnel.obj: skipped" "the warning quotes the name on one line"
+
 # A carriage return and an escape character: no terminal control reaches stderr either.
 expect_error 2 "--scene a?b: no such scene" "escape in --scene" render --scene $'a\033b' --out "$O"
 expect_error 2 "--scene a; b: no such scene" "carriage return in --scene" render --scene $'a\rb' --out "$O"
