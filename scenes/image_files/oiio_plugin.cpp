@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -79,6 +80,28 @@ int alpha_channel_of(const OIIO::ImageSpec& spec) {
     return -1;
 }
 
+// The bytes of an image held in memory, for OpenImageIO's readers. OpenImageIO 2.4's IOMemReader
+// trusts the offsets it is given: a corrupt EXR's chunk offset table makes OpenEXR seek before the
+// buffer's start, and IOMemReader::pread copies from there (found by fuzz_env: AddressSanitizer,
+// a read 2 bytes before the input). This reader copies nothing from outside the buffer; a read
+// there returns 0 bytes, which the decoder reports as the end of the file.
+class BoundedMemReader final : public OIIO::Filesystem::IOMemReader {
+public:
+    using IOMemReader::IOMemReader;
+    std::size_t read(void* buf, std::size_t size) override {
+        const std::size_t n = pread(buf, size, m_pos);
+        m_pos += static_cast<std::int64_t>(n);
+        return n;
+    }
+    std::size_t pread(void* buf, std::size_t size, std::int64_t offset) override {
+        const auto length = static_cast<std::int64_t>(m_buf.size());
+        if (offset < 0 || offset >= length) return 0;
+        const std::size_t n = std::min(size, static_cast<std::size_t>(length - offset));
+        std::memcpy(buf, m_buf.data() + offset, n);
+        return n;
+    }
+};
+
 // Opens the image held in memory (`name`'s extension picks the format; opening reads the
 // header only) and returns use(reader), or 0 with a message in `error` if it cannot be opened
 // or `use` throws.
@@ -86,7 +109,7 @@ template <class Use>
 int with_image_in_memory(const unsigned char* data, std::size_t size, const char* name, bool straight_alpha,
                          char* error, std::size_t error_size, Use&& use) {
     try {
-        OIIO::Filesystem::IOMemReader reader(const_cast<unsigned char*>(data), size);
+        BoundedMemReader reader(data, size);
         // (OpenImageIO 2.4 ignores open()'s proxy argument when a config is given; the
         // "oiio:ioproxy" attribute is honoured either way.)
         OIIO::ImageSpec config;
