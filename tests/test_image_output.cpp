@@ -506,3 +506,16 @@ TEST_CASE("EXR header: an attribute larger than the file is refused before OpenE
     CHECK_FALSE(read_float_image_header("cut.exr", cut, header, error));
     CHECK(error.find("it is truncated") != std::string::npos);
 }
+
+TEST_CASE("EXR tiles larger than the image are refused before a tile buffer is allocated") {
+    // Found by fuzz_env (out of memory under ASan): a 641-byte 16 × 16 EXR declaring tiles of
+    // 65544 × 2560 pixels, for which OpenEXR allocated 2.1 GB.
+    std::ifstream in(std::string(RASTERKIT_SOURCE_DIR) + "/tests/fuzz/corpus/env/oom-exr-tiles-65544x2560.exr",
+                     std::ios::binary);
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    REQUIRE(bytes.size() == 641);
+    Image2D<glm::vec4> image;
+    std::string error;
+    CHECK_FALSE(read_float_image("tiles.exr", bytes, image, error));
+    CHECK(error == "its tiles of 65544x2560 pixels are larger than the image (16x16)");
+}

@@ -121,6 +121,21 @@ int with_image_in_memory(const unsigned char* data, std::size_t size, const char
             set_error(error, error_size, OIIO::geterror());
             return 0;
         }
+        // A tiled file is read a tile at a time, into a buffer of the tile's declared size: a
+        // 641-byte EXR of 16 × 16 pixels declaring 65544 × 2560 tiles took 2.1 GB (found by
+        // fuzz_env). A tile larger than the image and than 1M pixels is refused.
+        const OIIO::ImageSpec& spec = in->spec();
+        const std::uint64_t tile = std::uint64_t(std::max(spec.tile_width, 0)) *
+                                   std::uint64_t(std::max(spec.tile_height, 1)) *
+                                   std::uint64_t(std::max(spec.tile_depth, 1));
+        const std::uint64_t image = std::uint64_t(std::max(spec.width, 0)) * std::uint64_t(std::max(spec.height, 0));
+        if (tile > std::max<std::uint64_t>(image, 1u << 20)) {
+            set_error(error, error_size,
+                      "its tiles of " + std::to_string(spec.tile_width) + "x" + std::to_string(spec.tile_height) +
+                          " pixels are larger than the image (" + std::to_string(spec.width) + "x" +
+                          std::to_string(spec.height) + ")");
+            return 0;
+        }
         return use(*in);
     } catch (const std::exception& e) {
         set_error(error, error_size, e.what());
