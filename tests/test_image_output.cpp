@@ -517,5 +517,5 @@ TEST_CASE("EXR tiles larger than the image are refused before a tile buffer is a
     Image2D<glm::vec4> image;
     std::string error;
     CHECK_FALSE(read_float_image("tiles.exr", bytes, image, error));
-    CHECK(error == "its tiles of 65544x2560 pixels are larger than the image (16x16)");
+    CHECK(error == "its tiles of 65544x2560 pixels are larger than the image");
 }

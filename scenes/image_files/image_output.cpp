@@ -34,7 +34,7 @@ int append_bytes(void* context, const void* data, std::size_t size) {
 }
 
 // OpenEXR 3.1 allocates an attribute's value as its size field declares (up to 2 GiB) before it
-// reads it: a 760-byte header declaring a 1.7 GB attribute costs that allocation (3.5 s under
+// reads it, and its tile buffers as the tiles attribute declares: a 760-byte header declaring a 1.7 GB attribute costs that allocation (3.5 s under
 // ASan; found by fuzz_env). A header is a list of attributes — name\0 type\0 int32 size, value —
 // ended by a null byte; a multi-part file has several, ended by an empty one (OpenEXR's file
 // layout). Every attribute must fit in the file. Returns why not, or nothing (also for a
@@ -51,6 +51,8 @@ std::optional<std::string> exr_header_problem(std::span<const std::uint8_t> b) {
         return true;
     };
     const std::string truncated = "the file ends within its header: it is truncated";
+    std::uint64_t window_pixels = 0;
+    std::uint32_t tile_width = 0, tile_height = 0;
     while (true) {  // headers
         if (i >= b.size()) return truncated;
         if (b[i] == 0) {  // an empty header: the end of a multi-part file's headers
@@ -71,8 +73,29 @@ std::optional<std::string> exr_header_problem(std::span<const std::uint8_t> b) {
             if (size > b.size() - i)
                 return "its header attribute '" + name + "' declares " + std::to_string(size) +
                        " bytes, more than the file holds";
+            const auto u32 = [&](std::size_t at) {
+                return std::uint32_t(b[at]) | std::uint32_t(b[at + 1]) << 8 | std::uint32_t(b[at + 2]) << 16 |
+                       std::uint32_t(b[at + 3]) << 24;
+            };
+            if (name == "dataWindow" && type == "box2i" && size == 16) {
+                const auto span = [&](std::size_t lo, std::size_t hi) {
+                    return std::uint64_t(std::max<std::int64_t>(
+                        0, std::int64_t(std::int32_t(u32(hi))) - std::int64_t(std::int32_t(u32(lo))) + 1));
+                };
+                window_pixels = span(i, i + 8) * span(i + 4, i + 12);
+            }
+            if (name == "tiles" && type == "tiledesc" && size == 9) {
+                tile_width = u32(i);
+                tile_height = u32(i + 4);
+            }
             i += size;
         }
+        // OpenEXR allocates its tile buffers as the tiles attribute declares, when the file is
+        // opened: a 641-byte 16 × 16 image declaring 65544 × 2560 tiles took 2.1 GB (found by
+        // fuzz_env). A tile larger than the image and than 1M pixels is refused.
+        if (std::uint64_t(tile_width) * tile_height > std::max<std::uint64_t>(window_pixels, 1u << 20))
+            return "its tiles of " + std::to_string(tile_width) + "x" + std::to_string(tile_height) +
+                   " pixels are larger than the image";
         if (!multipart) return std::nullopt;
     }
 }
