@@ -34,11 +34,11 @@ int append_bytes(void* context, const void* data, std::size_t size) {
 }
 
 // OpenEXR 3.1 allocates an attribute's value as its size field declares (up to 2 GiB) before it
-// reads it, and its tile buffers as the tiles attribute declares: a 760-byte header declaring a 1.7 GB attribute costs that allocation (3.5 s under
-// ASan; found by fuzz_env). A header is a list of attributes — name\0 type\0 int32 size, value —
-// ended by a null byte; a multi-part file has several, ended by an empty one (OpenEXR's file
-// layout). Every attribute must fit in the file. Returns why not, or nothing (also for a
-// file that is not an EXR: its reader says what is wrong).
+// reads it, and its tile buffers as the tiles attribute declares: a 760-byte header declaring a 1.7 GB attribute costs
+// that allocation (3.5 s under ASan; found by fuzz_env). A header is a list of attributes — name\0 type\0 int32 size,
+// value — ended by a null byte; a multi-part file has several, ended by an empty one (OpenEXR's file layout). Every
+// attribute must fit in the file. Returns why not, or nothing (also for a file that is not an EXR: its reader says what
+// is wrong).
 std::optional<std::string> exr_header_problem(std::span<const std::uint8_t> b) {
     if (b.size() < 8 || b[0] != 0x76 || b[1] != 0x2f || b[2] != 0x31 || b[3] != 0x01) return std::nullopt;
     const bool multipart = (b[5] & 0x10) != 0;  // version field bit 12
