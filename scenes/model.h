@@ -54,6 +54,9 @@ struct Material {
     TextureTransform base_color_uv;
     float metallic_factor = 1.0f;  // glTF 2.0 §3.9.2 defaults
     float roughness_factor = 1.0f;
+    // The dielectric's specular weight, KHR_materials_specular's specularFactor with a white
+    // specularColor: F0 = 0.04·specular, F90 = specular. glTF files leave it at 1; MTL's Ks sets it.
+    float specular_factor = 1.0f;
     int metallic_roughness_texture = -1;  // linear; roughness in G, metalness in B
     TextureTransform metallic_roughness_uv;
     int normal_texture = -1;  // linear, tangent space, (2·rgb − 1)·(scale, scale, 1)

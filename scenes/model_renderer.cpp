@@ -266,6 +266,7 @@ SurfaceMaterial ModelRenderer::surface_material(const Material& m) const {
     s.alpha_cutoff = m.alpha_cutoff;
     s.metallic = m.metallic_factor;
     s.roughness = m.roughness_factor;
+    s.specular = m.specular_factor;
     s.normal_scale = m.normal_scale;
     s.occlusion_strength = m.occlusion_strength;
     s.emissive_factor = m.emissive_factor * m.emissive_strength;

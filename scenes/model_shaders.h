@@ -106,7 +106,7 @@ struct MaterialTexture {
 struct SurfaceMaterial {
     glm::vec4 base_color_factor{1.0f};
     MaterialTexture base_color, metallic_roughness, normal, occlusion, emissive;
-    float metallic = 1.0f, roughness = 1.0f;
+    float metallic = 1.0f, roughness = 1.0f, specular = 1.0f;
     float normal_scale = 1.0f, occlusion_strength = 1.0f;
     glm::vec3 emissive_factor{0.0f};  // emissiveFactor × emissive_strength
     bool unlit = false;
@@ -342,7 +342,7 @@ struct SurfaceShader {
             const glm::vec3 n = m.normal.texture ? mapped_normal(in, ng, quad.front_facing, uv, dx, dy) : ng;
             glm::vec3 rgb = glm::vec3(base);
             if (!m.unlit) {
-                pbr::MetallicRoughness mr{glm::vec3(base), m.metallic, m.roughness};
+                pbr::MetallicRoughness mr{glm::vec3(base), m.metallic, m.roughness, m.specular};
                 if (m.metallic_roughness.texture) {
                     const glm::vec4 t = read_texture(m.metallic_roughness, uv, dx, dy);
                     mr.roughness *= t.g;

@@ -363,7 +363,7 @@ TEST_CASE("OBJ: every library of every mtllib line is read once, in order") {
     CHECK(model.warnings.empty());
 }
 
-TEST_CASE("OBJ: a concave face is ear-clipped (no fan across its notch); vertex colours become COLOR_0") {
+TEST_CASE("OBJ: a concave face is triangulated without a fan across its notch; vertex colours become COLOR_0") {
     // A 4×3 rectangle with a notch down to (2, 1) at the top, counter-clockwise; the notch's
     // corner (2, 1) is reflex. Area 8 (shoelace). A fan from the first corner would cover the
     // notch with a clockwise triangle: its unsigned areas would sum to 10.

@@ -117,6 +117,7 @@ void print_materials(const Model& m) {
             text += ", metallic " + num(mat.metallic_factor) + " roughness " + num(mat.roughness_factor);
             if (mat.metallic_roughness_texture >= 0)
                 text += " x texture " + std::to_string(mat.metallic_roughness_texture);
+            if (mat.specular_factor != 1.0f) text += ", specular " + num(mat.specular_factor);
         }
         if (mat.normal_texture >= 0) text += ", normal texture " + std::to_string(mat.normal_texture);
         if (mat.occlusion_texture >= 0) text += ", occlusion texture " + std::to_string(mat.occlusion_texture);

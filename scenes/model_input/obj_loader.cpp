@@ -4,16 +4,18 @@
 // turn into 0), and a face index out of range is only a warning. The file is read once:
 // tinyobjloader pulls its lines through a stream buffer that checks each line as it hands it
 // over, so that malformed numbers, non-finite values and bad face indices are errors that name
-// the line; tinyobjloader parses and triangulates the lines that pass. Its triangulation of a
-// polygon with more than four corners is ear clipping in the polygon's dominant plane (Debian's
-// build, without the optional earcut), so concave faces come out right, not as a fan that
-// would cover their notches (tested with a concave face in test_model_loading). Its callback interface
-// would not do: the callbacks receive numbers already parsed (and "abc" already 0).
+// the line; tinyobjloader parses the lines that pass. Faces are kept as polygons and
+// triangulated here (polygon_triangulation.h: convex faces as fans, concave and keyhole faces by
+// the GLU tessellator), because tinyobjloader's ear clipping gets keyhole faces wrong (a ring
+// with a bridge edge came out as a half disc of mixed winding). Its callback interface would
+// not do: the callbacks receive numbers already parsed (and "abc" already 0).
 //
 // OBJ is right-handed and y-up like glTF, with counter-clockwise front faces, so positions and
 // winding are kept. Its texture coordinates start at the bottom-left of the image, glTF's (and
 // rk::Mesh's) at the top-left: v becomes 1 - v.
 #include "scenes/model.h"
+#include "scenes/model_input/obj_materials.h"
+#include "scenes/model_input/polygon_triangulation.h"
 
 #include <tiny_obj_loader.h>
 
@@ -25,6 +27,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <unordered_map>
 
@@ -145,6 +148,9 @@ public:
         parse_checked();
         convert_materials();
         convert_shapes();
+        if (faces_without_area_ > 0)
+            warn("skipped " + std::to_string(faces_without_area_) +
+                 " faces of more than three corners that enclose no area");
         return std::move(model_);
     }
 
@@ -165,7 +171,7 @@ private:
         MaterialLibraries libraries(*this, lines);
         std::string warning, error;
         const bool ok = tinyobj::LoadObj(&attrib_, &shapes_, &materials_, &warning, &error, &in, &libraries,
-                                         /*triangulate=*/true, /*default_vcols_fallback=*/false);
+                                         /*triangulate=*/false, /*default_vcols_fallback=*/false);
         if (lines.failure()) throw *lines.failure();
         if (!ok) fail("tinyobjloader rejected the file: " + one_line(error));
         if (!error.empty()) warn("tinyobjloader: " + error);
@@ -282,6 +288,7 @@ private:
                 const std::size_t first = materials->size();
                 std::istringstream in(text);
                 tinyobj::LoadMtl(material_map, materials, &in, warn, err);
+                scan_mtl_statements(text, loader_.mtl_statements_);
                 for (std::size_t m = first; m < materials->size(); ++m)
                     loader_.material_directory_[(*materials)[m].name] = directory_of(mtl_path);
             }
@@ -295,45 +302,13 @@ private:
     };
 
     void convert_materials() {
-        std::map<std::string, int> texture_by_path;
-        for (const tinyobj::material_t& source : materials_) {
-            Material material;
-            material.name = source.name;
-            // MTL Kd is the diffuse colour, d the dissolve (1 = opaque); tinyobjloader maps Tr to d.
-            material.base_color_factor =
-                glm::vec4(source.diffuse[0], source.diffuse[1], source.diffuse[2], source.dissolve);
-            if (source.dissolve < 1.0f) material.alpha_mode = Material::AlphaMode::blend;
-            if (!source.diffuse_texname.empty()) {
-                auto dir = material_directory_.find(source.name);
-                std::string texture_path =
-                    (dir != material_directory_.end() ? dir->second : directory_of(path_)) + source.diffuse_texname;
-                std::error_code ec;
-                if (!std::filesystem::exists(texture_path, ec) &&
-                    source.diffuse_texname.find('\\') != std::string::npos) {
-                    // Exporters on Windows write "textures\wood.png".
-                    std::string forward = source.diffuse_texname;
-                    std::replace(forward.begin(), forward.end(), '\\', '/');
-                    texture_path = (dir != material_directory_.end() ? dir->second : directory_of(path_)) + forward;
-                }
-                if (auto it = texture_by_path.find(texture_path); it != texture_by_path.end()) {
-                    material.base_color_texture = it->second;
-                } else {
-                    TextureImage texture;
-                    texture.source = texture_path;
-                    std::string error;
-                    if (read_image_file(texture_path, texture, error)) {
-                        model_.textures.push_back(std::move(texture));
-                        material.base_color_texture = int(model_.textures.size()) - 1;
-                    } else {
-                        warn("material '" + one_line(source.name, 80) + "': map_Kd '" +
-                             one_line(source.diffuse_texname, 80) + "' cannot be used (" + error +
-                             "); it is drawn without a texture");
-                    }
-                    texture_by_path[texture_path] = material.base_color_texture;
-                }
-            }
-            model_.materials.push_back(std::move(material));
-        }
+        convert_mtl_materials(
+            materials_, mtl_statements_,
+            [this](const std::string& material) {
+                const auto dir = material_directory_.find(material);
+                return dir != material_directory_.end() ? dir->second : directory_of(path_);
+            },
+            [this](const std::string& what) { warn(what); }, model_);
     }
 
     // ---- 3. geometry
@@ -368,7 +343,10 @@ private:
             std::size_t first = 0;
             for (std::size_t f = 0; f < source.num_face_vertices.size(); ++f) {
                 const std::size_t n = source.num_face_vertices[f];
-                if (n != 3) fail("tinyobjloader left a face with " + std::to_string(n) + " vertices in " + shape_name);
+                const std::span<const tinyobj::index_t> face(source.indices.data() + first, n);
+                first += n;
+                const std::vector<std::uint32_t>& triangles = triangulate(face, attrib, shape_name);
+                if (triangles.empty()) continue;
                 int material = f < source.material_ids.size() ? source.material_ids[f] : -1;
                 if (material < 0 || material >= material_count) material = -1;
                 auto [it, inserted] = builder_of.try_emplace(material, builders.size());
@@ -377,11 +355,8 @@ private:
                     builders.back().mesh.material = material;
                 }
                 MeshBuilder& builder = builders[it->second];
-                for (std::size_t k = 0; k < 3; ++k) {
-                    const tinyobj::index_t& index = source.indices[first + k];
-                    builder.mesh.indices.push_back(vertex_for(builder, index, attrib, shape_name));
-                }
-                first += n;
+                for (const std::uint32_t corner : triangles)
+                    builder.mesh.indices.push_back(vertex_for(builder, face[corner], attrib, shape_name));
             }
             for (MeshBuilder& builder : builders) {
                 Mesh& mesh = builder.mesh;
@@ -406,6 +381,34 @@ private:
                 model_.meshes.push_back(std::move(mesh));
             }
         }
+    }
+
+    // The face's triangles as indices into `face` (polygon_triangulation.h); a triangle as it is.
+    const std::vector<std::uint32_t>& triangulate(std::span<const tinyobj::index_t> face,
+                                                  const tinyobj::attrib_t& attrib, const std::string& shape_name) {
+        triangles_.clear();
+        if (face.size() == 3) {
+            triangles_ = {0, 1, 2};
+            return triangles_;
+        }
+        corners_.clear();
+        for (const tinyobj::index_t& index : face) {
+            if (index.vertex_index < 0 || std::size_t(index.vertex_index) >= attrib.vertices.size() / 3)
+                fail("a face of " + shape_name + " has an index out of range");
+            const float* p = &attrib.vertices[3 * std::size_t(index.vertex_index)];
+            corners_.emplace_back(p[0], p[1], p[2]);
+        }
+        std::string why;
+        if (!triangulate_polygon(corners_, triangles_, why)) {
+            if (!triangulation_warned_)
+                warn("faces with more than three corners that are not convex are drawn as fans: " + why);
+            triangulation_warned_ = true;
+            triangles_.clear();
+            for (std::uint32_t i = 1; i + 1 < face.size(); ++i) triangles_.insert(triangles_.end(), {0, i, i + 1});
+        } else if (triangles_.empty()) {
+            ++faces_without_area_;
+        }
+        return triangles_;
     }
 
     std::uint32_t vertex_for(MeshBuilder& builder, const tinyobj::index_t& index, const tinyobj::attrib_t& attrib,
@@ -453,6 +456,11 @@ private:
     std::string text_;
     ObjScan scan_;
     std::map<std::string, std::string> material_directory_;
+    MtlStatements mtl_statements_;
+    std::vector<glm::vec3> corners_;
+    std::vector<std::uint32_t> triangles_;
+    bool triangulation_warned_ = false;
+    std::size_t faces_without_area_ = 0;
     tinyobj::attrib_t attrib_;
     std::vector<tinyobj::shape_t> shapes_;
     std::vector<tinyobj::material_t> materials_;

@@ -50,6 +50,9 @@ struct MetallicRoughness {
     glm::vec3 base_color{1.0f};
     float metallic = 1.0f;  // glTF defaults: metallicFactor = roughnessFactor = 1
     float roughness = 1.0f;
+    // KHR_materials_specular's specularFactor (white specularColor): the dielectric's Fresnel
+    // becomes specular·Fd, i.e. F0 = 0.04·specular and F90 = specular; 1 is plain glTF.
+    float specular = 1.0f;
 };
 
 // α = roughness²; the roughness is clamped to [0, 1] as the material factors are.
@@ -108,7 +111,7 @@ inline glm::vec3 gltf_brdf(const MetallicRoughness& m, glm::vec3 n, glm::vec3 v,
     const float alpha = ggx_alpha(m.roughness);
     const float specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
     const float s = schlick_weight(g.v_dot_h);
-    const float fd = dielectric_f0 + (1.0f - dielectric_f0) * s;  // fresnel_mix's weight for ior 1.5
+    const float fd = m.specular * (dielectric_f0 + (1.0f - dielectric_f0) * s);  // fresnel_mix's weight, ior 1.5
     const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
     const glm::vec3 dielectric = (1.0f - fd) * m.base_color * (1.0f / pi) + glm::vec3(fd * specular);
     const glm::vec3 metal = schlick_f(m.base_color, s) * specular;  // conductor_fresnel

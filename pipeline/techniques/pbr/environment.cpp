@@ -218,11 +218,14 @@ glm::vec3 ibl_radiance(const PrefilteredEnvironment& env, const MetallicRoughnes
     const float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
     const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
     const glm::vec2 ab = brdf_lut_lookup(env.brdf_lut, nv, roughness);
-    const glm::vec3 f0 = glm::mix(glm::vec3(dielectric_f0), m.base_color, metallic);
+    // The dielectric's F0 and F90 scaled by the specular factor (KHR_materials_specular): the
+    // integral of F = F0 + (F90 − F0)·s is F0·A + F90·B.
+    const glm::vec3 f0 = glm::mix(glm::vec3(dielectric_f0 * m.specular), m.base_color, metallic);
+    const float f90 = m.specular + (1.0f - m.specular) * metallic;
     const float lod = roughness * float(env.specular.level_count() - 1);
     const glm::vec3 prefiltered = glm::vec3(texture_lod(env.specular, s, equirect_st(r), lod));
-    const glm::vec3 specular = prefiltered * (f0 * ab.x + ab.y);
-    const glm::vec3 diffuse = m.base_color * (1.0f - metallic) * (1.0f - (dielectric_f0 * ab.x + ab.y)) *
+    const glm::vec3 specular = prefiltered * (f0 * ab.x + ab.y * f90);
+    const glm::vec3 diffuse = m.base_color * (1.0f - metallic) * (1.0f - m.specular * (dielectric_f0 * ab.x + ab.y)) *
                               sh_irradiance(env.irradiance_sh, n) * (1.0f / pi);
     return diffuse + specular;
 }

@@ -75,8 +75,9 @@ Image2D<glm::vec4> studio_environment(int width = 256, int height = 128);
 // light of a model rendered without --env.
 const PrefilteredEnvironment& default_studio_environment();
 
-// Split-sum shading: c_diff E(n)/π·(1 − (0.04 A + B))·(1 − metallic)
-//                    + prefiltered(R, roughness)·(F0 A + B).
+// Split-sum shading: c_diff E(n)/π·(1 − s·(0.04 A + B))·(1 − metallic)
+//                    + prefiltered(R, roughness)·(F0 A + F90 B),
+// s the specular factor, F0 = mix(0.04·s, c, metallic), F90 = mix(s, 1, metallic) (s = 1: glTF).
 glm::vec3 ibl_radiance(const PrefilteredEnvironment& env, const MetallicRoughness& m, glm::vec3 n, glm::vec3 v);
 
 }  // namespace rk::pbr
