@@ -112,7 +112,7 @@ glm::vec4 parse_background(const std::string& text) {
     if (text == "none") return glm::vec4(0.0f);
     const auto fail = [&] {
         return UsageError("--background " + text +
-                          ": expected R,G,B or R,G,B,A (linear, each 0..1) or none, e.g. 1,1,1 or 0.2,0.2,0.2,0.5");
+                          ": expected R,G,B or R,G,B,A (each 0..1) or none, e.g. 1,1,1 or 0.2,0.2,0.2,0.5");
     };
     std::vector<std::string> items;
     std::string_view rest(text);

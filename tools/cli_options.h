@@ -32,7 +32,7 @@ FrameRange parse_frame_range(const std::string& text);
 inline constexpr std::size_t max_frames = 1000000;
 std::vector<int> parse_frame_list(const std::string& text);
 
-// --background R,G,B[,A] (linear, 0..1 each; A default 1) or "none" (transparent: 0,0,0,0).
+// --background R,G,B[,A] (display-referred, 0..1 each; A default 1) or "none" (transparent: 0,0,0,0).
 glm::vec4 parse_background(const std::string& text);
 
 // --aov depth,normal, bench --only W1,W4: the comma-separated names, trimmed, without empty ones or duplicates.

@@ -242,9 +242,26 @@ bool is_display_referred(const std::string& path) {
 
 namespace {
 
-// Whether display_colour changes anything: without a tone mapper and an exposure it is a copy.
+// Whether display_colour changes anything: without a tone mapper, an exposure and a background
+// it is a copy.
 bool changes_colour(const OutputOptions& output) {
-    return output.tone_map != pbr::ToneMap::none || output.exposure_ev != 0.0f;
+    return output.tone_map != pbr::ToneMap::none || output.exposure_ev != 0.0f || output.background;
+}
+
+// Premultiplied colour over a straight background: c + (bg.rgb·bg.a, bg.a)·(1 − c.a).
+void lay_over(Image2D<glm::vec4>& image, const glm::vec4& bg) {
+    const glm::vec4 under(glm::vec3(bg) * bg.a, bg.a);
+    for (glm::vec4& c : image.texels) c += under * (1.0f - c.a);
+}
+
+// The linear colour of EXR and HDR files: the frame, with the background under it if there is one.
+template <class Encode>
+std::vector<std::uint8_t> encode_linear(const Image2D<glm::vec4>& color, const OutputOptions& output,
+                                        const Encode& encode) {
+    if (!output.background) return encode(color);
+    Image2D<glm::vec4> laid = color;
+    lay_over(laid, *output.background);
+    return encode(laid);
 }
 
 // encode(the colour as displayed): the frame's own image when nothing changes it, so that an
@@ -261,11 +278,13 @@ std::vector<std::uint8_t> encode_displayed(const Image2D<glm::vec4>& color, cons
 Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputOptions& output) {
     Image2D<glm::vec4> out = color;
     if (!changes_colour(output)) return out;
-    for (glm::vec4& c : out.texels) {
-        if (!(c.a > 0.0f)) continue;  // nothing drawn: transparent black stays so
-        const glm::vec3 straight = glm::vec3(c) / c.a;
-        c = glm::vec4(pbr::tone_map(output.tone_map, straight, output.exposure_ev) * c.a, c.a);
-    }
+    if (output.tone_map != pbr::ToneMap::none || output.exposure_ev != 0.0f)
+        for (glm::vec4& c : out.texels) {
+            if (!(c.a > 0.0f)) continue;  // nothing drawn: transparent black stays so
+            const glm::vec3 straight = glm::vec3(c) / c.a;
+            c = glm::vec4(pbr::tone_map(output.tone_map, straight, output.exposure_ev) * c.a, c.a);
+        }
+    if (output.background) lay_over(out, *output.background);
     return out;
 }
 
@@ -333,7 +352,9 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                                 ExrOptions exr = output.exr;
                                 if (!exr.world_to_camera) exr.world_to_camera = frame.world_to_camera;
                                 if (!exr.world_to_ndc) exr.world_to_ndc = frame.world_to_ndc;
-                                return encode_exr(path, &frame.color, channels, half, exr);
+                                return encode_linear(frame.color, output, [&](const Image2D<glm::vec4>& laid) {
+                                    return encode_exr(path, &laid, channels, half, exr);
+                                });
                             }});
         } else if (has_extension(path, ".png")) {
             plan.push_back({path, [&frame, &output] {
@@ -342,7 +363,11 @@ std::vector<std::string> write_frame(const RenderedFrame& frame, const std::vect
                                 });
                             }});
         } else if (has_extension(path, ".hdr")) {
-            plan.push_back({path, [&frame, path] { return encode_plain_image(path, frame.color); }});
+            plan.push_back({path, [&frame, &output, path] {
+                                return encode_linear(frame.color, output, [&](const Image2D<glm::vec4>& laid) {
+                                    return encode_plain_image(path, laid);
+                                });
+                            }});
         } else {
             plan.push_back({path, [&frame, &output, path] {
                                 return encode_displayed(frame.color, output, [&](const Image2D<glm::vec4>& shown) {

@@ -13,6 +13,7 @@
 #include "scenes/image_files/image_output.h"
 #include "scenes/scene.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,11 +51,20 @@ void check_distinct_files(const std::vector<std::string>& paths);
 // and the tone curve (pipeline/techniques/pbr/tone_mapping.h) applied to the straight colour
 // (premultiplied alpha undone first, redone after); scene-referred ones (EXR, HDR) stay linear
 // and unmapped. The defaults (none, EV 0) leave every pixel as rendered.
+//
+// `background` (--background R,G,B[,A]) is display-referred: it is laid under the frame (which
+// was rendered transparent) after the exposure and the tone curve, so that 1,1,1 is 255 in a PNG
+// whatever the curve. Under partly covered pixels (MSAA edges, BLEND materials) the frame's
+// coverage α blends them: shown = tone(straight)·α + background·(1 − α), i.e. "over" in display
+// light, as a viewer composites a transparent PNG. EXR and HDR get the same background values
+// as linear values under the linear, unmapped frame (c + background·(1 − α)): with --tonemap none
+// the PNG and the EXR agree.
 struct OutputOptions {
     pbr::ToneMap tone_map = pbr::ToneMap::none;
     float exposure_ev = 0.0f;
     ExrOptions exr;               // compression, worldToCamera / worldToNDC
     bool straight_alpha = false;  // PNG/TIFF with an alpha channel (--background none)
+    std::optional<glm::vec4> background;  // straight RGBA, laid under the frame (see above)
 };
 
 // The output formats by extension: .png (sRGB 8-bit), .exr (linear float + Z, AOVs), .jpg/.jpeg
@@ -63,7 +73,8 @@ struct OutputOptions {
 bool is_output_extension(const std::string& path);
 bool is_display_referred(const std::string& path);
 
-// The colour a display-referred file shows: exposure and tone curve applied to the straight colour.
+// The colour a display-referred file shows: exposure and tone curve applied to the straight colour,
+// then the background under it.
 Image2D<glm::vec4> display_colour(const Image2D<glm::vec4>& color, const OutputOptions& output);
 
 // Writes one frame to `paths` (already expanded from a sequence pattern) with the AOVs in

@@ -54,9 +54,10 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     options.environment_intensity = a.env_intensity;
     options.environment_rotation_degrees = a.env_rotation;
     if (!a.background.empty()) {
-        const glm::vec4 bg = parse_background(a.background);
-        options.background = glm::vec3(bg);
-        options.background_alpha = bg.a;
+        // Rendered transparent; the output lays the (display-referred) background under it
+        // after the tone curve (OutputOptions::background, tools/frame_output.h).
+        options.background = glm::vec3(0.0f);
+        options.background_alpha = 0.0f;
     }
     options.stage = a.stage;
     options.samples = a.samples.value_or(default_model_samples);

@@ -154,8 +154,10 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::IsMember({"y", "z"}))
         ->group("Input");
     cmd->add_option("--background", a.background,
-                    "models: clear colour R,G,B[,A] (linear 0..1) or none (transparent: PNG RGBA,\n"
-                    "EXR alpha = coverage)")
+                    "models: background R,G,B[,A] (0..1, display-referred: laid under the frame\n"
+                    "after the tone curve, so 1,1,1 is white, 255; EXR gets the same values,\n"
+                    "linear, under the unmapped frame) or none (transparent: PNG RGBA, EXR alpha\n"
+                    "= coverage)")
         ->type_name("RGB[A]|none")
         ->group("Output");
     a.camera.add_to(*cmd);
@@ -244,6 +246,7 @@ void run_render(const RenderArgs& a) {
     output.exposure_ev = a.exposure;
     output.exr.compression = a.exr_compression;
     output.straight_alpha = !a.background.empty() && parse_background(a.background).a < 1.0f;
+    if (!a.background.empty() && parse_background(a.background).a > 0.0f) output.background = parse_background(a.background);
 
     int width = default_height, height = default_height;
     if (!a.size.empty()) std::tie(width, height) = parse_size(a.size);

@@ -67,6 +67,29 @@ check "PNG colour type 6 (RGBA)" test "$(od -An -tu1 -j25 -N1 "$L/clear.png" | t
 check "the corner is transparent" test "$(pixel "$L/clear.png" 0 0)" = "0 0 0 0"
 check "the middle (a sphere) is opaque" test "$(pixel "$L/clear.png" 24 18 | awk '{print $4}')" = 255
 check "EXR alpha 0 at the corner" test "$(oiiotool --dumpdata "$L/clear.exr" | awk '/Pixel \(0, 0\)/ {print $7 + 0; exit}')" = 0
+# The background is display-referred: laid under the frame after the tone curve, so white is
+# 255 under the default curve (khronos-neutral made it 240 when the background went through it),
+# and the EXR gets the same values, linear.
+render_ok "--background 1,1,1" --background 1,1,1 --out "$L/white.png" --out "$L/white.exr"
+check "white background: 255 in the PNG" test "$(pixel "$L/white.png" 0 0)" = "255 255 255"
+check "white background: 1 in the EXR" test \
+  "$(oiiotool --dumpdata "$L/white.exr" | awk '/Pixel \(0, 0\)/ {print $4 + 0, $5 + 0, $6 + 0, $7 + 0; exit}')" = "1 1 1 1"
+# Partly covered pixels (4× MSAA edges) blend in display light: white = c·α + 1 − α with c the
+# transparent frame's straight colour (oiiotool reads a PNG with alpha premultiplied, hence v/α).
+# Largest difference observed 0.011 (8-bit rounding of c at small α); allowed 0.015.
+blend_error() {  # blend_error CLEAR.png WHITE.png: largest difference (linear) and partly covered pixels
+  paste <(oiiotool --dumpdata "$1" | awk -F': ' '/Pixel/ {split($2, v, " "); print v[1], v[2], v[3], v[4]}') \
+        <(oiiotool --dumpdata "$2" | awk -F': ' '/Pixel/ {split($2, v, " "); print v[1], v[2], v[3]}') |
+    awk 'function lin(b, x) { x = b / 255; return x <= 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ^ 2.4 }
+         { a = $4 / 255; if ($4 > 0 && $4 < 255) edge++
+           for (k = 1; k <= 3; ++k) { e = lin($(k + 4)) - (a > 0 ? lin($k / a) * a : 0) - (1 - a)
+                                      if (e < 0) e = -e; if (e > m) m = e } }
+         END { printf "%.4f %d\n", m, edge }'
+}
+read -r worst edges <<<"$(blend_error "$L/clear.png" "$L/white.png")"
+check "partly covered pixels to compare ($edges)" test "$edges" -gt 50
+check "edges blend with the background in display light (largest difference $worst)" \
+  awk -v e="$worst" 'BEGIN { exit !(e < 0.015) }'
 expect_error 2 "JPEG has no alpha" "transparent JPEG" render --model "$M" --background none --out "$SCRATCH/out/f.jpg"
 expect_error 2 "--background 2,0,0: expected R,G,B or R,G,B,A" "bad background" \
   render --model "$M" --background 2,0,0 --out "$O"
