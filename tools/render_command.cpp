@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <iostream>
 
 namespace rk::cli {
@@ -133,6 +134,47 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
+// --skip-existing: a frame is complete when every file it writes exists — its main outputs and,
+// next to each that is not an EXR, its AOV files. Which AOV files a frame writes is known exactly
+// once one frame has been written (`suffixes`, from aov_suffixes_of); before that from --aov
+// (planned_files names one file per AOV, and a multi-channel AOV that is written as one file per
+// channel then never counts as present: the frame is rendered), and with --aov all not at all.
+bool frame_complete(const std::vector<std::string>& paths, const std::vector<std::string>& aovs,
+                    const std::optional<std::vector<std::string>>& suffixes) {
+    std::vector<std::string> files;
+    if (suffixes) {
+        for (const std::string& p : paths) {
+            files.push_back(p);
+            if (!has_extension(p, ".exr"))
+                for (const std::string& s : *suffixes) files.push_back(aov_png_path(p, s));
+        }
+    } else if (std::find(aovs.begin(), aovs.end(), "all") != aovs.end()) {
+        return false;
+    } else {
+        files = planned_files(paths, aovs);
+    }
+    return std::all_of(files.begin(), files.end(), [](const std::string& f) {
+        std::error_code ec;
+        return std::filesystem::exists(f, ec);
+    });
+}
+
+// The AOV suffixes of a written frame: "f.depth.png" next to "f.png" is "depth".
+std::vector<std::string> aov_suffixes_of(const std::vector<std::string>& paths,
+                                         const std::vector<std::string>& written) {
+    std::vector<std::string> suffixes;
+    const auto main =
+        std::find_if(paths.begin(), paths.end(), [](const std::string& p) { return !has_extension(p, ".exr"); });
+    if (main == paths.end()) return suffixes;
+    const std::string ext = std::filesystem::path(*main).extension().string();
+    const std::string stem = std::filesystem::path(*main).replace_extension().string() + ".";
+    for (const std::string& f : written)
+        if (std::find(paths.begin(), paths.end(), f) == paths.end() && f.size() > stem.size() + ext.size() &&
+            f.compare(0, stem.size(), stem) == 0 && f.compare(f.size() - ext.size(), ext.size(), ext) == 0)
+            suffixes.push_back(f.substr(stem.size(), f.size() - stem.size() - ext.size()));
+    return suffixes;
+}
+
 }  // namespace
 
 CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
@@ -204,7 +246,7 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->type_name("FPS")
         ->group("Sequence");
     cmd->add_flag("--skip-existing", a.skip_existing,
-                  "sequences: a frame whose outputs all exist is not rendered again")
+                  "sequences: a frame whose files all exist (AOV files included) is not rendered again")
         ->group("Sequence");
     cmd->add_option("--turntable-speed", a.turntable_speed,
                     "models: degrees per second the camera turns in a sequence (default 30; 0 when a camera is given)")
@@ -280,13 +322,11 @@ void run_render(const RenderArgs& a) {
     const FrameSource source = is_model ? model_source(a, aovs, width, height) : scene_source(a, aovs, width, height);
 
     ProgressBar progress(int(frames.size()));
+    std::optional<std::vector<std::string>> aov_suffixes;  // learnt from the first frame written
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const int n = frames[k];
         const std::vector<std::string> paths = paths_of(n);
-        if (a.skip_existing && std::all_of(paths.begin(), paths.end(), [](const std::string& p) {
-                std::error_code ec;
-                return std::filesystem::exists(p, ec);
-            })) {
+        if (a.skip_existing && frame_complete(paths, aovs, aov_suffixes)) {
             progress.update(int(k) + 1, paths.front() + " (exists, skipped)");
             continue;
         }
@@ -298,7 +338,8 @@ void run_render(const RenderArgs& a) {
         const RenderedFrame frame = render_at(source, time);
         times.render_ms = elapsed_ms(start);
         start = std::chrono::steady_clock::now();
-        write_frame(frame, paths, aovs, a.half, output);
+        const std::vector<std::string> written = write_frame(frame, paths, aovs, a.half, output);
+        if (!aov_suffixes) aov_suffixes = aov_suffixes_of(paths, written);
         times.write_ms = elapsed_ms(start);
         if (a.stats) {
             std::string title = paths.front() + " (" + std::to_string(width) + "x" + std::to_string(height);

@@ -159,5 +159,21 @@ printf 'kept' >"$S/a_3.png"
 render_ok "--skip-existing" --frames 1-7x2 --skip-existing --out "$S/a_#.png"
 check "--skip-existing leaves an existing frame alone" test "$(cat "$S/a_3.png")" = kept
 expect_file "$S/a_7.png" "--skip-existing renders the missing frame"
+# A frame is complete only with all of its files: a missing AOV file renders the frame again.
+render_ok "frames with AOV files" --frames 1-3 --aov depth,normal --out "$S/v_#.png"
+rm "$S/v_2.depth.png"
+printf 'kept' >"$S/v_1.png"
+printf 'kept' >"$S/v_3.png"
+render_ok "--skip-existing with AOVs" --frames 1-3 --aov depth,normal --skip-existing --out "$S/v_#.png"
+check "--skip-existing keeps a frame whose AOV files all exist" test "$(cat "$S/v_1.png")" = kept
+expect_file "$S/v_2.depth.png" "--skip-existing renders a frame whose AOV file is missing"
+check "the frame rendered again replaces its main image" test "$(head -c 4 "$S/v_2.png" | od -An -c | tr -d ' ')" = '211PNG'
+# With --aov all the files are learnt from the first frame written.
+render_ok "frames with every AOV" --frames 1-3 --aov all --out "$S/w_#.png"
+rm "$S/w_3.albedo.png"
+printf 'kept' >"$S/w_2.png"
+render_ok "--skip-existing with --aov all" --frames 1-3 --aov all --skip-existing --out "$S/w_#.png"
+expect_file "$S/w_3.albedo.png" "--skip-existing --aov all renders the frame whose albedo file is missing"
+check "--skip-existing --aov all keeps a complete frame after the first" test "$(cat "$S/w_2.png")" = kept
 
 finish
