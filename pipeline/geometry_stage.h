@@ -115,22 +115,23 @@ struct BatchSink {
 // varyings (smooth: plane of v/w; noperspective: plane of v; flat: the provoking value) and bins it.
 // A piece of a clipped triangle takes its smooth planes from its parent (setup does the same
 // for depth and 1/w).
+// What became of a triangle (or a clipped piece) at setup.
+enum class Emitted { binned, culled, empty };
+
 template <class V>
-void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3], int provoking,
-                   const RenderState& state, const PixelRect& region, BatchSink& sink,
-                   const ParentTriangle* parent = nullptr) {
+Emitted emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3], int provoking,
+                      const RenderState& state, const PixelRect& region, BatchSink& sink,
+                      const ParentTriangle* parent = nullptr) {
     PassStats& stats = sink.batch.stats;
     TriangleSetup setup;
     bool culled = false;
     // A single-sample depth-only draw reads no 1/w (pipeline/depth_only_stage.h): its plane is skipped.
     const bool inv_w_plane = sink.compute_planes || state.raster.samples > 1;
     if (!setup_triangle(w, state.raster, region, setup, &culled, parent ? &parent->geometry : nullptr,
-                        inv_w_plane)) {
-        if (culled) ++stats.triangles_culled;
-        return;
-    }
+                        inv_w_plane))
+        return culled ? Emitted::culled : Emitted::empty;
     const bool from_parent = parent && parent->geometry.solver.valid;
-    ++stats.triangles_rasterized;
+    ++stats.triangles_set_up;
     GeometryBatch& b = sink.batch;
     const std::uint32_t local = b.used < sink.slot_count ? b.used : sink.slot_count + std::uint32_t(b.spill.size());
     Plane* planes;
@@ -149,7 +150,7 @@ void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3]
     bin_triangle(setup, local, sink.grid, sink.bins, state.raster.samples > 1);
     constexpr int n = varying_count<V>;
     if constexpr (n > 0) {
-        if (!sink.compute_planes) return;
+        if (!sink.compute_planes) return Emitted::binned;
         const PlaneSolver solver(w);
         for (int k = 0; k < n; ++k) {
             const float v0 = varyings[0][k], v1 = varyings[1][k], v2 = varyings[2][k];
@@ -165,6 +166,17 @@ void emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3]
             }
         }
     }
+    return Emitted::binned;
+}
+
+// Counts a submitted triangle by what became of it (PassStats: dropped, culled or rasterized).
+inline void count_outcome(PassStats& stats, Emitted e) {
+    if (e == Emitted::binned)
+        ++stats.triangles_rasterized;
+    else if (e == Emitted::culled)
+        ++stats.triangles_culled;
+    else
+        ++stats.triangles_dropped;
 }
 
 template <class V>
@@ -210,13 +222,16 @@ void run_batch(const ShadedVertices<V>& sv, std::span<const std::uint32_t> indic
         }
         ++stats.triangles_submitted;
         const std::uint32_t c0 = sv.codes[idx[0]], c1 = sv.codes[idx[1]], c2 = sv.codes[idx[2]];
-        if ((c0 | c1 | c2) & outcode_invalid) continue;  // NaN/Inf: dropped
-        if (c0 & c1 & c2) continue;                      // entirely outside one plane
+        if (((c0 | c1 | c2) & outcode_invalid) ||  // NaN/Inf
+            (c0 & c1 & c2)) {                      // entirely outside one plane
+            ++stats.triangles_dropped;
+            continue;
+        }
         if ((c0 | c1 | c2) == 0) {
             const WindowVertex w[3] = {sv.window[idx[0]], sv.window[idx[1]], sv.window[idx[2]]};
             const float* const var[3] = {floats_of(shaded[idx[0]].varyings), floats_of(shaded[idx[1]].varyings),
                                          floats_of(shaded[idx[2]].varyings)};
-            emit_triangle<V>(w, var, provoking, state, region, sink);
+            count_outcome(stats, emit_triangle<V>(w, var, provoking, state, region, sink));
             continue;
         }
         // Crosses a plane: clip, then draw the polygon as a fan (p0, p_i, p_i+1), which keeps
@@ -233,11 +248,15 @@ void run_batch(const ShadedVertices<V>& sv, std::span<const std::uint32_t> indic
                                             floats_of(shaded[idx[2]].varyings)};
         const HomogeneousPlaneSolver solver(parent_clip, state.raster.viewport);
         const ParentTriangle parent{{parent_clip, solver}, parent_var};
+        // The triangle's outcome: rasterized if any piece was binned, else culled if any was.
+        Emitted outcome = Emitted::empty;
         for (int i = 1; i + 1 < n; ++i) {
             const WindowVertex w[3] = {pw[0], pw[i], pw[i + 1]};
             const float* const var[3] = {poly[0].varyings, poly[i].varyings, poly[i + 1].varyings};
-            emit_triangle<V>(w, var, provoking, state, region, sink, &parent);
+            const Emitted e = emit_triangle<V>(w, var, provoking, state, region, sink, &parent);
+            if (e == Emitted::binned || (e == Emitted::culled && outcome == Emitted::empty)) outcome = e;
         }
+        count_outcome(stats, outcome);
     }
 }
 
@@ -339,7 +358,7 @@ void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::u
     }
     for (const GeometryBatch& b : batches) {
         stats += b.stats;
-        out.triangle_count += b.stats.triangles_rasterized;
+        out.triangle_count += b.stats.triangles_set_up;
     }
     if (out.triangle_count == 0) return;
 

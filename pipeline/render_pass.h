@@ -104,6 +104,7 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     d->state = resolve(state);
     d->varying_count = varying_count<V>;
     d->fragment_shader = std::make_shared<const FS>(fs);
+    stats_.samples = std::max(stats_.samples, std::uint32_t(fb_.samples));
     // One fragment stage per blend path (and lane type), picked here once for the whole draw.
     // A multisample framebuffer has its own fragment stage (pipeline/multisample_stage.h),
     // compiled only for the shaders that declare it.

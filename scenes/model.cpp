@@ -116,6 +116,37 @@ Model load_model(const std::string& path) {
 
 namespace detail {
 
+namespace {
+
+// A textured material on a mesh without the coordinate set a texture reads draws that texture at
+// (0, 0), its first texel, everywhere: said once per mesh.
+void warn_missing_texcoords(Model& model) {
+    for (const Mesh& mesh : model.meshes) {
+        if (mesh.material < 0 || std::size_t(mesh.material) >= model.materials.size()) continue;
+        const Material& m = model.materials[std::size_t(mesh.material)];
+        const std::pair<int, const TextureTransform*> slots[] = {
+            {m.base_color_texture, &m.base_color_uv}, {m.metallic_roughness_texture, &m.metallic_roughness_uv},
+            {m.normal_texture, &m.normal_uv},         {m.occlusion_texture, &m.occlusion_uv},
+            {m.emissive_texture, &m.emissive_uv}};
+        const char* names[] = {"base colour", "metallic-roughness", "normal", "occlusion", "emissive"};
+        std::string missing;
+        int set = 0;
+        for (std::size_t i = 0; i < std::size(slots); ++i) {
+            if (slots[i].first < 0) continue;
+            const int k = slots[i].second->texcoord;
+            if (!(k == 0 ? mesh.texcoords : mesh.texcoords1).empty()) continue;
+            missing += (missing.empty() ? "" : ", ") + std::string(names[i]);
+            set = k;
+        }
+        if (!missing.empty())
+            model.warnings.push_back("mesh '" + one_line(mesh.name, 80) + "': material '" + one_line(m.name, 80) +
+                                     "' has textures (" + missing + ") but the mesh has no TEXCOORD_" +
+                                     std::to_string(set) + "; they are read at (0, 0), their first texel");
+    }
+}
+
+}  // namespace
+
 void finish_model(Model& model) {
     if (model.triangle_count() == 0) {
         std::string why;
@@ -128,6 +159,7 @@ void finish_model(Model& model) {
         if (!model.warnings.empty()) why += "; " + model.warnings.front();
         throw ModelError(model.path, "contains no triangles (" + why + ")");
     }
+    warn_missing_texcoords(model);
     model.update_bounds();
 }
 

@@ -514,11 +514,22 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     {
         RenderPass pass(fb, opt.threads);
         pass.clear(background, 1.0f);
+        PassStats model;  // the model's triangles alone (the ground's left out)
         const auto draw_all = [&]<SurfaceOutput Out>() {
+            const PassStats start = pass.stats();
             draws.draw_opaque<Out>(pass);
+            const PassStats opaque = pass.stats();
             // After the model, so that the early depth test skips the ground it hides.
             draw_ground.template operator()<Out>(pass);
+            const PassStats ground = pass.stats();
             draws.draw_blended<Out>(pass, view.view);
+            const PassStats& end = pass.stats();
+            model.triangles_submitted = opaque.triangles_submitted - start.triangles_submitted +
+                                        end.triangles_submitted - ground.triangles_submitted;
+            model.triangles_culled =
+                opaque.triangles_culled - start.triangles_culled + end.triangles_culled - ground.triangles_culled;
+            model.triangles_rasterized = opaque.triangles_rasterized - start.triangles_rasterized +
+                                         end.triangles_rasterized - ground.triangles_rasterized;
         };
         if (aovs)
             draw_all.template operator()<SurfaceOutput::shaded_aovs>();
@@ -526,6 +537,14 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
             draw_all.template operator()<SurfaceOutput::shaded>();
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
+        if (model.triangles_submitted > 0 && model.triangles_rasterized == 0)
+            f.warnings.push_back(
+                "nothing of the model is drawn: of its " + std::to_string(model.triangles_submitted) +
+                (model.triangles_submitted == 1 ? " triangle " : " triangles ") + std::to_string(model.triangles_culled) +
+                " face away from the camera (back faces of one-sided materials are culled; the file's winding may "
+                "be the other way round) and " +
+                std::to_string(model.triangles_submitted - model.triangles_culled) +
+                " are outside the view or too small to cover a pixel");
     }
     if (n > 1) {
         resolve_box(ms_color, n, f.color);

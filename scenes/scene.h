@@ -51,6 +51,7 @@ struct RenderedFrame {
     std::vector<std::pair<std::string, Image2D<float>>> aovs;  // extra named channels
     std::vector<FrameLabel> labels;  // captions for `rasterkit figures`; not part of the pixels
     std::vector<PassReport> passes;                            // in the order they ran
+    std::vector<std::string> warnings;  // one line each: what the frame could not show, and why
     // The camera's world → view and world → clip (projection·view) matrices, when the scene
     // gives them (models do): the EXR standard attributes worldToCamera and worldToNDC.
     std::optional<glm::mat4> world_to_camera, world_to_ndc;

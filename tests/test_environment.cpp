@@ -140,3 +140,37 @@ TEST_CASE("studio environment: brighter sky than ground; IBL of a white dielectr
     const glm::vec3 mirror = ibl_radiance(c, {glm::vec3(1.0f), 1.0f, 0.0f}, {0, 0, 1}, {0, 0, 1});
     CHECK(mirror.r == doctest::Approx(1.0f).epsilon(0.02));
 }
+
+TEST_CASE("the zenith at roughness 1: no fan of wedges meeting at the pole, and the s seam joins") {
+    // The studio's key light is up and to the left: its coarsest level (16×8, roughness 1) varies
+    // around the top row, which GL's clamp would hold up to the pole, each texel a wedge.
+    const PrefilteredEnvironment& env = default_studio_environment();
+    const float lod = float(env.specular.level_count() - 1);
+    const auto spread_on_circle = [&](float polar_degrees) {
+        const float theta = polar_degrees * float(dpi) / 180.0f;
+        float lo = 1e30f, hi = 0.0f;
+        for (int k = 0; k < 64; ++k) {
+            const float phi = 2.0f * float(dpi) * (float(k) + 0.5f) / 64.0f;
+            const glm::vec3 d(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            const float v = prefiltered_radiance(env, d, lod).g;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        return (hi - lo) / hi;
+    };
+    // Around the pole the value must converge to one (the ring's mean): on a circle 0.5° from the
+    // zenith within 1 % (a texel row of the 16×8 level is 22.5°, its half 11.25°).
+    const float near = spread_on_circle(0.5f), mid = spread_on_circle(5.0f);
+    MESSAGE("relative spread at 0.5°: " << near << ", at 5°: " << mid);
+    CHECK(near < 0.01f);
+    // And shrink towards it: the closer the circle, the smaller the spread.
+    CHECK(near < mid);
+    // The straight-up direction itself, reached from different sides, is one value.
+    const glm::vec3 up = prefiltered_radiance(env, {0.0f, 1.0f, 0.0f}, lod);
+    const glm::vec3 up_tilted = prefiltered_radiance(env, glm::normalize(glm::vec3(1e-4f, 1.0f, 0.0f)), lod);
+    CHECK(up.g == doctest::Approx(up_tilted.g).epsilon(1e-3));
+    // The s seam (+Z, s = 0 = 1) at mid latitude: the two sides agree as neighbours do elsewhere.
+    const glm::vec3 a = prefiltered_radiance(env, glm::normalize(glm::vec3(-1e-3f, 0.3f, 1.0f)), 2.5f);
+    const glm::vec3 b = prefiltered_radiance(env, glm::normalize(glm::vec3(1e-3f, 0.3f, 1.0f)), 2.5f);
+    CHECK(a.g == doctest::Approx(b.g).epsilon(1e-3));
+}

@@ -67,6 +67,12 @@ TEST_CASE("a draw of many batches gives the same frame and counters for 1, 2, 3 
     // records for (a batch's clipped triangles outnumber its culled and rejected ones).
     CHECK(one.stats.triangles_clipped > one.stats.triangles_submitted / 3);
     CHECK(one.stats.triangles_rasterized > 0);
+    // Every submitted triangle is counted once: dropped, culled or rasterized (clipped ones too).
+    CHECK(one.stats.triangles_dropped > 0);
+    CHECK(one.stats.triangles_culled > 0);
+    CHECK(one.stats.triangles_submitted ==
+          one.stats.triangles_dropped + one.stats.triangles_culled + one.stats.triangles_rasterized);
+    CHECK(one.stats.triangles_set_up >= one.stats.triangles_rasterized);
     MESSAGE("submitted " << one.stats.triangles_submitted << ", clipped " << one.stats.triangles_clipped
                          << ", rasterized " << one.stats.triangles_rasterized << ", culled "
                          << one.stats.triangles_culled);
@@ -78,6 +84,8 @@ TEST_CASE("a draw of many batches gives the same frame and counters for 1, 2, 3 
         CHECK(other.stats.triangles_rasterized == one.stats.triangles_rasterized);
         CHECK(other.stats.triangles_clipped == one.stats.triangles_clipped);
         CHECK(other.stats.triangles_culled == one.stats.triangles_culled);
+        CHECK(other.stats.triangles_dropped == one.stats.triangles_dropped);
+        CHECK(other.stats.triangles_set_up == one.stats.triangles_set_up);
         CHECK(other.stats.fragments_shaded == one.stats.fragments_shaded);
         CHECK(other.stats.fragments_written == one.stats.fragments_written);
     }
@@ -97,7 +105,8 @@ TEST_CASE("clipped pieces past a batch's records are drawn (the spill)") {
     }
     const Frame one = render(v, 1), two = render(v, 2);
     CHECK(one.stats.triangles_clipped == batch_triangles);
-    CHECK(one.stats.triangles_rasterized == 3 * batch_triangles);
+    CHECK(one.stats.triangles_set_up == 3 * batch_triangles);  // the pieces
+    CHECK(one.stats.triangles_rasterized == batch_triangles);  // the triangles they came from
     CHECK(two.target.color.texels == one.target.color.texels);
     // The nearest triangle (the first) covers the whole frame but the top right corner,
     // whose centre is outside it: drawn in its colour, blended once over black.

@@ -481,7 +481,7 @@ TEST_CASE("every malformed input is a one-line ModelError naming the file and th
         {"malformed_json.gltf", "malformed JSON"},
         {"wrong_types.gltf", "contains no triangles"},
         {"wrong_field_type.gltf", "tinygltf: 'count' property is not a positive integer"},
-        {"version_1.gltf", "reads glTF 2.x"},
+        {"version_1.gltf", "glTF 1.0 is not supported (glTF 2.0 needed)"},
         {"required_extension.gltf", "requires the extension KHR_draco_mesh_compression"},
         {"bad_reference.gltf", "refers to accessor 9"},
         {"index_out_of_range.gltf", "index out of range"},

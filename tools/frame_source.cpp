@@ -22,6 +22,10 @@ std::string aov_list_text() {
     return s + ", all";
 }
 
+double elapsed_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height) {
@@ -47,9 +51,16 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     FrameSource source;
     ModelRenderOptions options;
     if (!a.env.empty()) {
-        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(
-            pbr::prefilter_environment(bounded_environment(read_environment(a.env))));
+        Image2D<glm::vec4> env = bounded_environment(read_environment(a.env));
+        const auto prefilter_start = std::chrono::steady_clock::now();
+        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(pbr::prefilter_environment(env));
         options.environment = source.environment.get();
+        source.environment_ms = elapsed_since(prefilter_start);
+    } else if (a.env_intensity > 0.0f) {
+        // The studio is prefiltered on first use: here, so that its time is its own row of --stats.
+        const auto prefilter_start = std::chrono::steady_clock::now();
+        pbr::default_studio_environment();
+        source.environment_ms = elapsed_since(prefilter_start);
     }
     options.environment_intensity = a.env_intensity;
     options.environment_rotation_degrees = a.env_rotation;
@@ -66,7 +77,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
     auto scene = std::make_unique<ModelScene>(model, options);
-    source.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    source.load_ms = elapsed_since(start) - source.environment_ms;
 
     const BoundingSphere sphere = scene->renderer().bounds();
     const float reach = a.stage ? scene->renderer().stage_reach() : sphere.radius;

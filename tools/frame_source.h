@@ -21,7 +21,8 @@ struct FrameSource {
     std::unique_ptr<pbr::PrefilteredEnvironment> environment;  // --env, prefiltered; outlives the scene
     std::unique_ptr<Scene> scene;
     FrameRequest request;
-    double load_ms = 0.0;  // reading and preparing the model
+    double load_ms = 0.0;         // reading and preparing the model (the prefilter not included)
+    double environment_ms = 0.0;  // prefiltering the environment (--env's or the studio's), once
 };
 
 // The model file a.model as a ModelScene: loaded and prepared once, rendered per frame from the

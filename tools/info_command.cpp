@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <string>
 
 namespace rk::cli {
@@ -188,6 +189,8 @@ void run_info(const InfoArgs& a) {
     const glm::vec3 size = m.bounds_max - m.bounds_min;
     line("  bounds     " + vec(m.bounds_min) + " .. " + vec(m.bounds_max) + ", size " + vec(size) + ", centre " +
          vec(0.5f * (m.bounds_min + m.bounds_max)));
+    const bool uses_volume =
+        std::any_of(m.materials.begin(), m.materials.end(), [](const Material& mat) { return mat.sigma_t.has_value(); });
     line("  warnings   " + std::to_string(m.warnings.size()));
     for (const std::string& w : m.warnings) line("    " + w);
     line(
@@ -196,8 +199,9 @@ void run_info(const InfoArgs& a) {
         "base colour, metallic-roughness, normal, occlusion and emissive textures, KHR_texture_transform, "
         "KHR_materials_emissive_strength, KHR_materials_unlit; OPAQUE, MASK and BLEND; double-sided; the "
         "samplers' wraps and filters; KHR_lights_punctual and an environment's image light; the cameras. Not "
-        "used: KHR_materials_volume (checked and listed above); skins, animations, morph targets and accessor "
-        "min/max (not read, so not checked).");
+        "used: " +
+        std::string(uses_volume ? "KHR_materials_volume (checked and listed above); " : "") +
+        "skins, animations, morph targets and accessor min/max (not read, so not checked).");
 }
 
 }  // namespace rk::cli

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <set>
 #include <iostream>
 
 namespace rk::cli {
@@ -323,6 +324,7 @@ void run_render(const RenderArgs& a) {
 
     ProgressBar progress(int(frames.size()));
     std::optional<std::vector<std::string>> aov_suffixes;  // learnt from the first frame written
+    std::set<std::string> warned;                          // each frame warning once per run
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const int n = frames[k];
         const std::vector<std::string> paths = paths_of(n);
@@ -334,9 +336,12 @@ void run_render(const RenderArgs& a) {
         const double time = a.frames.empty() ? a.time : n / a.fps;
         StepTimes times;
         times.load_ms = k == 0 ? source.load_ms : 0.0;
+        times.environment_ms = k == 0 ? source.environment_ms : 0.0;
         auto start = std::chrono::steady_clock::now();
         const RenderedFrame frame = render_at(source, time);
         times.render_ms = elapsed_ms(start);
+        for (const std::string& w : frame.warnings)
+            if (warned.insert(w).second) std::cerr << "rasterkit: warning: " << w << "\n";
         start = std::chrono::steady_clock::now();
         const std::vector<std::string> written = write_frame(frame, paths, aovs, a.half, output);
         if (!aov_suffixes) aov_suffixes = aov_suffixes_of(paths, written);

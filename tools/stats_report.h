@@ -11,7 +11,8 @@ namespace rk::cli {
 
 // Wall-clock times of the command's own steps, in milliseconds.
 struct StepTimes {
-    double load_ms = 0.0;    // reading and preparing the model (0 for built-in scenes)
+    double load_ms = 0.0;         // reading and preparing the model (0 for built-in scenes)
+    double environment_ms = 0.0;  // prefiltering a model's environment (first frame only)
     double render_ms = 0.0;  // all passes of the frame
     double write_ms = 0.0;   // encoding and writing the files
 };

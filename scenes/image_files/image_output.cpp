@@ -177,6 +177,28 @@ std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Imag
     return out;
 }
 
+namespace {
+
+// The decoder's message about `path`, which the module read from memory under the internal
+// name `memory_name`: a missing reader said as such, and the file's own name where it names it.
+std::string decoder_message(const std::string& message, const std::string& memory_name, const std::string& path) {
+    const std::string ext = lower(std::filesystem::path(path).extension().string());
+    if (message.find("not the name of an image format") != std::string::npos) {
+        const bool model = ext == ".glb" || ext == ".gltf" || ext == ".obj";
+        return "OpenImageIO reads no '" + ext + "' images" + (model ? " (a " + ext + " file is a 3D model)" : "");
+    }
+    const std::string file = std::filesystem::path(path).filename().string();
+    std::string named;
+    std::size_t from = 0;
+    for (std::size_t at = message.find(memory_name); at != std::string::npos; at = message.find(memory_name, from)) {
+        named += message.substr(from, at - from) + file;
+        from = at + memory_name.size();
+    }
+    return named + message.substr(from);
+}
+
+}  // namespace
+
 bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,
                       std::string& error) {
     const RkOiioModule& oiio = oiio_module(path, "reading " + std::filesystem::path(path).extension().string());
@@ -196,7 +218,7 @@ bool read_float_image(const std::string& path, std::span<const std::uint8_t> enc
     const std::string name = "memory" + lower(std::filesystem::path(path).extension().string());
     if (!oiio.decode_rgba_float(encoded.data(), encoded.size(), name.c_str(), max_image_size, &sink, message,
                                 sizeof message)) {
-        error = message;
+        error = decoder_message(message, name, path);
         return false;
     }
     // File rows top first; Image2D rows bottom first (GL order).

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -120,9 +121,25 @@ private:
         }
     }
 
+    // What a well-known extension that rasterkit lacks is, for the messages: " (Draco-compressed meshes)".
+    static std::string what_it_is(const std::string& extension) {
+        static const std::map<std::string, std::string> known = {
+            {"KHR_draco_mesh_compression", "Draco-compressed meshes"},
+            {"EXT_meshopt_compression", "meshoptimizer-compressed buffers"},
+            {"KHR_mesh_quantization", "quantized vertex attributes"},
+            {"KHR_texture_basisu", "Basis Universal (KTX2) textures"},
+            {"EXT_texture_webp", "WebP textures"},
+            {"KHR_materials_pbrSpecularGlossiness", "the specular-glossiness material"},
+        };
+        const auto it = known.find(extension);
+        return it == known.end() ? std::string() : " (" + it->second + ")";
+    }
+
     void check_asset_and_extensions() {
         // glTF 2.0 §3.2: the asset version decides whether we can read the file at all.
         const std::string& version = m_.asset.version;
+        if (starts_with(version, "1.") || version == "1")
+            fail("glTF 1.0 is not supported (glTF 2.0 needed): asset.version is '" + one_line(version, 20) + "'");
         if (!starts_with(version, "2.") || version.size() < 3)
             fail("asset.version is '" + one_line(version, 20) + "'; rasterkit reads glTF 2.x (glTF 2.0 §3.2)");
         if (!m_.asset.minVersion.empty() && m_.asset.minVersion != "2.0")
@@ -136,8 +153,8 @@ private:
         for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
         for (const std::string& name : m_.extensionsRequired)
             if (!supported.count(name))
-                fail("requires the extension " + one_line(name, 80) + ", which rasterkit does not support (supported: " +
-                     list + ")");
+                fail("requires the extension " + one_line(name, 80) + what_it_is(name) +
+                     ", which rasterkit does not support (supported: " + list + ")");
         for (const std::string& name : m_.extensionsUsed)
             if (!supported.count(name))
                 warn("the extension " + one_line(name, 80) + " is not supported; what it adds is ignored");
@@ -294,6 +311,14 @@ private:
                 index(primitive.material, prim + ".material", m_.materials.size(), "material");
                 if (primitive.mode < 0 || primitive.mode > 6)
                     fail(prim + ".mode must be in [0, 6], not " + std::to_string(primitive.mode));
+                // A Draco-compressed primitive may keep uncompressed fallback data; without it (its
+                // accessors have no bufferView) there is nothing rasterkit can draw.
+                if (primitive.extensions.count("KHR_draco_mesh_compression"))
+                    for (const auto& [semantic, accessor] : primitive.attributes)
+                        if (m_.accessors[std::size_t(accessor)].bufferView < 0)
+                            fail(prim + " is Draco-compressed (KHR_draco_mesh_compression), which rasterkit does not "
+                                        "decode, and has no uncompressed data (accessor " +
+                                 std::to_string(accessor) + ", its " + one_line(semantic, 40) + ", has no bufferView)");
             }
         }
     }

@@ -7,6 +7,8 @@
 #define TINYGLTF_IMPLEMENTATION  // once, here; TINYGLTF_NO_STB_IMAGE(_WRITE) come from scenes/CMakeLists.txt
 #include "scenes/model_input/gltf_document.h"
 
+#include <nlohmann/json.hpp>
+
 #include <bit>
 #include <limits>
 #include <sstream>
@@ -93,6 +95,22 @@ std::string parse_error_text(const std::string& err, bool binary) {
     return std::string(binary ? "tinygltf (GLB): " : "tinygltf: ") + message;
 }
 
+// glTF 1.0's JSON, which tinygltf rejects for want of glTF 2.0's members: an asset.version of
+// 1.x, or the top-level objects (meshes, accessors, nodes, ...) as dictionaries keyed by id where
+// glTF 2.0 has arrays, or its shader objects (techniques, programs, shaders).
+bool is_gltf1(const std::vector<std::uint8_t>& bytes) {
+    const nlohmann::json doc = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+    if (!doc.is_object()) return false;
+    if (const auto asset = doc.find("asset"); asset != doc.end() && asset->is_object())
+        if (const auto version = asset->find("version"); version != asset->end() && version->is_string())
+            return version->get<std::string>().rfind("1", 0) == 0;
+    for (const char* name : {"techniques", "programs", "shaders"})
+        if (doc.contains(name)) return true;
+    for (const char* name : {"meshes", "accessors", "bufferViews", "buffers", "nodes", "scenes", "materials"})
+        if (const auto member = doc.find(name); member != doc.end() && member->is_object()) return true;
+    return false;
+}
+
 }  // namespace
 
 tinygltf::Model parse(const std::vector<std::uint8_t>& bytes, bool binary, Diagnostics& diagnostics) {
@@ -105,6 +123,9 @@ tinygltf::Model parse(const std::vector<std::uint8_t>& bytes, bool binary, Diagn
     if (bytes.size() > std::numeric_limits<std::uint32_t>::max())
         diagnostics.fail("the file is larger than 4 GiB, more than tinygltf (and a GLB's 32-bit length field, glTF "
                          "2.0 §4.4.2) can hold");
+    if (binary && bytes.size() >= 8 && read_u32(bytes.data()) == glb_magic && read_u32(bytes.data() + 4) == 1)
+        diagnostics.fail("glTF 1.0 is not supported (glTF 2.0 needed): a GLB of container version 1 is glTF 1.0's "
+                         "binary glTF (KHR_binary_glTF)");
     if (binary && bytes.size() >= 8 && read_u32(bytes.data()) == glb_magic && read_u32(bytes.data() + 4) != 2)
         diagnostics.fail("GLB container version " + std::to_string(read_u32(bytes.data() + 4)) +
                          " is not supported (only version 2, glTF 2.0 §4.4.2)");
@@ -128,6 +149,9 @@ tinygltf::Model parse(const std::vector<std::uint8_t>& bytes, bool binary, Diagn
     if (!ok) {
         // A buffer file that cannot be read: our reason, not tinygltf's wrapping of it.
         if (!context.read_errors.empty()) diagnostics.fail("buffer file " + context.read_errors.back());
+        if (!binary && is_gltf1(bytes))
+            diagnostics.fail("glTF 1.0 is not supported (glTF 2.0 needed): its top-level objects are keyed by name, "
+                             "glTF 2.0's are arrays");
         diagnostics.fail(parse_error_text(err.empty() ? "the file was rejected without a reason" : err, binary));
     }
     // Warnings, one per line. A file read failure is reported by our own line (the image's

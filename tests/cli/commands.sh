@@ -46,8 +46,8 @@ run render --model "$MODELS/hierarchy.gltf" --stage --size 96x64 --aov all \
   --out "$SCRATCH/model/quad.png" --out "$SCRATCH/model/quad.exr" --stats
 expect_status 0 "render --model --stage --aov all"
 check "--stats goes to stderr, stdout stays empty" test -z "$out"
-for text in "pass" "triangles" "clipped" "culled" "rasterized" "fragments" "depth-rej" "written" \
-            "shadow map" "colour" "total" "time: load"; do
+for text in "pass" "triangles" "dropped" "clipped" "culled" "rasterized" "spp" "shaded px" "depth-rej" "written" \
+            "shadow map" "colour" "total" "env prefilter" "time: load"; do
   expect_stderr_has "$text" "--stats"
 done
 # A built-in scene reports its passes one by one too.

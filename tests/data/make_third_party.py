@@ -109,14 +109,25 @@ def gltf_files():
     draco["meshes"][0]["primitives"][0]["extensions"] = {
         "KHR_draco_mesh_compression": {"bufferView": 0, "attributes": {"POSITION": 0, "TEXCOORD_0": 1}}}
     out("draco.gltf", json.dumps(draco, indent=1))
-    # glTF 1.0 (2015): the asset version "1.0", objects keyed by name, a "KHR_binary_glTF"-era layout.
-    out("gltf1.gltf", json.dumps({
-        "asset": {"version": "1.0", "generator": "collada2gltf@042d7d2"},
+    # The same, the extension only used: then the file must keep uncompressed data, which it lacks.
+    del draco["extensionsRequired"]
+    out("draco_used.gltf", json.dumps(draco, indent=1))
+    # glTF 1.0 (2015) as COLLADA2GLTF wrote it: objects keyed by name, and (in early files such as
+    # this) no asset object at all; gltf1_versioned.gltf has one with version "1.0".
+    gltf1 = {
         "buffers": {"box": {"uri": "box.bin", "byteLength": 840, "type": "arraybuffer"}},
         "meshes": {"Geometry-mesh002": {"primitives": [{"attributes": {"POSITION": "accessor_20"},
                                                          "indices": "accessor_16", "material": "Effect-Red",
                                                          "mode": 4}]}},
-        "scene": "defaultScene", "scenes": {"defaultScene": {"nodes": ["node_1"]}}}, indent=1))
+        "scene": "defaultScene", "scenes": {"defaultScene": {"nodes": ["node_1"]}}}
+    out("gltf1.gltf", json.dumps(gltf1, indent=1))
+    gltf1["asset"] = {"version": "1.0", "generator": "collada2gltf@042d7d2"}
+    out("gltf1_versioned.gltf", json.dumps(gltf1, indent=1))
+    # glTF 1.0's binary container (KHR_binary_glTF): magic, version 1, length, content length and
+    # format 0 (JSON), then the JSON.
+    import struct
+    content = json.dumps(gltf1).encode()
+    out("gltf1.glb", b"glTF" + struct.pack("<IIII", 1, 20 + len(content), len(content), 0) + content)
     # A textured material on a primitive without TEXCOORD_0.
     textured = json.loads(triangle_gltf(with_texcoords=False))
     textured["images"] = [{"uri": "white.png"}]

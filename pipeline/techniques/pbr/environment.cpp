@@ -184,8 +184,39 @@ PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int 
         const int w = std::max(1, env.width >> i), h = std::max(1, env.height >> i);
         out.specular.levels.push_back(prefilter_level(env, w, h, float(i) / float(levels - 1), samples));
     }
+    for (const Image2D<glm::vec4>& level : out.specular.levels) {
+        std::array<glm::vec4, 2> mean{glm::vec4(0.0f), glm::vec4(0.0f)};
+        for (int x = 0; x < level.width; ++x) {
+            mean[0] += level.at(x, 0);
+            mean[1] += level.at(x, level.height - 1);
+        }
+        out.poles.push_back({mean[0] / float(level.width), mean[1] / float(level.width)});
+    }
     out.brdf_lut = compute_brdf_lut();
     return out;
+}
+
+glm::vec3 prefiltered_radiance(const PrefilteredEnvironment& env, glm::vec3 r, float lod) {
+    static const Sampler s = environment_sampler();
+    const glm::vec2 st = equirect_st(r);
+    const int levels = int(env.specular.level_count());
+    if (env.poles.size() != std::size_t(levels) || levels == 0) return glm::vec3(texture_lod(env.specular, s, st, lod));
+    const float l = std::clamp(lod, 0.0f, float(levels - 1));
+    const int l0 = int(l), l1 = std::min(l0 + 1, levels - 1);
+    const float weight = l - float(l0);
+    // Half a row of a level: the band between its edge rows' centres and the poles.
+    const auto band = [&](int level) { return 0.5f / float(env.specular.levels[std::size_t(level)].height); };
+    const float widest = band(weight > 0.0f ? l1 : l0);
+    if (st.y >= widest && st.y <= 1.0f - widest) return glm::vec3(texture_lod(env.specular, s, st, lod));
+    const auto at_level = [&](int level) {
+        const glm::vec4 v = sample_bilinear(env.specular.levels[std::size_t(level)], s, st);
+        const float b = band(level);
+        if (st.y > 1.0f - b) return glm::mix(v, env.poles[std::size_t(level)][1], (st.y - (1.0f - b)) / b);
+        if (st.y < b) return glm::mix(v, env.poles[std::size_t(level)][0], (b - st.y) / b);
+        return v;
+    };
+    const glm::vec4 v = weight > 0.0f ? (1.0f - weight) * at_level(l0) + weight * at_level(l1) : at_level(l0);
+    return glm::vec3(v);
 }
 
 Image2D<glm::vec4> studio_environment(int width, int height) {
@@ -212,7 +243,6 @@ const PrefilteredEnvironment& default_studio_environment() {
 }
 
 glm::vec3 ibl_radiance(const PrefilteredEnvironment& env, const MetallicRoughness& m, glm::vec3 n, glm::vec3 v) {
-    static const Sampler s = environment_sampler();
     const float nv = std::clamp(glm::dot(n, v), 1e-4f, 1.0f);
     const glm::vec3 r = 2.0f * glm::dot(n, v) * n - v;
     const float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
@@ -223,7 +253,7 @@ glm::vec3 ibl_radiance(const PrefilteredEnvironment& env, const MetallicRoughnes
     const glm::vec3 f0 = glm::mix(glm::vec3(dielectric_f0 * m.specular), m.base_color, metallic);
     const float f90 = m.specular + (1.0f - m.specular) * metallic;
     const float lod = roughness * float(env.specular.level_count() - 1);
-    const glm::vec3 prefiltered = glm::vec3(texture_lod(env.specular, s, equirect_st(r), lod));
+    const glm::vec3 prefiltered = prefiltered_radiance(env, r, lod);
     const glm::vec3 specular = prefiltered * (f0 * ab.x + ab.y * f90);
     const glm::vec3 diffuse = m.base_color * (1.0f - metallic) * (1.0f - m.specular * (dielectric_f0 * ab.x + ab.y)) *
                               sh_irradiance(env.irradiance_sh, n) * (1.0f / pi);

@@ -37,6 +37,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <vector>
 
 namespace rk::pbr {
 
@@ -46,7 +47,18 @@ struct PrefilteredEnvironment {
     std::array<glm::vec3, 9> irradiance_sh{};  // L_lm, order 0..2, index l² + l + m
     Texture2D<glm::vec4> specular;             // level i: roughness i/(levels − 1)
     Image2D<glm::vec2> brdf_lut;               // x: n·v, y: roughness (cell centres); (A, B)
+    // Per level of `specular`: the mean of its first row (−Y, the nadir) and of its last (+Y, the
+    // zenith), the value at the pole where that ring of texels closes (prefiltered_radiance).
+    std::vector<std::array<glm::vec4, 2>> poles;
 };
+
+// The prefiltered radiance towards the unit direction r at level of detail `lod`: GL's textureLod
+// (trilinear, repeat in s, clamp in t), except within half a texel row of a pole. There the
+// clamped row would hold each texel's own value up to the pole, a fan of wedges meeting at it
+// (the zenith pinch of reflections); instead each level blends linearly from its edge row's
+// centre to the mean of that row at the pole, so every direction at the pole gets one value and
+// a small circle around it varies smoothly. Across the s seam the repeat wrap joins the ends.
+glm::vec3 prefiltered_radiance(const PrefilteredEnvironment& env, glm::vec3 r, float lod);
 
 glm::vec2 equirect_st(glm::vec3 d);
 glm::vec3 equirect_direction(glm::vec2 st);

@@ -1,0 +1,58 @@
+# Files shaped like third-party ones (tests/data/third_party/, written by make_third_party.py)
+# where rasterkit once misled or stayed silent: errors that say what the file is and what is not
+# supported, warnings where a frame would show nothing or a texture would be lost, and --stats
+# whose counts add up.
+source "$(dirname "$0")/common.bash"
+
+T=$TESTS/data/third_party
+O=$SCRATCH/out/frame.png
+
+# ---- Errors: what the file is, and what is not supported.
+expect_error 1 "draco.gltf: requires the extension KHR_draco_mesh_compression (Draco-compressed meshes), which rasterkit does not support" \
+  "Draco required" render --model "$T/draco.gltf" --out "$O"
+expect_error 1 "draco_used.gltf: meshes[0].primitives[0] is Draco-compressed (KHR_draco_mesh_compression), which rasterkit does not decode, and has no uncompressed data" \
+  "Draco used without fallback" render --model "$T/draco_used.gltf" --out "$O"
+for f in gltf1.gltf gltf1_versioned.gltf gltf1.glb; do
+  expect_error 1 "$f: glTF 1.0 is not supported (glTF 2.0 needed)" "$f" render --model "$T/$f" --out "$O"
+done
+head -c 100 "$MODELS/textured.glb" >"$SCRATCH/trunc.glb"
+expect_error 1 "trunc.glb: not a usable environment image: OpenImageIO reads no '.glb' images (a .glb file is a 3D model)" \
+  "a model as --env" render --model "$MODELS/spheres.glb" --env "$SCRATCH/trunc.glb" --out "$O"
+check "the --env error names no internal file" test "${err/memory/}" = "$err"
+
+# ---- Silent nothing: warnings.
+run render --model "$T/back_facing.obj" --size 32x32 --out "$SCRATCH/back.png"
+expect_status 0 "a model whose only triangle faces away"
+expect_stderr_has "warning: nothing of the model is drawn: of its 1 triangle 1 face away from the camera" \
+  "a model whose only triangle faces away"
+run render --model "$MODELS/spheres.glb" --size 32x32 --out "$SCRATCH/spheres.png"
+check "no such warning where the model is drawn" test -z "$err"
+run info "$T/no_texcoords.gltf"
+expect_status 0 "info of a textured primitive without TEXCOORD_0"
+expect_stdout_has "material 'Painted' has textures (base colour) but the mesh has no TEXCOORD_0" \
+  "info of a textured primitive without TEXCOORD_0"
+run render --model "$T/no_texcoords.gltf" --size 32x32 --out "$SCRATCH/painted.png"
+expect_stderr_has "warning: $T/no_texcoords.gltf: mesh 'mesh 0': material 'Painted' has textures" \
+  "render of a textured primitive without TEXCOORD_0"
+# info names KHR_materials_volume only for a file that uses it.
+run info "$MODELS/spheres.glb"
+check "info of a file without volume does not mention KHR_materials_volume" test "${out/KHR_materials_volume/}" = "$out"
+run info "$MODELS/hierarchy.gltf"
+expect_stdout_has "KHR_materials_volume (checked and listed above)" "info of a file with volume"
+
+# ---- --stats adds up: every submitted triangle is dropped, culled or rasterized; the
+# environment's prefilter has its row. On the stage with point and spot shadows (clipped faces).
+run render --model "$MODELS/shadows.glb" --stage --size 64x64 --stats --out "$SCRATCH/stats.png"
+expect_status 0 "--stats"
+# A pass row ends in 11 numbers: triangles dropped culled rasterized clipped spp shaded depth-rej
+# written geom-ms raster-ms (its name may be two words).
+rows=$(awk 'NF >= 12 && $NF ~ /^[0-9.]+$/ && $(NF-10) ~ /^[0-9]+$/ {print $(NF-10), $(NF-9), $(NF-8), $(NF-7), $(NF-5), $1}' <<<"$err")
+check "--stats has a row per pass and a total (5)" test "$(wc -l <<<"$rows")" -eq 5
+while read -r submitted dropped culled rasterized spp name; do
+  check "--stats $name: submitted $submitted = dropped $dropped + culled $culled + rasterized $rasterized" \
+    test "$submitted" -eq $((dropped + culled + rasterized))
+done <<<"$rows"
+check "the colour pass says its samples per pixel (4)" test "$(awk '$6 == "colour" {print $5}' <<<"$rows")" = 4
+expect_stderr_has "depth-rej and written count samples" "--stats says its units"
+check "the environment prefilter has a row" grep -Eq '^  env prefilter +[0-9.]+$' <<<"$err"
+finish
