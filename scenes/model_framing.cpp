@@ -39,15 +39,31 @@ BoundingSphere bounding_sphere(const Model& model) {
     return s;
 }
 
-Camera framing_camera(const BoundingSphere& sphere, float aspect, float fov_y_degrees) {
+Camera framing_camera(const glm::vec3& lo, const glm::vec3& hi, float aspect, float fov_y_degrees) {
     Camera c;
     c.fov_y_degrees = fov_y_degrees;
-    const float half_y = glm::radians(fov_y_degrees) * 0.5f;
-    const float half_x = std::atan(std::tan(half_y) * aspect);
-    const float distance = sphere.radius / std::sin(std::min(half_y, half_x)) * 1.05f;
-    c.target = sphere.centre;
-    c.eye = sphere.centre + glm::normalize(framing_direction) * distance;
     c.up = {0.0f, 1.0f, 0.0f};
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    const glm::vec3 back = glm::normalize(framing_direction);
+    const glm::vec3 right = glm::normalize(glm::cross(c.up, back));
+    const glm::vec3 up = glm::cross(back, right);
+    const float tan_y = std::tan(glm::radians(fov_y_degrees) * 0.5f), tan_x = tan_y * aspect;
+    float distance = 0.0f;
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec3 q = glm::vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z) - centre;
+        const float lateral = std::max(std::abs(glm::dot(q, right)) / tan_x, std::abs(glm::dot(q, up)) / tan_y);
+        distance = std::max(distance, glm::dot(q, back) + lateral / framing_fill);
+    }
+    BoundingSphere sphere;
+    sphere.centre = centre;
+    const float r = 0.5f * glm::length(hi - lo);
+    if (!(distance > 0.0f) || !std::isfinite(distance) || !(r > 0.0f)) {
+        distance = 1.0f / std::sin(std::atan(std::min(tan_y, tan_x))) / framing_fill;  // a sphere of radius 1
+    } else {
+        sphere.radius = r;
+    }
+    c.target = centre;
+    c.eye = centre + back * distance;
     fit_depth_range(c, sphere, sphere.radius);
     return c;
 }

@@ -44,10 +44,19 @@ BoundingSphere bounding_sphere(const Model& model);
 // models face), to the right and above — a three-quarter view that shows depth.
 inline constexpr glm::vec3 framing_direction{0.55f, 0.45f, 1.0f};
 
-// A camera that shows the whole sphere: looking at its centre from framing_direction, far
-// enough away that the sphere fits the smaller of the vertical and horizontal fields of view
-// with a margin:  distance = r / sin(½·min(fov_y, fov_x)) · 1.05.
-Camera framing_camera(const BoundingSphere& sphere, float aspect, float fov_y_degrees);
+// How much of the frame the framed model's projected bounding box may fill: its corners reach at
+// most this fraction of the way from the centre to each edge (a margin of 5 % of the half-frame).
+inline constexpr float framing_fill = 0.95f;
+
+// A camera that shows the whole axis-aligned box [lo, hi]: looking at its centre from
+// framing_direction, at the nearest distance where all eight corners project inside both fields
+// of view with the margin. In the camera's frame (right R, up U, backward B = the unit framing
+// direction) a corner at q from the centre is at depth d − q·B, and it is inside when
+// |q·R| ≤ fill·(d − q·B)·tan(½ fov_x) and |q·U| ≤ fill·(d − q·B)·tan(½ fov_y), so
+//   d = max over the corners of  q·B + max(|q·R| / tan(½ fov_x), |q·U| / tan(½ fov_y)) / fill
+// (closed form: the corner that sets d touches the margin, in x or in y). A box of no extent is
+// framed as a sphere of radius 1. Near and far as fit_depth_range around the box's sphere.
+Camera framing_camera(const glm::vec3& lo, const glm::vec3& hi, float aspect, float fov_y_degrees);
 
 // Near and far planes that hold everything within `reach` of the sphere's centre as seen from
 // camera.eye, as tight as possible (depth precision): far = (d + reach)·1.01 and

@@ -11,7 +11,7 @@ const NamedItem model_camera{"view", "the camera the model was opened with, orbi
 
 ModelScene::ModelScene(const Model& model, const ModelRenderOptions& options)
     : path_(model.path), renderer_(model), options_(options) {
-    Camera camera = framing_camera(renderer_.bounds(), 1.0f, 45.0f);
+    Camera camera = framing_camera(model.bounds_min, model.bounds_max, 1.0f, 45.0f);
     fit_depth_range(camera, renderer_.bounds(), options.stage ? renderer_.stage_reach() : renderer_.bounds().radius);
     view_ = look_at_view(camera, 1.0f);
     pivot_ = renderer_.bounds().centre;

@@ -148,7 +148,7 @@ ModelView model_view(const CameraFlags& flags, const Model& model, int gltf_came
     check_orbit_values(flags);
     // Framed for the default field of view, so that --fov alone zooms (a narrower field of view
     // from the same place), as a camera's zoom lens does.
-    Camera c = framing_camera(sphere, aspect, 45.0f);
+    Camera c = framing_camera(model.bounds_min, model.bounds_max, aspect, 45.0f);
     const glm::vec3 offset = c.eye - c.target;
     apply_flags(flags, c);
     // Only a target given: keep the automatic camera's offset from it.
