@@ -37,6 +37,8 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string exr_compression = "zip";
     std::string up_axis = "y";
+    bool double_sided = false;                 // --double-sided
+    std::optional<float> smooth_normals;       // --smooth-normals [ANGLE]: the crease angle, degrees
     std::string background;                // empty = the renderer's dark grey
     std::optional<float> turntable_speed;  // degrees per second
     std::optional<int> turntable_frames;   // one revolution in N frames

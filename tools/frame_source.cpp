@@ -1,6 +1,7 @@
 #include "tools/frame_source.h"
 
 #include "scenes/model.h"
+#include "scenes/model_adjustments.h"
 #include "scenes/model_environment.h"
 #include "scenes/model_scene.h"
 #include "tools/cli_errors.h"
@@ -36,6 +37,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     const auto start = std::chrono::steady_clock::now();
     Model model = load_model(a.model);
     if (a.up_axis == "z") turn_z_up_to_y_up(model);
+    if (a.double_sided) make_double_sided(model);
+    if (a.smooth_normals) smooth_normals(model, *a.smooth_normals);
     const int gltf_camera = find_model_camera(model, a.camera.camera);
     if (a.size.empty()) {
         // The file's camera knows its picture's shape: keep it (at the default height).

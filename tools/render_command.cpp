@@ -63,6 +63,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         const char* model_only = a.camera.any_orbit()    ? "--azimuth/--elevation/--distance/--zoom"
                                  : a.camera.print_camera ? "--print-camera"
                                  : a.up_axis != "y"      ? "--up-axis"
+                                 : a.double_sided        ? "--double-sided"
+                                 : a.smooth_normals      ? "--smooth-normals"
                                  : !a.background.empty() ? "--background"
                                  : a.turntable_speed || a.turntable_frames || !a.turntable_axis.empty()
                                      ? "--turntable-*"
@@ -192,6 +194,17 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                              ->group("Input");
     model->excludes(a.scene_option);
     cmd->add_flag("--stage", a.stage, "models: add a ground plane, a sun and its shadows")->group("Input");
+    cmd->add_flag("--double-sided", a.double_sided,
+                  "models: light both sides of every material (no back-face culling), for files that need it")
+        ->group("Input");
+    cmd->add_option("--smooth-normals", a.smooth_normals,
+                    "models: smooth vertex normals for meshes without any (default: flat, as glTF\n"
+                    "requires); edges sharper than ANGLE degrees stay sharp (default 60)")
+        ->type_name("[ANGLE]")
+        ->expected(0, 1)
+        ->default_str("60")
+        ->check(CLI::Range(0.0f, 180.0f))
+        ->group("Input");
     cmd->add_option("--up-axis", a.up_axis, "models: the file's up axis, y (glTF) or z (OBJ/CAD files; turned to +Y)")
         ->type_name("y|z")
         ->check(CLI::IsMember({"y", "z"}))

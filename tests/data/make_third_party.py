@@ -142,12 +142,20 @@ def back_facing():
     out("back_facing.obj", "# one triangle, wound clockwise towards +z\nv 0 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\n")
 
 
+def octahedron():
+    # A low-poly solid without vn lines, as many OBJ exports are: flat unless --smooth-normals.
+    out("octahedron.obj", "# an octahedron without normals\n"
+        "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+        "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n")
+
+
 def main():
     spider_like()
     pbr_mtl()
     ring()
     gltf_files()
     back_facing()
+    octahedron()
 
 
 if __name__ == "__main__":
