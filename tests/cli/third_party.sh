@@ -20,6 +20,12 @@ expect_error 1 "trunc.glb: not a usable environment image: OpenImageIO reads no 
   "a model as --env" render --model "$MODELS/spheres.glb" --env "$SCRATCH/trunc.glb" --out "$O"
 check "the --env error names no internal file" test "${err/memory/}" = "$err"
 
+# ---- MTL as established importers read it: info shows a dielectric, Blender's roughness, Ks 0.
+run info "$T/skin.obj"
+expect_status 0 "info of an exporter-shaped OBJ"
+expect_stdout_has "'Skin': base colour (1, 1, 1, 1) x texture 0, metallic 0 roughness 0.9, specular 0, OPAQUE" \
+  "info of an exporter-shaped OBJ"
+
 # ---- Silent nothing: warnings.
 run render --model "$T/back_facing.obj" --size 32x32 --out "$SCRATCH/back.png"
 expect_status 0 "a model whose only triangle faces away"
