@@ -20,7 +20,12 @@ std::string number_text(double v) {
     return text;
 }
 
-std::string quoted_name(const std::string& name) { return "'" + one_line(name, 80) + "'"; }
+std::string quoted_name(const std::string& name) {
+    std::string q(1, '\'');  // appended, not "'" + string: GCC 12's -Wrestrict misfires on that form
+    q += one_line(name, 80);
+    q += '\'';
+    return q;
+}
 
 bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
