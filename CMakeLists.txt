@@ -15,8 +15,12 @@ option(RASTERKIT_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 option(RASTERKIT_TESTS "Build the tests (needs doctest, EGL and GL for the oracle)" ON)
 set(RASTERKIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(RASTERKIT_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang; sanitizes everything)" OFF)
+option(RASTERKIT_WERROR "Treat compiler warnings as errors (tools/test.sh's release part turns it on)" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(RASTERKIT_WERROR)
+  add_compile_options(-Werror)
+endif()
 # No silent fused multiply-adds: g++ contracts a*b+c into an FMA wherever it inlines, so the
 # same formula could round differently in two code paths (early vs late depth, one draw vs
 # another). Every result must be reproducible from the formula in the code.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test: installs what is missing, then
-#   1. builds everything (Release) and runs the whole suite through CTest (unit tests per stage,
-#      the OpenGL-oracle tests on Mesa llvmpipe, the command-line tests);
+#   1. builds everything (Release, every compiler warning an error: RASTERKIT_WERROR) and runs the
+#      whole suite through CTest (unit tests per stage, the OpenGL-oracle tests on Mesa llvmpipe,
+#      the command-line tests);
 #   2. the whole suite again in an AddressSanitizer + UndefinedBehaviorSanitizer build
 #      (every report stops the test: halt_on_error, -fno-sanitize-recover), compiled by clang-14
 #      with the fuzzers' coverage instrumentation, so that one tree serves parts 2 and 4;
@@ -53,7 +54,7 @@ timed() {  # timed NAME COMMAND...: runs, then prints how long it took (wall, an
 }
 
 release() {
-  tools/build.sh
+  tools/build.sh -DRASTERKIT_WERROR=ON  # a new warning fails CI
   ctest --test-dir build --output-on-failure -j"$jobs"
 }
 

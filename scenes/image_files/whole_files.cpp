@@ -84,9 +84,15 @@ std::string temporary_beside(const std::string& destination) {
     static std::atomic<unsigned> counter{0};
     const fs::path p(destination);
     const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-    return (dir / ("." + p.filename().string() + ".rk-" + std::to_string(::getpid()) + "-" +
-                   std::to_string(counter++)))
-        .string();
+    // Appended to "." rather than `"." + p.filename().string()`: GCC 12 reports a false -Wrestrict
+    // on `const char* + std::string&&`.
+    std::string name = ".";
+    name += p.filename().string();
+    name += ".rk-";
+    name += std::to_string(::getpid());
+    name += '-';
+    name += std::to_string(counter++);
+    return (dir / name).string();
 }
 
 // Writes all of `bytes` to a new file `temporary`, with the permission bits of the file it will

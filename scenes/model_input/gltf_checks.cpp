@@ -19,7 +19,14 @@ std::string number_text(double v) {
     return text;
 }
 
-std::string quoted_name(const std::string& name) { return "'" + one_line(name, 80) + "'"; }
+// Appended to a string that starts with the quote rather than `"'" + one_line(...)`: GCC 12 reports
+// a false -Wrestrict on `const char* + std::string&&`.
+std::string quoted_name(const std::string& name) {
+    std::string quoted = "'";
+    quoted += one_line(name, 80);
+    quoted += '\'';
+    return quoted;
+}
 
 bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 

@@ -14,8 +14,12 @@ std::string format_texel(float v) {
 }
 
 std::string format_texel(const glm::vec4& v) {
-    return "(" + format_texel(v.r) + ", " + format_texel(v.g) + ", " + format_texel(v.b) + ", " + format_texel(v.a) +
-           ")";
+    // Appended to "(" rather than `"(" + format_texel(v.r) + ...`: GCC 12 reports a false -Wrestrict
+    // on `const char* + std::string&&`.
+    std::string text = "(";
+    text += format_texel(v.r) + ", " + format_texel(v.g) + ", " + format_texel(v.b) + ", " + format_texel(v.a);
+    text += ')';
+    return text;
 }
 
 template <class T>
