@@ -455,11 +455,14 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
             s.position = l.position;
             PassStats stats;
             bool reused = true;
+            const glm::vec3 axis = glm::normalize(l.direction);
             for (int face = 0; face < s.faces; ++face) {
                 const LightMatrices m =
                     cube ? cube_face_matrices(l.position, face, n, fp, point_shadow_map_size, shadow_margin_texels)
-                         : spot_shadow_matrices(l.position, l.direction, l.outer_cone_angle, n, fp,
-                                                point_shadow_map_size, shadow_margin_texels);
+                         : spot_light_matrices(l.position, axis, light_up(axis),
+                                               spot_map_fov(l.outer_cone_angle, point_shadow_map_size,
+                                                            shadow_margin_texels),
+                                               n, fp);
                 const auto map = shadow_map(m, point_shadow_map_size,
                                             (*shadow_caches_)[std::size_t(6 * shadows.size() - 5 + face)], stats,
                                             reused);

@@ -31,6 +31,7 @@
 #include "pipeline/techniques/cube_shadow.h"
 #include "pipeline/techniques/shadow_bias.h"
 #include "pipeline/techniques/shadow_pass.h"
+#include "pipeline/world_position_shader.h"
 #include "raster/color.h"
 #include "raster/shadow_sampler.h"
 #include "raster/texture.h"
@@ -178,9 +179,8 @@ struct ModelShadows {
         const float z_v = -(map->light.view * glm::vec4(lookup, 1.0f)).z;
         if (!(z_v > 0.0f)) return 1.0f;  // behind the light: outside its frustum, lit
         const glm::vec4 q = s.world_to_shadow[face] * glm::vec4(lookup, 1.0f);
-        const float zn = map->light.near_plane, zf = map->light.far_plane;
-        const float b = std::max(perspective_depth_bias(shadow_bias(bias, n_dot_l), zn, zf, z_v),
-                                 texel_slope_bias(texel, n_dot_l) * zf * zn / ((zf - zn) * z_v * z_v));
+        const float b =
+            perspective_shadow_bias(bias, n_dot_l, texel, map->light.near_plane, map->light.far_plane, z_v);
         return shadow_visibility(map->depth, sampler, pcf, q, b);
     }
 };
@@ -399,20 +399,10 @@ struct SurfaceShader {
 
 // ---- The stage's ground -------------------------------------------------------------------------
 
-struct GroundVertex {
-    glm::vec3 position;
-};
-struct GroundVaryings {
-    glm::vec3 world;
-};
-struct GroundVertexShader {
-    using Varyings = GroundVaryings;
-    glm::mat4 view_projection;
-    void operator()(const GroundVertex& in, VertexOut<Varyings>& out) const {
-        out.position = view_projection * glm::vec4(in.position, 1.0f);
-        out.varyings.world = in.position;
-    }
-};
+// The ground's vertices are in world space (pipeline/world_position_shader.h).
+using GroundVertex = WorldPositionVertex;
+using GroundVaryings = WorldPositionVaryings;
+using GroundVertexShader = WorldPositionVertexShader;
 
 // A light grey floor with a faint checker of `tile`-sized squares (for a sense of scale),
 // fading into the background colour towards its rim so that it has no visible edge:

@@ -3,6 +3,7 @@
 #include "pipeline/render_pass.h"
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/techniques/texture_space.h"
+#include "pipeline/world_position_shader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -63,25 +64,9 @@ namespace {
 
 // Every object receives shadows: the camera pass draws them all with these (the model files'
 // surfaces have their own shaders, scenes/model_shaders.h).
-struct ReceiverVaryings {
-    glm::vec3 world;         // world position
-    glm::vec3 normal;        // world normal (interpolated, normalised in the fragment shader)
-    glm::vec4 shadow_coord;  // homogeneous shadow-map coordinate T(½)S(½)·P_light·V_light·p
-};
-
-struct ReceiverVertexShader {
-    using Varyings = ReceiverVaryings;
-    glm::mat4 view_projection;
-    glm::mat4 world_to_shadow;
-    void operator()(const MeshVertex& in, VertexOut<Varyings>& out) const {
-        const glm::vec4 p(in.position, 1.0f);
-        out.position = view_projection * p;
-        out.varyings.world = in.position;
-        out.varyings.normal = in.normal;
-        // Homogeneous, not divided: the division happens per fragment (texture_space.h).
-        out.varyings.shadow_coord = world_to_shadow * p;
-    }
-};
+// World position, normal and shadow-map coordinate (pipeline/world_position_shader.h).
+using ReceiverVaryings = ShadowReceiverVaryings;
+using ReceiverVertexShader = ShadowReceiverVertexShader<MeshVertex>;
 
 // What the camera pass writes to draw buffer 0, one per slide figure. Draw buffers 1 and 2 get
 // the EXR channels in the same pass: (D_t, visibility, D_ref, 1) and (albedo · E, 1).

@@ -3,6 +3,7 @@
 // by the pipeline (multiplicative transmittance; no change above the water).
 #include "pipeline/render_pass.h"
 #include "pipeline/techniques/absorption.h"
+#include "pipeline/world_position_shader.h"
 
 #include <doctest/doctest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -61,23 +62,6 @@ TEST_CASE("under-water lengths against hand-derived geometry") {
 
 namespace {
 
-struct WorldVertex {
-    glm::vec3 position;
-};
-
-struct WorldV {
-    glm::vec3 world;
-};
-
-struct WorldVS {
-    using Varyings = WorldV;
-    glm::mat4 view_projection;
-    void operator()(const WorldVertex& v, VertexOut<WorldV>& out) const {
-        out.position = view_projection * glm::vec4(v.position, 1.0f);
-        out.varyings.world = v.position;
-    }
-};
-
 enum class Paths { both, eye_only, sun_only, none, lengths };
 
 // The course's terrain shader's last step: color *= T(d_eye + d_sun); `lengths` writes
@@ -86,7 +70,7 @@ struct AbsorptionFS {
     glm::vec3 albedo, eye, toward_sun, sigma_t;
     float water_height;
     Paths paths;
-    void operator()(const WorldV& in, const FragmentIn&, FragmentOut& out) const {
+    void operator()(const WorldPositionVaryings& in, const FragmentIn&, FragmentOut& out) const {
         const float d_eye = underwater_length_to_eye(in.world, eye, water_height);
         const float d_sun = underwater_length_to_sun(in.world, toward_sun, water_height);
         float s = 0.0f;
@@ -119,7 +103,7 @@ const glm::vec3 toward_sun = -glm::normalize(glm::vec3(-0.5f, -0.8f, 0.9f));
 
 // A slope from 12 under the water to 4 above it, or a flat bottom `depth` under the water.
 RenderTarget render_terrain(Paths paths, bool flat_bottom, float depth = 6.0f) {
-    std::vector<WorldVertex> v;
+    std::vector<WorldPositionVertex> v;
     const float y_near = flat_bottom ? water - depth : water + 4.0f,
                 y_far = flat_bottom ? water - depth : water - 12.0f;
     const glm::vec3 q[4] = {{-60, y_near, 10}, {60, y_near, 10}, {60, y_far, -80}, {-60, y_far, -80}};
@@ -131,7 +115,7 @@ RenderTarget render_terrain(Paths paths, bool flat_bottom, float depth = 6.0f) {
     pass.clear(glm::vec4(0.0f), 1.0f);
     RenderState s;
     s.depth.test = true;
-    pass.draw(std::span<const WorldVertex>(v), {}, WorldVS{vp},
+    pass.draw(std::span<const WorldPositionVertex>(v), {}, WorldPositionVertexShader{vp},
               AbsorptionFS{glm::vec3(0.75f, 0.625f, 0.5f), eye, toward_sun, water_extinction(), water, paths}, s);
     pass.finish();
     return rt;

@@ -4,6 +4,7 @@
 // bit. Sizes that are not multiples of 4 put blocks on the framebuffer's edge, which the wide
 // path hands to the reference one.
 #include "bench/workload_shaders.h"
+#include "pipeline/reference_lanes.h"
 #include "pipeline/render_pass.h"
 #include "scenes/model.h"
 #include "scenes/model_scene.h"
@@ -26,14 +27,17 @@ bool same_bits(const Image2D<T>& a, const Image2D<T>& b) {
            std::memcmp(a.texels.data(), b.texels.data(), a.texels.size() * sizeof(T)) == 0;
 }
 
-// Renders with the reference instantiation and with the wide one (the flag is read when a draw
-// is recorded) and restores the default.
+// Renders with the reference instantiation and with the wide one.
 template <class F>
 auto both_ways(F render) {
-    set_reference_lanes(true);
-    auto reference = render();
-    set_reference_lanes(false);
-    auto wide = render();
+    auto reference = [&] {
+        const ReferenceLanes on(true);
+        return render();
+    }();
+    auto wide = [&] {
+        const ReferenceLanes off(false);
+        return render();
+    }();
     return std::make_pair(std::move(reference), std::move(wide));
 }
 
@@ -56,11 +60,16 @@ void check_frames_equal(const RenderedFrame& reference, const RenderedFrame& wid
 
 }  // namespace
 
-TEST_CASE("the switch selects different instantiations") {
-    set_reference_lanes(true);
-    const auto reference = tile_function<ColorVaryings, ColorFS>(BlendPath::replace);
-    set_reference_lanes(false);
-    const auto wide = tile_function<ColorVaryings, ColorFS>(BlendPath::replace);
+TEST_CASE("the switch selects different instantiations, and the scope restores it") {
+    const auto reference = [] {
+        const ReferenceLanes on(true);
+        return tile_function<ColorVaryings, ColorFS>(BlendPath::replace);
+    }();
+    CHECK(!reference_lanes());
+    const auto wide = [] {
+        const ReferenceLanes off(false);
+        return tile_function<ColorVaryings, ColorFS>(BlendPath::replace);
+    }();
     CHECK((reference != wide));
     CHECK(!reference_lanes());
 }
@@ -151,7 +160,7 @@ TEST_CASE("benchmark W1 (RGBA32F, RGBA8): wide lanes equal the reference") {
 TEST_CASE("a draw whose shader has no path for its blend state takes the general one, with the same result") {
     for (const bool reference : {false, true}) {
         INFO("reference lanes " << reference);
-        set_reference_lanes(reference);
+        const ReferenceLanes lanes(reference);
         PassStats fast_stats, general_stats;
         const auto fast32 = render_w1<glm::vec4>(130, 98, &fast_stats);
         const auto general32 = render_w1<glm::vec4, GeneralBlendConstantColorFS>(130, 98, &general_stats);
@@ -162,7 +171,6 @@ TEST_CASE("a draw whose shader has no path for its blend state takes the general
         const auto general8 = render_w1<Rgba8, GeneralBlendConstantColorFS>(130, 98);
         CHECK(same_bits(fast8, general8));
     }
-    set_reference_lanes(false);
 }
 
 TEST_CASE("benchmark W3 (colour triangles, depth LESS): wide lanes equal the reference") {

@@ -11,6 +11,7 @@
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/techniques/spot_light.h"
 #include "pipeline/techniques/texture_space.h"
+#include "pipeline/world_position_shader.h"
 #include "scenes/meshes.h"
 #include "scenes/shadow_scene.h"
 
@@ -32,20 +33,8 @@ namespace {
 
 // ---- A receiver shader for the tests: the pipeline's shadow test, nothing else -----------------
 
-struct ReceiverVaryings {
-    glm::vec3 world;
-    glm::vec3 normal;
-    glm::vec4 shadow_coord;
-};
-
-struct ReceiverVertexShader {
-    using Varyings = ReceiverVaryings;
-    glm::mat4 view_projection, world_to_shadow;
-    void operator()(const MeshVertex& in, VertexOut<Varyings>& out) const {
-        out.position = view_projection * glm::vec4(in.position, 1.0f);
-        out.varyings = {in.position, in.normal, world_to_shadow * glm::vec4(in.position, 1.0f)};
-    }
-};
+using ReceiverVaryings = ShadowReceiverVaryings;
+using ReceiverVertexShader = ShadowReceiverVertexShader<MeshVertex>;
 
 // Writes (visibility, id, world x, world z): the object id tells the plane (1) from a caster (2).
 struct ReceiverShader {

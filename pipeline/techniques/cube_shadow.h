@@ -46,10 +46,9 @@ glm::vec3 cube_face_axis(int face);
 LightMatrices cube_face_matrices(const glm::vec3& position, int face, float near_plane, float far_plane, int size,
                                  float margin_texels);
 
-// A spot light's map: lookAt along `direction` from `position`, tan(fov/2) = tan(outer)·(1 + 2·margin/size).
+// The fov (radians) of a spot light's map for spot_light_matrices: tan(fov/2) = tan(outer)·(1 + 2·margin/size).
 // outer_cone_angle in radians, below π/2 (a wider cone needs the cube).
-LightMatrices spot_shadow_matrices(const glm::vec3& position, const glm::vec3& direction, float outer_cone_angle,
-                                   float near_plane, float far_plane, int size, float margin_texels);
+float spot_map_fov(float outer_cone_angle, int size, float margin_texels);
 
 // The near and far planes of a light at `position` whose casters lie in the sphere (centre,
 // radius) and which reaches `range` (0 = unlimited): casters are between d − r and d + r from it

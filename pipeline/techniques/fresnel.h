@@ -1,4 +1,5 @@
-// Fresnel reflectance of the water surface by Schlick's approximation (the course's water shader):
+// Fresnel reflectance by Schlick's approximation, for the course's water shader and for glTF's
+// BRDF (pbr/brdf.h, with a coloured R0 for metals):
 //     R(θ) = R0 + (1 − R0)·(1 − cos θ)⁵
 // θ is the angle between the direction to the eye and the surface normal (for a mirror the normal
 // is the half vector of view and reflection direction). R0 is the reflectance at normal incidence,
@@ -12,11 +13,20 @@ namespace rk {
 
 inline constexpr float water_fresnel_r0 = 0.02f;
 
-// cos_theta is clamped to [0, 1] (a normal turned away from the eye counts as grazing).
-inline float schlick_fresnel(float cos_theta, float r0) {
+// Schlick's weight (1 − cos θ)⁵. cos_theta is clamped to [0, 1] (a normal turned away from the eye
+// counts as grazing).
+inline float schlick_weight(float cos_theta) {
     const float c = 1.0f - std::clamp(cos_theta, 0.0f, 1.0f);
     const float c2 = c * c;
-    return r0 + (1.0f - r0) * (c2 * c2 * c);
+    return c2 * c2 * c;
 }
+
+// R0 + (1 − R0)·weight: a float R0, or per channel for a coloured one (glm::vec3).
+template <class R>
+inline R schlick_mix(R r0, float weight) {
+    return r0 + (1.0f - r0) * weight;
+}
+
+inline float schlick_fresnel(float cos_theta, float r0) { return schlick_mix(r0, schlick_weight(cos_theta)); }
 
 }  // namespace rk

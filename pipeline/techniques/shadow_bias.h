@@ -73,10 +73,6 @@ inline glm::vec3 normal_offset_position(const ShadowBias& b, const glm::vec3& p,
     return p + (b.normal_offset_texels * texel_world_size) * n;
 }
 
-}  // namespace rk
-
-namespace rk {
-
 // A depth bias b given in window depth of an orthographic map, for a perspective map (a spot
 // light's or a cube face's). An orthographic map's window depth is linear, z_w = (z_v − n)/(f − n),
 // so b there moves the receiver by Δz_v = b·(f − n) in view depth. A perspective map's window
@@ -96,12 +92,27 @@ inline float perspective_depth_bias(float b, float near_plane, float far_plane, 
 // the texel centre reach one texel further, so
 //     Δz_v = w·(½ + min(tan θ, t_max)),   tan θ = √(1 − (N·L)²)/(N·L)
 // with tan θ capped at t_max (near grazing incidence the normal offset does the rest, and the
-// light there is ~ N·L, nearly nothing). Convert to window depth with perspective_depth_bias's
-// derivative: Δz_w = Δz_v·f·n/((f − n)·z_v²).
+// light there is ~ N·L, nearly nothing). Convert to window depth with view_depth_bias_to_window.
 inline float texel_slope_bias(float texel_world_size, float n_dot_l, float tan_max = 4.0f) {
     const float c = std::clamp(n_dot_l, 0.0f, 1.0f);
     const float tan_theta = c > 0.0f ? std::sqrt(1.0f - c * c) / c : tan_max;
     return texel_world_size * (0.5f + std::min(tan_theta, tan_max));
+}
+
+// A view-depth shift Δz_v at view depth z_v as a window-depth bias of a perspective map, by the
+// derivative of z_w = f/(f − n)·(1 − n/z_v):  Δz_w = Δz_v·f·n/((f − n)·z_v²).
+inline float view_depth_bias_to_window(float dz_view, float near_plane, float far_plane, float z_view) {
+    return dz_view * far_plane * near_plane / ((far_plane - near_plane) * z_view * z_view);
+}
+
+// The window-depth bias of a receiver at view depth z_v in a perspective map (a spot light's or a
+// cube face's, fitted around the casters): the larger of b's rule converted for perspective
+// (perspective_depth_bias) and the texel's own slope (texel_slope_bias, texel width w_texel at p).
+inline float perspective_shadow_bias(const ShadowBias& b, float n_dot_l, float texel_world_size, float near_plane,
+                                     float far_plane, float z_view) {
+    return std::max(perspective_depth_bias(shadow_bias(b, n_dot_l), near_plane, far_plane, z_view),
+                    view_depth_bias_to_window(texel_slope_bias(texel_world_size, n_dot_l), near_plane, far_plane,
+                                              z_view));
 }
 
 }  // namespace rk

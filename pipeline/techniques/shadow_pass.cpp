@@ -8,13 +8,14 @@
 
 namespace rk {
 
-LightMatrices spot_light_matrices(const SpotLight& light) {
+LightMatrices spot_light_matrices(const glm::vec3& position, const glm::vec3& direction, const glm::vec3& up,
+                                  float fov_radians, float near_plane, float far_plane) {
     LightMatrices m;
-    m.view = glm::lookAt(light.position, light.position + light.direction, light.up);
-    m.projection = glm::perspective(glm::radians(light.fov_degrees), 1.0f, light.near_plane, light.far_plane);
+    m.view = glm::lookAt(position, position + direction, up);
+    m.projection = glm::perspective(fov_radians, 1.0f, near_plane, far_plane);
     m.perspective = true;
-    m.near_plane = light.near_plane;
-    m.far_plane = light.far_plane;
+    m.near_plane = near_plane;
+    m.far_plane = far_plane;
     return m;
 }
 

@@ -23,6 +23,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <span>
 
 namespace rk {
@@ -34,9 +35,24 @@ struct LightMatrices {
     float near_plane = 1.0f, far_plane = 100.0f;  // of the projection, for linearising depth
 };
 
-// Spot light: view = lookAt(pos, pos + dir, up), projection = perspective(fov, 1, n, f) — a
-// square shadow map whose frustum holds the outer cone when fov = 2·outer angle.
-LightMatrices spot_light_matrices(const SpotLight& light);
+// A light that shines from a point into a cone (a spot light, or one face of a point light's
+// cube, cube_shadow.h): view = lookAt(pos, pos + dir, up), projection = perspective(fov, 1, n, f)
+// with fov in radians — a square shadow map whose frustum holds the outer cone when
+// fov ≥ 2·outer angle. `up` is any vector not parallel to `direction` (light_up picks one).
+LightMatrices spot_light_matrices(const glm::vec3& position, const glm::vec3& direction, const glm::vec3& up,
+                                  float fov_radians, float near_plane, float far_plane);
+
+// The course's spot light, whose frustum it carries.
+inline LightMatrices spot_light_matrices(const SpotLight& light) {
+    return spot_light_matrices(light.position, light.direction, light.up, glm::radians(light.fov_degrees),
+                               light.near_plane, light.far_plane);
+}
+
+// An up vector for a light looking along unit `axis`: +y, or +z when the axis is nearly vertical
+// (the map's orientation is its own business: the lookup uses the same matrices).
+inline glm::vec3 light_up(const glm::vec3& axis) {
+    return std::abs(axis.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+}
 
 // Directional light propagating along `direction`: all its rays are parallel, so the
 // projection is orthographic, fitted tightly around the eight corners of `scene` as the light

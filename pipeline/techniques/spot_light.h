@@ -1,6 +1,14 @@
 // A spot light as the course's shadow scene uses it: a point light with inverse-square falloff,
 // a smooth cone (full intensity inside cos_inner, none outside cos_outer) and Lambert diffuse
 // shading. Its shadow-map matrices are in pipeline/techniques/shadow_pass.h.
+//
+// Why a second spot light beside glTF's (pbr::PunctualLight in pbr/punctual_light.h): the two are
+// different light models, and each scene's frames are defined by its own. The course's light
+// carries its shadow frustum (up, fov, near/far planes, fixed by the exercise), its cone is a
+// linear or smoothstep ramp between two cosines, and its emission is in the course's units with
+// Lambert's 1/π folded in. KHR_lights_punctual's spot has no frustum (the model renderer fits one
+// to the scene, cube_shadow.h), a squared ramp between two angles, a range window and photometric
+// units (candela). Both share the shadow-map camera, spot_light_matrices.
 #pragma once
 
 #include <glm/glm.hpp>

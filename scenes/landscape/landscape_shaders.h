@@ -11,6 +11,7 @@
 #include "pipeline/techniques/shadow_bias.h"
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/techniques/texture_space.h"
+#include "pipeline/world_position_shader.h"
 #include "raster/shadow_sampler.h"
 #include "raster/texture.h"
 #include "scenes/landscape/heightfield.h"
@@ -260,20 +261,10 @@ enum class WaterOutput : std::uint8_t {
     mul_color,  // src1 = (1 − R)·surface transmission colour
 };
 
-struct WaterVertex {
-    glm::vec3 position;
-};
-struct WaterVaryings {
-    glm::vec3 world;
-};
-struct WaterVertexShader {
-    using Varyings = WaterVaryings;
-    glm::mat4 view_projection;
-    void operator()(const WaterVertex& in, VertexOut<Varyings>& out) const {
-        out.position = view_projection * glm::vec4(in.position, 1.0f);
-        out.varyings.world = in.position;
-    }
-};
+// The water plane's vertices are in world space (pipeline/world_position_shader.h).
+using WaterVertex = WorldPositionVertex;
+using WaterVaryings = WorldPositionVaryings;
+using WaterVertexShader = WorldPositionVertexShader;
 
 struct WaterShader {
     const Image2D<glm::vec4>* reflection;  // the reflection map (float RGBA)

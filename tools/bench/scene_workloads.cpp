@@ -1,7 +1,7 @@
 #include "bench/scene_workloads.h"
 
 #include "bench/frame_comparison.h"
-#include "pipeline/fragment_stage.h"
+#include "pipeline/reference_lanes.h"
 
 #include <array>
 #include <stdexcept>
@@ -24,18 +24,6 @@ namespace {
 constexpr std::array final_frame_table{
     FinalFrame{"basic", "default"},   FinalFrame{"fireplace", "default"},   FinalFrame{"shadow", "shadows"},
     FinalFrame{"landscape", "final"}, FinalFrame{"raster-stages", "tiles"},
-};
-
-// Sets the reference lanes flag for the lifetime of the object and restores the previous value.
-class ReferenceLanes {
-public:
-    ReferenceLanes() : previous_(reference_lanes()) { set_reference_lanes(true); }
-    ~ReferenceLanes() { set_reference_lanes(previous_); }
-    ReferenceLanes(const ReferenceLanes&) = delete;
-    ReferenceLanes& operator=(const ReferenceLanes&) = delete;
-
-private:
-    bool previous_;
 };
 
 // The counters that must not depend on the path or the thread count.

@@ -24,7 +24,8 @@
 //       V = ½ χ⁺(h·l) χ⁺(h·v) / (|n·l| √(α² + (1 − α²)(n·v)²) + |n·v| √(α² + (1 − α²)(n·l)²))
 //     (l = v = n gives G = 1, V = ¼).
 //   so that the specular microfacet BRDF is D·V.
-//   Schlick's Fresnel, with the weight s = (1 − |v·h|)⁵:  F(f0) = f0 + (1 − f0) s.
+//   Schlick's Fresnel, with the weight s = (1 − v·h)⁵:  F(f0) = f0 + (1 − f0) s (../fresnel.h:
+//   schlick_weight, schlick_mix; v·h > 0 wherever the BRDF is not zero).
 // The material is a mix of two BRDFs (Appendix B.3.5/B.3.6):
 //   dielectric = fresnel_mix(ior = 1.5, base = c/π, layer = D·V)
 //              = (1 − Fd) c/π + Fd D V,   Fd = 0.04 + 0.96 s   (0.04 = ((1 − 1.5)/(1 + 1.5))²)
@@ -35,6 +36,8 @@
 //   f ≈ (1 − F) c_diff/π + F D V,   c_diff = mix(c, 0, metallic),
 // which replaces (1 − Fd) by (1 − F); the two are equal at metallic 0 and 1 (gltf_brdf_shorthand).
 #pragma once
+
+#include "pipeline/techniques/fresnel.h"
 
 #include <glm/glm.hpp>
 
@@ -75,15 +78,6 @@ inline float smith_visibility(float n_dot_l, float n_dot_v, float alpha) {
     return sum > 0.0f ? 0.5f / sum : 0.0f;
 }
 
-// Schlick's weight (1 − |v·h|)⁵.
-inline float schlick_weight(float v_dot_h) {
-    const float c = 1.0f - std::min(std::abs(v_dot_h), 1.0f);
-    const float c2 = c * c;
-    return c2 * c2 * c;
-}
-
-inline glm::vec3 schlick_f(glm::vec3 f0, float weight) { return f0 + (1.0f - f0) * weight; }
-
 // The local geometry of one light/view pair. Returns false where the BRDF is zero: light or eye
 // below the surface (n·l ≤ 0, n·v ≤ 0: a rasterizer shades only the front side) or a half vector
 // facing away from l or v.
@@ -108,10 +102,10 @@ inline glm::vec3 gltf_brdf(const MetallicRoughness& m, glm::vec3 n, glm::vec3 v,
     const float alpha = ggx_alpha(m.roughness);
     const float specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
     const float s = schlick_weight(g.v_dot_h);
-    const float fd = dielectric_f0 + (1.0f - dielectric_f0) * s;  // fresnel_mix's weight for ior 1.5
+    const float fd = schlick_mix(dielectric_f0, s);  // fresnel_mix's weight for ior 1.5
     const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
     const glm::vec3 dielectric = (1.0f - fd) * m.base_color * (1.0f / pi) + glm::vec3(fd * specular);
-    const glm::vec3 metal = schlick_f(m.base_color, s) * specular;  // conductor_fresnel
+    const glm::vec3 metal = schlick_mix(m.base_color, s) * specular;  // conductor_fresnel
     return glm::mix(dielectric, metal, metallic);
 }
 
@@ -124,7 +118,7 @@ inline glm::vec3 gltf_brdf_shorthand(const MetallicRoughness& m, glm::vec3 n, gl
     const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
     const glm::vec3 f0 = glm::mix(glm::vec3(dielectric_f0), m.base_color, metallic);
     const glm::vec3 c_diff = glm::mix(m.base_color, glm::vec3(0.0f), metallic);
-    const glm::vec3 f = schlick_f(f0, schlick_weight(g.v_dot_h));
+    const glm::vec3 f = schlick_mix(f0, schlick_weight(g.v_dot_h));
     return (1.0f - f) * c_diff * (1.0f / pi) + f * specular;
 }
 
