@@ -117,7 +117,7 @@ private:
         std::make_shared<std::vector<LightPassCache>>(1 + 6 * max_shadowed_point_lights);
     // The colour pass's multisample colour and depth images, kept for the next frame of the same
     // size: allocating and page-faulting samples × 20 bytes per pixel each frame cost more than
-    // the multisampling itself (tools/bench_msaa.cpp). The pass clears them.
+    // the multisampling itself (tools/bench/bench_msaa.cpp). The pass clears them.
     struct MultisampleImages {
         std::mutex mutex;  // one render at a time uses them
         Image2D<glm::vec4> color;

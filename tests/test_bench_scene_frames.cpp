@@ -1,8 +1,8 @@
 // The scene and model frames of `rasterkit bench` (tools/bench/scene_workloads.h): the bit-for-bit
-// comparison that makes a fast wrong frame fail (bench/frame_comparison.h), the measurement that
+// comparison that makes a fast wrong frame fail (tools/bench/frame_comparison.h), the measurement that
 // applies it to a scene, and the table of each built-in scene's final frame.
-#include "bench/frame_comparison.h"
-#include "bench/scene_workloads.h"
+#include "tools/bench/frame_comparison.h"
+#include "tools/bench/scene_workloads.h"
 #include "pipeline/fragment_stage.h"
 
 #include <doctest/doctest.h>

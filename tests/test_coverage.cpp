@@ -1,7 +1,7 @@
 // Coverage against OpenGL (Mesa llvmpipe): fill rule, snapping, watertightness, culling.
 // Every case renders the same triangles through rasterkit and through GL and demands
 // identical frames; additive blending turns each frame into a per-pixel hit count.
-#include "bench/workload_geometry.h"
+#include "tools/bench/workload_geometry.h"
 #include "mirror_draw.h"
 #include "random_draws.h"
 

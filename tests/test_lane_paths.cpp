@@ -3,7 +3,7 @@
 // benchmark workloads rendered both ways (set_reference_lanes), every channel compared bit for
 // bit. Sizes that are not multiples of 4 put blocks on the framebuffer's edge, which the wide
 // path hands to the reference one.
-#include "bench/workload_shaders.h"
+#include "tools/bench/workload_shaders.h"
 #include "pipeline/reference_lanes.h"
 #include "pipeline/render_pass.h"
 #include "scenes/model.h"

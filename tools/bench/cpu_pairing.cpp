@@ -1,4 +1,4 @@
-#include "bench/cpu_pairing.h"
+#include "tools/bench/cpu_pairing.h"
 
 #if defined(__linux__)
 #include <pthread.h>

@@ -14,7 +14,7 @@
 // is about the same.
 #pragma once
 
-#include "bench/workloads.h"
+#include "tools/bench/workloads.h"
 
 namespace rk::bench {
 

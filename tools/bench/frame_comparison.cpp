@@ -1,4 +1,4 @@
-#include "bench/frame_comparison.h"
+#include "tools/bench/frame_comparison.h"
 
 #include <cstdio>
 #include <cstring>

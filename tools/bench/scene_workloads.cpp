@@ -1,6 +1,6 @@
-#include "bench/scene_workloads.h"
+#include "tools/bench/scene_workloads.h"
 
-#include "bench/frame_comparison.h"
+#include "tools/bench/frame_comparison.h"
 #include "pipeline/reference_lanes.h"
 
 #include <array>

@@ -5,11 +5,11 @@
 //
 // Check: before the warm-up the same request is rendered once by the readable reference path on
 // one thread; after the timed frames the last timed frame must equal it bit for bit
-// (bench/frame_comparison.h). Throughput: fragments shaded and triangles submitted per second,
+// (tools/bench/frame_comparison.h). Throughput: fragments shaded and triangles submitted per second,
 // summed over the frame's passes.
 #pragma once
 
-#include "bench/workloads.h"
+#include "tools/bench/workloads.h"
 #include "scenes/scene.h"
 
 #include <memory>

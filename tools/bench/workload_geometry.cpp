@@ -1,4 +1,4 @@
-#include "bench/workload_geometry.h"
+#include "tools/bench/workload_geometry.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

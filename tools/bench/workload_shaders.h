@@ -3,7 +3,7 @@
 // their eight-lane instantiation, tests/test_lane_paths.cpp compares it with the one-fragment one.
 #pragma once
 
-#include "bench/workload_geometry.h"
+#include "tools/bench/workload_geometry.h"
 #include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
 #include "raster/shadow_sampler.h"

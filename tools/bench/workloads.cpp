@@ -1,7 +1,7 @@
-#include "bench/workloads.h"
+#include "tools/bench/workloads.h"
 
-#include "bench/workload_geometry.h"
-#include "bench/workload_shaders.h"
+#include "tools/bench/workload_geometry.h"
+#include "tools/bench/workload_shaders.h"
 #include "pipeline/render_pass.h"
 
 #include <cmath>

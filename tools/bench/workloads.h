@@ -1,5 +1,5 @@
 // The workloads of `rasterkit bench` (docs/performance.md): W0–W4 exactly as the OpenGL
-// reference benchmark draws them on llvmpipe — same geometry (bench/workload_geometry.h), the
+// reference benchmark draws them on llvmpipe — same geometry (tools/bench/workload_geometry.h), the
 // same states and shaders — with the reference's check values, so a fast but wrong frame fails.
 //
 // A workload group (W0, W1, W1_8, W2, W3, W4) makes one or more measurements; each has the
@@ -8,9 +8,9 @@
 // one more frame after the timed ones and compares fragment counts and mean colours.
 //
 // More frame sources are more groups: the final frame of every built-in scene
-// (bench/scene_workloads.h, a group per scene, together selected as "scenes") and a loaded model's
-// frame (tools/bench_model.h, group "model"). Their check is stricter: the frame must equal the
-// readable reference path's bit for bit (bench/frame_comparison.h).
+// (tools/bench/scene_workloads.h, a group per scene, together selected as "scenes") and a loaded model's
+// frame (tools/bench/bench_model.h, group "model"). Their check is stricter: the frame must equal the
+// readable reference path's bit for bit (tools/bench/frame_comparison.h).
 #pragma once
 
 #include <functional>

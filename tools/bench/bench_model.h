@@ -1,10 +1,10 @@
 // The model group of `rasterkit bench --model FILE`: the frame `rasterkit render --model FILE`
 // draws (the same loading, framing and defaults: 4 samples per pixel, the built-in studio light,
 // no stage), at each benchmark size, timed and checked like the scene frames
-// (bench/scene_workloads.h). Ids M_<file stem>_<size>, e.g. M_features_512.
+// (tools/bench/scene_workloads.h). Ids M_<file stem>_<size>, e.g. M_features_512.
 #pragma once
 
-#include "bench/scene_workloads.h"
+#include "tools/bench/scene_workloads.h"
 
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 // used; the check fails should a pass ever report a reused map ("... reused" rows), so the
 // timing cannot silently include reuse. (The renderer does keep its multisample images between
 // frames of one size — storage, cleared every frame, not work.)
-#include "tools/bench_model.h"
+#include "tools/bench/bench_model.h"
 
 #include "tools/frame_source.h"
 

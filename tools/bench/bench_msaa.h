@@ -1,8 +1,8 @@
-// The MSAA workload group of `rasterkit bench` (tools/bench_msaa.cpp): a model frame at 1920×1080
+// The MSAA workload group of `rasterkit bench` (tools/bench/bench_msaa.cpp): a model frame at 1920×1080
 // at 1 and at 4 samples per pixel.
 #pragma once
 
-#include "bench/workloads.h"
+#include "tools/bench/workloads.h"
 
 namespace rk::cli {
 

@@ -1,15 +1,15 @@
 // rasterkit bench: the benchmark workloads W0–W4 (tools/bench/workloads.h), the MSAA frames, the
 // final frame of every built-in scene (tools/bench/scene_workloads.h) and, with --model, a model
-// file's frame (tools/bench_model.h), timed the way the
+// file's frame (tools/bench/bench_model.h), timed the way the
 // OpenGL reference benchmark times them on llvmpipe — warm-up frames, then timed frames, the
 // median, min and max wall time, the median process CPU time, throughput and page faults — and
 // printed in its machine-readable RESULT format, so tools/bench_vs_glbench.sh can put the two
 // side by side. A workload whose check values differ from the reference's fails the command.
-#include "bench/cpu_pairing.h"
-#include "bench/scene_workloads.h"
-#include "bench/workloads.h"
-#include "tools/bench_model.h"
-#include "tools/bench_msaa.h"
+#include "tools/bench/cpu_pairing.h"
+#include "tools/bench/scene_workloads.h"
+#include "tools/bench/workloads.h"
+#include "tools/bench/bench_model.h"
+#include "tools/bench/bench_msaa.h"
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
 #include "tools/commands.h"

@@ -4,7 +4,7 @@
 // 64×32 segments (262 144 triangles) in an 8×8 grid, with many silhouette edges. Its check: the
 // 4-sample frame's mean colour lies within 1 % of the 1-sample frame's (anti-aliasing moves edge
 // pixels only), and its alpha is 1 (opaque background) everywhere.
-#include "tools/bench_msaa.h"
+#include "tools/bench/bench_msaa.h"
 
 #include "scenes/meshes.h"
 #include "scenes/model.h"
