@@ -54,8 +54,9 @@ endif()
 
 # The longest tests start first under `ctest -j` (COST: higher starts earlier), so that no long
 # test runs alone at the end. A fresh tree has no timing data of its own (Testing/Temporary/
-# CTestCostData.txt), hence these: seconds under ASan + UBSan -O1, the slowest tree (CI log of
-# 17 Dec 2026, 2 cores, two tests at a time). Tests not listed take under 10 s there.
+# CTestCostData.txt), hence this table. Data: test name, then its COST in seconds, as a CI run
+# timed it under ASan + UBSan -O1 (the slowest tree) on 2 cores, two tests at a time; only the
+# order matters. Tests not listed took under 10 s there.
 set(RASTERKIT_TEST_COSTS
     test_lane_paths 137 test_landscape 70 cli_model_look 66 cli_commands 40 test_fireplace 27 cli_bad_flags 21
     cli_bad_models 20 cli_output_safety 18 test_adversarial 15 test_shadow 14 test_model_loading 13
