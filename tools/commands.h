@@ -15,7 +15,9 @@ namespace rk::cli {
 
 // rasterkit render — one frame or a sequence of a built-in scene or a model file.
 struct RenderArgs {
-    std::string scene = "basic";
+    // The default shows the project: the landscape's final frame (its first), with its shadows,
+    // reflection, water and particles. `--scene basic` is the plain smoke-test cube.
+    std::string scene = "landscape";
     std::string frame;
     std::string model;
     CameraFlags camera;

@@ -28,7 +28,8 @@ namespace rk::cli {
 namespace {
 
 const char* const render_footer = R"(
-Input: a built-in scene (default: basic; see `rasterkit scenes`) or --model FILE (.gltf, .glb, .obj).
+Input: a built-in scene (default: landscape, its final frame; see `rasterkit scenes`) or --model FILE
+(.gltf, .glb, .obj).
 Output: each --out is .png, .jpg or .tif (sRGB 8-bit; models tone-mapped, --tonemap), .exr (linear
 float RGBA + Z, the raw depth buffer) or .hdr (linear). Models are lit by a built-in studio (--env)
 and their KHR_lights_punctual lights.
@@ -38,7 +39,8 @@ number (padded to the number of #s); time = frame / fps; models turn 30 degrees 
 a camera is given (--turntable-* set it).
 
 Examples:
-  rasterkit render --out basic.png
+  rasterkit render --out landscape.png
+  rasterkit render --scene basic --out basic.png
   rasterkit render --scene shadow --frame pcf --size 1024x1024 --out pcf.png
   rasterkit render --model helmet.glb --stage --out helmet.png --aov normal,depth
   rasterkit render --model scene.gltf --camera 0 --out view.exr --aov depth
@@ -138,7 +140,7 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     CLI::App* cmd = app.add_subcommand("render", "render a frame or a sequence of a built-in scene or a model file");
     cmd->footer(render_footer);
-    a.scene_option = cmd->add_option("--scene", a.scene, "built-in scene (default basic; see `rasterkit scenes`)")
+    a.scene_option = cmd->add_option("--scene", a.scene, "built-in scene (default landscape; see `rasterkit scenes`)")
                          ->type_name("NAME")
                          ->group("Input");
     cmd->add_option("--frame", a.frame, "named frame of the scene (default: its first)")

@@ -58,8 +58,9 @@ expect_error 2 "--half applies to .exr output only" "--half with PNG" render --h
 # ---- flag combinations and names ------------------------------------------------------------------
 expect_error 2 "--scene excludes --model" "--scene with --model" render --scene basic --model "$M" --out "$O"
 expect_error 2 "--scene atlantis: no such scene (scenes: basic" "unknown scene" render --scene atlantis --out "$O"
-expect_error 2 "scene 'basic' has no frame 'sunset'" "unknown frame" render --frame sunset --out "$O"
-expect_error 2 "scene 'basic' has no camera 'drone'" "unknown scene camera" render --camera drone --out "$O"
+expect_error 2 "scene 'basic' has no frame 'sunset'" "unknown frame" render --scene basic --frame sunset --out "$O"
+expect_error 2 "scene 'landscape' has no frame 'sunset'" "unknown frame of the default scene" render --frame sunset --out "$O"
+expect_error 2 "scene 'basic' has no camera 'drone'" "unknown scene camera" render --scene basic --camera drone --out "$O"
 expect_error 2 "--stage applies to --model" "--stage on a scene" render --stage --out "$O"
 expect_error 2 "named frames belong to built-in scenes" "--frame on a model" render --model "$M" --frame default --out "$O"
 expect_error 2 "--threads: Value -2 not in range" "negative threads" render --threads=-2 --out "$O"

@@ -39,6 +39,14 @@ expect_file "$SCRATCH/readme/default.exr" "render (default scene)"
 check "default.png is 512x512 (got $(png_size "$SCRATCH/readme/default.png"))" \
   test "$(png_size "$SCRATCH/readme/default.png")" = 512x512
 check "only the two files are written" test "$(ls -A "$SCRATCH/readme" | wc -l)" -eq 2
+# The default is the landscape's final frame.
+run render --size 64x64 --out "$SCRATCH/readme/default64.png"
+run render --scene landscape --frame final --size 64x64 --out "$SCRATCH/readme/final64.png"
+check "render without --scene is --scene landscape --frame final" \
+  cmp -s "$SCRATCH/readme/default64.png" "$SCRATCH/readme/final64.png"
+run render --scene basic --size 64x64 --out "$SCRATCH/readme/basic64.png"
+check "the basic scene stays a named one, and differs from the default" \
+  files_differ "$SCRATCH/readme/basic64.png" "$SCRATCH/readme/default64.png"
 
 # ---- render a model: stage, every AOV, PNG and EXR, stats -------------------------------------
 mkdir -p "$SCRATCH/model"

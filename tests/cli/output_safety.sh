@@ -10,12 +10,12 @@ O=$SCRATCH/out
 D=$SCRATCH/full
 mkdir -p "$D"
 if mount -t tmpfs -o size=16k tmpfs "$D" 2>/dev/null; then
-  run render --size 1024x1024 --out "$D/x.png"
+  run render --scene basic --size 1024x1024 --out "$D/x.png"
   expect_status 1 "full disk"
   expect_stderr_has "$D/x.png: cannot write: No space left on device" "full disk"
   expect_empty_dir "$D" "full disk"
   # A sequence stops at the first frame that does not fit; the frames before it are whole.
-  run render --size 24x24 --frames 1-400 --out "$D/f_###.png"
+  run render --scene basic --size 24x24 --frames 1-400 --out "$D/f_###.png"
   expect_status 1 "full disk, sequence"
   expect_stderr_has "cannot write: No space left on device" "full disk, sequence"
   checks=$((checks + 1))
@@ -33,7 +33,7 @@ fi
 for sig in TERM INT HUP; do
   S=$SCRATCH/sig_$sig
   mkdir -p "$S"
-  "$RK" render --size 200x200 --aov depth --frames 1-100000 --out "$S/f_######.png" --out "$S/f_######.exr" \
+  "$RK" render --scene basic --size 200x200 --aov depth --frames 1-100000 --out "$S/f_######.png" --out "$S/f_######.exr" \
     2>"$S.err" &
   pid=$!
   for _ in $(seq 1 200); do  # until a few frames exist (at most 20 s)
@@ -64,7 +64,7 @@ done
 # Two signals in a row: the second exits at once, still without temporaries.
 S=$SCRATCH/sig_twice
 mkdir -p "$S"
-"$RK" render --size 300x300 --frames 1-100000 --out "$S/f_######.png" &
+"$RK" render --scene basic --size 300x300 --frames 1-100000 --out "$S/f_######.png" &
 pid=$!
 sleep 1
 kill -s INT "$pid"
@@ -77,31 +77,31 @@ checks=$((checks + 1))
 [ -z "$(ls -A "$S" | grep '^\.')" ] || fail "two SIGINTs: temporaries left"
 
 # ---- Messages name the user's path ---------------------------------------------------------
-expect_error 1 "/proc/x.png: cannot write" "an unwritable place" render --size 8x8 --out /proc/x.png
+expect_error 1 "/proc/x.png: cannot write" "an unwritable place" render --scene basic --size 8x8 --out /proc/x.png
 checks=$((checks + 1))
 [[ $err != *".rk-"* ]] || fail "the message names a temporary: $err"
 mkdir -p "$SCRATCH/a_folder.png"
 expect_error 1 "$SCRATCH/a_folder.png: cannot write: it is a folder" "--out is a folder" \
-  render --size 8x8 --out "$SCRATCH/a_folder.png"
+  render --scene basic --size 8x8 --out "$SCRATCH/a_folder.png"
 
 # ---- A symbolic link is followed; a read-only file is refused -------------------------------
 L=$SCRATCH/links
 mkdir -p "$L/real"
-run render --size 8x8 --out "$L/real/a.png"
+run render --scene basic --size 8x8 --out "$L/real/a.png"
 ln -s real/a.png "$L/link.png"
-run render --size 16x16 --out "$L/link.png"
+run render --scene basic --size 16x16 --out "$L/link.png"
 expect_status 0 "--out is a symbolic link"
 check "the link stays a link" test -L "$L/link.png"
 check "the link's target was rewritten" test "$(png_size "$L/real/a.png")" = 16x16
 chmod a-w "$L/real/a.png"
-expect_error 1 "$L/link.png: cannot write: the file is read-only" "read-only target" render --size 8x8 --out "$L/link.png"
+expect_error 1 "$L/link.png: cannot write: the file is read-only" "read-only target" render --scene basic --size 8x8 --out "$L/link.png"
 check "the read-only file is unchanged" test "$(png_size "$L/real/a.png")" = 16x16
 
 # ---- Outputs that would write one file twice ---------------------------------------------
 expect_error 2 "two outputs would write the same file" "AOV file clashes with an --out" \
-  render --size 8x8 --out "$O/y.png" --aov depth --out "$O/y.depth.png"
+  render --scene basic --size 8x8 --out "$O/y.png" --aov depth --out "$O/y.depth.png"
 expect_error 2 "two outputs would write the same file" "one --out twice" \
-  render --size 8x8 --out "$O/y.png" --out "$O/./y.png"
+  render --scene basic --size 8x8 --out "$O/y.png" --out "$O/./y.png"
 
 # ---- Typos: the unknown flag first, with the closest valid one -----------------------------
 expect_error 2 "rasterkit render: unknown flag --ot (did you mean --out?)" "--ot" render --ot "$O/x.png"
@@ -134,10 +134,10 @@ expect_status 0 "info of a model with a good texture"
 check "info of a good texture prints nothing on stderr" test -z "$err"
 
 # ---- Missing OpenImageIO module: EXR is a one-line error, PNG works -------------------------
-RASTERKIT_OIIO_MODULE=/nonexistent/rk.so run render --size 8x8 --out "$O/m.exr"
+RASTERKIT_OIIO_MODULE=/nonexistent/rk.so run render --scene basic --size 8x8 --out "$O/m.exr"
 expect_status 1 "EXR without the module"
 expect_stderr_has "m.exr: writing EXR needs the OpenImageIO module" "EXR without the module"
-RASTERKIT_OIIO_MODULE=/nonexistent/rk.so run render --size 8x8 --out "$O/m.png"
+RASTERKIT_OIIO_MODULE=/nonexistent/rk.so run render --scene basic --size 8x8 --out "$O/m.png"
 expect_status 0 "PNG without the module"
 
 # ---- A frame that would not fit in memory is refused, naming the size ----------------------
@@ -147,7 +147,7 @@ if grep -qaE '__(asan|tsan)_init' "$RK"; then
   echo "note: a sanitized build reserves terabytes of address space: the ulimit -v check is skipped"
 else
   checks=$((checks + 1))
-  err=$( (ulimit -v 1000000 && "$RK" render --size 16384x16384 --out "$O/huge.png") 2>&1 >/dev/null)
+  err=$( (ulimit -v 1000000 && "$RK" render --scene basic --size 16384x16384 --out "$O/huge.png") 2>&1 >/dev/null)
   status=$?
   [ "$status" -eq 1 ] || fail "a frame beyond memory: exit status $status, expected 1 ($err)"
   expect_stderr_has "--size 16384x16384: the frame needs about 6.6 GiB of memory, but only" "a frame beyond memory"

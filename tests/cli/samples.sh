@@ -29,9 +29,9 @@ check "the default is 4 samples" sh -c "oiiotool --diff '$S/default.exr' '$S/s4.
 check "4 samples differ from 1" files_differ "$S/s1.png" "$S/s4.png"
 
 # Built-in scenes stay single-sampled: --samples 1 is the default frame, more is refused.
-run render --size 32x32 --out "$S/basic.png"
+run render --scene basic --size 32x32 --out "$S/basic.png"
 expect_status 0 "built-in scene"
-run render --size 32x32 --samples 1 --out "$S/basic1.png"
+run render --scene basic --size 32x32 --samples 1 --out "$S/basic1.png"
 expect_status 0 "built-in scene, --samples 1"
 check "built-in scene: --samples 1 is the default" cmp -s "$S/basic.png" "$S/basic1.png"
 
