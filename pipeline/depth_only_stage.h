@@ -3,7 +3,7 @@
 // A depth-only draw keeps of the fragment stage only the depth of each covered pixel and the
 // depth test with its write (GL 4.5 §14.6 "Polygons" for the depth plane, §17.3.5 "Depth Buffer
 // Test"). The lane path (pipeline/fragment_stage.h, shade_lanes) does exactly that for DepthOnly
-// and stays the reference: with L = float one pixel at a time, with L = Pack two rows of the block
+// and stays the reference: with L = Quad one 2×2 quad at a time, with L = Pack two rows of the block
 // per group. Here the same operations run on all 16 pixels of the block in one AVX-512 register:
 //
 //   dx = ((bx + i) + ½) − ref_x,  dy = ((by + j) + ½) − ref_y         (pixel p = 4j + i)
@@ -122,7 +122,7 @@ void rasterize_depth_tile(const BinnedDraw& draw, const FragmentContext& ctx, co
         const TriangleSetup& t = draw.triangles[triangle_ids[n]];
         rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
             if (bx + block_size > ctx.width || by + block_size > ctx.height) [[unlikely]]
-                shade_block_lanes<NoVaryings, DepthOnly, BlendPath::general, false, float>(fs, ctx, t, nullptr, bx, by,
+                shade_block_lanes<NoVaryings, DepthOnly, BlendPath::general, false, Quad>(fs, ctx, t, nullptr, bx, by,
                                                                                          mask, edge);
             else
                 rejected += depth_block16<F>(t, depth, stride, write, zmin, zmax, bx, by, mask);

@@ -218,44 +218,63 @@ template <class L>
     return select(v < L(lo), L(lo), select(L(hi) < v, L(hi), v));
 }
 
-// The pixels of lane group g of the 4×4 block at (bx, by): 16 groups of one pixel (row-major)
-// for L = float, 2 groups of two rows for L = Pack. Lane i of the group is block pixel
-// p = g·width + i, at (bx + p mod 4, by + p div 4) — bit p of the block's coverage mask.
+// The pixels of lane group g of the 4×4 block at (bx, by). Lane i of a group is pixel (x(i), y(i))
+// and bit p of the block's coverage mask is its pixel (bx + p mod 4, by + p div 4):
+//   Quad: 4 groups, the block's 2×2 quads (g = 0 1 / 2 3 from the bottom left), lane i at
+//         (qx + i mod 2, qy + i div 2);
+//   Pack: 2 groups of two rows, lane i at (bx + i mod 4, by + 2g + i div 4), i.e. two quads.
 template <class L>
 struct LaneGroup {
     static constexpr int width = lane_width<L>;
     static constexpr int count = 16 / width;
+    static_assert(width == 4 || width == 8, "a lane group is one quad or two");
     int bx, by, g;
-    [[gnu::always_inline]] int x(int i) const { return bx + ((g * width + i) & 3); }
-    [[gnu::always_inline]] int y(int i) const { return by + ((g * width + i) >> 2); }
-    [[gnu::always_inline]] unsigned bits(std::uint16_t mask) const { return (mask >> (g * width)) & ((1u << width) - 1u); }
+    // The lane's offset from (bx, by) in x and y.
+    [[gnu::always_inline]] static constexpr int lane_dx(int g, int i) {
+        return width == 4 ? 2 * (g & 1) + (i & 1) : i & 3;
+    }
+    [[gnu::always_inline]] static constexpr int lane_dy(int g, int i) {
+        return width == 4 ? 2 * (g >> 1) + (i >> 1) : 2 * g + (i >> 2);
+    }
+    [[gnu::always_inline]] int x(int i) const { return bx + lane_dx(g, i); }
+    [[gnu::always_inline]] int y(int i) const { return by + lane_dy(g, i); }
+    [[gnu::always_inline]] unsigned bits(std::uint16_t mask) const {
+        if constexpr (width == 4) {
+            const unsigned shift = 8 * (g >> 1) + 2 * (g & 1);
+            return ((mask >> shift) & 3u) | (((mask >> (shift + 4)) & 3u) << 2);
+        } else {
+            return (mask >> (g * width)) & ((1u << width) - 1u);
+        }
+    }
     // Pixel centres x + ½, y + ½ per lane.
     [[gnu::always_inline]] L centre_x() const {
-        if constexpr (width == 1)
-            return float(x(0)) + 0.5f;
+        if constexpr (width == 4)
+            return L::map([&](int i) { return float(x(i)) + 0.5f; });
         else
             return (L(float(bx)) + select(lane_index() < L(4.0f), lane_index(), lane_index() - L(4.0f))) + L(0.5f);
     }
     [[gnu::always_inline]] L centre_y() const {
-        if constexpr (width == 1)
-            return float(y(0)) + 0.5f;
+        if constexpr (width == 4)
+            return L::map([&](int i) { return float(y(i)) + 0.5f; });
         else
             return (L(float(by + 2 * g)) + select(lane_index() < L(4.0f), L(0.0f), L(1.0f))) + L(0.5f);
     }
     template <class T>
     [[gnu::always_inline]] T* row_at(Image2D<T>& image, int row) const {
-        return image.row(by + width / 4 * g + row) + bx;
+        return image.row(by + 2 * g + row) + bx;
     }
-    // A depth-buffer value per lane, and its write where `m` is set.
-    [[gnu::always_inline]] L load(Image2D<float>& image) const {
-        if constexpr (width == 1)
-            return image.at(x(0), y(0));
+    // A depth-buffer value per lane (the lanes in `bits`; a quad may reach past the framebuffer's
+    // edge, the others read 0), and its write where `m` is set.
+    [[gnu::always_inline]] L load(Image2D<float>& image, unsigned bits) const {
+        if constexpr (width == 4)
+            return L::map([&](int i) { return bits >> i & 1u ? image.at(x(i), y(i)) : 0.0f; });
         else
             return Pack::load_rows(row_at(image, 0), row_at(image, 1));
     }
     [[gnu::always_inline]] void store(Image2D<float>& image, Mask<L> m, L v, L old) const {
-        if constexpr (width == 1) {
-            if (m) image.at(x(0), y(0)) = v;
+        if constexpr (width == 4) {
+            for (int i = 0; i < width; ++i)
+                if (m[i]) image.at(x(i), y(i)) = v[i];
         } else {
             if (any(m)) select(m, v, old).store_rows(row_at(image, 0), row_at(image, 1));
         }
@@ -361,7 +380,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
                       c.zmin, c.zmax);
     if constexpr (!late_depth) {
         if (c.depth_test) {
-            const L stored = grp.load(*c.fb.depth);
+            const L stored = grp.load(*c.fb.depth, bits);
             const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
             if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
             const unsigned passed = mask_bits(pass);
@@ -401,7 +420,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         if constexpr (late_depth) {
             if constexpr (writes_depth<FS>()) z = clamp_lanes(out.depth, c.zmin, c.zmax);
             if (c.depth_test) {
-                const L stored = grp.load(*c.fb.depth);
+                const L stored = grp.load(*c.fb.depth, bits);
                 const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
                 if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
                 const unsigned passed = mask_bits(pass);
@@ -424,9 +443,9 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
 template <class V, class FS, BlendPath P, bool Packed, class L>
 [[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
                               int bx, int by, std::uint16_t mask, PassStats& stats) {
-    if constexpr (!std::is_same_v<L, float>) {
+    if constexpr (!std::is_same_v<L, Quad>) {
         if (bx + block_size > c.width || by + block_size > c.height) {
-            shade_block_lanes<V, FS, P, false, float>(fs, c, t, planes, bx, by, mask, stats);
+            shade_block_lanes<V, FS, P, false, Quad>(fs, c, t, planes, bx, by, mask, stats);
             return;
         }
     }
@@ -584,7 +603,7 @@ template <class V, class FS, BlendPath P>
 BinnedDraw::TileFunction tile_function_for() {
     // Only the lane path has a reference instantiation (for the others L changes nothing).
     if constexpr (uses_lane_path<V, FS>())
-        if (reference_lanes()) return &rasterize_tile<V, FS, P, float>;
+        if (reference_lanes()) return &rasterize_tile<V, FS, P, Quad>;
     return &rasterize_tile<V, FS, P, Pack>;
 }
 template <class V, class FS>

@@ -201,7 +201,7 @@ struct LaneOut {
 template <class V>
 concept RebindableVaryings = requires { typename LaneVaryings<V, float>; };
 template <class FS, class V>
-concept LaneShader = RebindableVaryings<V> && requires(const FS& fs, const Lanes<V, float>& in1, LaneOut<float>& out1,
+concept LaneShader = RebindableVaryings<V> && requires(const FS& fs, const Lanes<V, Quad>& in1, LaneOut<Quad>& out1,
                               const Lanes<V, Pack>& in8, LaneOut<Pack>& out8) {
     fs(in1, out1);
     fs(in8, out8);

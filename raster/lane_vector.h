@@ -132,9 +132,10 @@ inline glm::vec3 select(bool m, const glm::vec3& a, const glm::vec3& b) { return
 inline glm::vec4 select(bool m, const glm::vec4& a, const glm::vec4& b) { return m ? a : b; }
 
 // Lane i of a value, as float (for the per-lane fallbacks of the fragment stage).
-inline float lane(float v, int) { return v; }
-inline float lane(const Pack& v, int i) { return v[i]; }
 inline glm::vec4 lane(const glm::vec4& v, int) { return v; }
-inline glm::vec4 lane(const PackVec4<Pack>& v, int i) { return {v.x[i], v.y[i], v.z[i], v.w[i]}; }
+template <class L>
+glm::vec4 lane(const PackVec4<L>& v, int i) {
+    return {lane(v.x, i), lane(v.y, i), lane(v.z, i), lane(v.w, i)};
+}
 
 }  // namespace rk

@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "raster/scalar_lanes.h"
+
 #if defined(__AVX2__)
 #include <immintrin.h>
 #define RK_PACK_AVX2 1
@@ -126,6 +128,8 @@ inline Pack gather(const float* base, PackInt index, PackMask m, Pack fallback) 
     return {_mm256_mask_i32gather_ps(fallback.v, base, index.v, m.v, 4)};
 }
 inline Pack lane_index() { return {_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7)}; }
+// |a| (std::fabs: the sign bit cleared, so −0 gives +0 and NaN stays NaN).
+inline Pack abs(Pack a) { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v)}; }
 inline PackInt max(PackInt a, PackInt b) { return {_mm256_max_epi32(a.v, b.v)}; }
 inline PackInt min(PackInt a, PackInt b) { return {_mm256_min_epi32(a.v, b.v)}; }
 // base[index[i]] and base[index[i] + 1] per lane (two neighbouring texels of a row). With
@@ -146,131 +150,17 @@ inline void gather_pairs(const float* base, PackInt index, Pack& first, Pack& se
 #endif
 }
 
-#else  // the portable fallback: the same operations lane by lane
+#else  // the portable fallback: the same operations lane by lane (raster/scalar_lanes.h)
 
-struct PackMask {
-    bool v[8];
-    friend PackMask operator&(PackMask a, PackMask b) {
-        PackMask r;
-        for (int i = 0; i < 8; ++i) r.v[i] = a.v[i] && b.v[i];
-        return r;
-    }
-    friend PackMask operator|(PackMask a, PackMask b) {
-        PackMask r;
-        for (int i = 0; i < 8; ++i) r.v[i] = a.v[i] || b.v[i];
-        return r;
-    }
-    friend PackMask operator!(PackMask a) {
-        PackMask r;
-        for (int i = 0; i < 8; ++i) r.v[i] = !a.v[i];
-        return r;
-    }
-    unsigned bits() const {
-        unsigned b = 0;
-        for (int i = 0; i < 8; ++i) b |= static_cast<unsigned>(v[i]) << i;
-        return b;
-    }
-    static PackMask from_bits(unsigned bits) {
-        PackMask r;
-        for (int i = 0; i < 8; ++i) r.v[i] = (bits >> i) & 1u;
-        return r;
-    }
-};
-
-struct PackInt {
-    int v[8];
-    PackInt() = default;
-    PackInt(int x) {
-        for (int& e : v) e = x;
-    }
-    template <class F>
-    static PackInt map(F f) {
-        PackInt r;
-        for (int i = 0; i < 8; ++i) r.v[i] = f(i);
-        return r;
-    }
-    friend PackInt operator+(PackInt a, PackInt b) { return map([&](int i) { return a.v[i] + b.v[i]; }); }
-    friend PackInt operator-(PackInt a, PackInt b) { return map([&](int i) { return a.v[i] - b.v[i]; }); }
-    friend PackInt operator*(PackInt a, PackInt b) { return map([&](int i) { return a.v[i] * b.v[i]; }); }
-    friend PackMask operator<(PackInt a, PackInt b) {
-        PackMask m;
-        for (int i = 0; i < 8; ++i) m.v[i] = a.v[i] < b.v[i];
-        return m;
-    }
-    friend PackMask operator>(PackInt a, PackInt b) { return b < a; }
-    int operator[](int i) const { return v[i]; }
-};
-
-struct Pack {
-    float v[8];
-    Pack() = default;
-    Pack(float x) {
-        for (float& e : v) e = x;
-    }
-    template <class F>
-    static Pack map(F f) {
-        Pack r;
-        for (int i = 0; i < 8; ++i) r.v[i] = f(i);
-        return r;
-    }
-    static Pack load(const float* p) { return map([&](int i) { return p[i]; }); }
-    void store(float* p) const {
-        for (int i = 0; i < 8; ++i) p[i] = v[i];
-    }
-    static Pack load_rows(const float* a, const float* b) { return map([&](int i) { return i < 4 ? a[i] : b[i - 4]; }); }
-    void store_rows(float* a, float* b) const {
-        for (int i = 0; i < 4; ++i) a[i] = v[i], b[i] = v[i + 4];
-    }
-    float operator[](int i) const { return v[i]; }
-
-    friend Pack operator+(Pack a, Pack b) { return map([&](int i) { return a.v[i] + b.v[i]; }); }
-    friend Pack operator-(Pack a, Pack b) { return map([&](int i) { return a.v[i] - b.v[i]; }); }
-    friend Pack operator*(Pack a, Pack b) { return map([&](int i) { return a.v[i] * b.v[i]; }); }
-    friend Pack operator/(Pack a, Pack b) { return map([&](int i) { return a.v[i] / b.v[i]; }); }
-    friend Pack operator-(Pack a) { return map([&](int i) { return -a.v[i]; }); }
-    Pack& operator+=(Pack b) { return *this = *this + b; }
-    Pack& operator-=(Pack b) { return *this = *this - b; }
-    Pack& operator*=(Pack b) { return *this = *this * b; }
-    Pack& operator/=(Pack b) { return *this = *this / b; }
-
-    template <class C>
-    static PackMask compare(Pack a, Pack b, C c) {
-        PackMask m;
-        for (int i = 0; i < 8; ++i) m.v[i] = c(a.v[i], b.v[i]);
-        return m;
-    }
-    friend PackMask operator<(Pack a, Pack b) { return compare(a, b, [](float x, float y) { return x < y; }); }
-    friend PackMask operator<=(Pack a, Pack b) { return compare(a, b, [](float x, float y) { return x <= y; }); }
-    friend PackMask operator>(Pack a, Pack b) { return compare(a, b, [](float x, float y) { return x > y; }); }
-    friend PackMask operator>=(Pack a, Pack b) { return compare(a, b, [](float x, float y) { return x >= y; }); }
-    friend PackMask operator==(Pack a, Pack b) { return compare(a, b, [](float x, float y) { return x == y; }); }
-    friend PackMask operator!=(Pack a, Pack b) { return compare(a, b, [](float x, float y) { return x != y; }); }
-};
-
-inline Pack select(PackMask m, Pack a, Pack b) { return Pack::map([&](int i) { return m.v[i] ? a.v[i] : b.v[i]; }); }
-inline PackInt select(PackMask m, PackInt a, PackInt b) {
-    return PackInt::map([&](int i) { return m.v[i] ? a.v[i] : b.v[i]; });
-}
-inline Pack max(Pack a, Pack b) { return Pack::map([&](int i) { return std::max(a.v[i], b.v[i]); }); }
-inline Pack min(Pack a, Pack b) { return Pack::map([&](int i) { return std::min(a.v[i], b.v[i]); }); }
-inline Pack sqrt(Pack a) { return Pack::map([&](int i) { return std::sqrt(a.v[i]); }); }
-inline Pack floor(Pack a) { return Pack::map([&](int i) { return std::floor(a.v[i]); }); }
-inline PackInt to_int(Pack a) { return PackInt::map([&](int i) { return static_cast<int>(a.v[i]); }); }
-inline Pack to_float(PackInt a) { return Pack::map([&](int i) { return static_cast<float>(a.v[i]); }); }
-inline Pack gather(const float* base, PackInt index, PackMask m, Pack fallback) {
-    return Pack::map([&](int i) { return m.v[i] ? base[index.v[i]] : fallback.v[i]; });
-}
+using PackMask = ScalarMask<pack_width>;
+using PackInt = ScalarInt<pack_width>;
+using Pack = ScalarLanes<pack_width>;
 inline Pack lane_index() { return Pack::map([](int i) { return static_cast<float>(i); }); }
-inline void gather_pairs(const float* base, PackInt index, Pack& first, Pack& second) {
-    first = Pack::map([&](int i) { return base[index.v[i]]; });
-    second = Pack::map([&](int i) { return base[index.v[i] + 1]; });
-}
-inline PackInt max(PackInt a, PackInt b) { return PackInt::map([&](int i) { return std::max(a.v[i], b.v[i]); }); }
-inline PackInt min(PackInt a, PackInt b) { return PackInt::map([&](int i) { return std::min(a.v[i], b.v[i]); }); }
 
 #endif
 
 inline bool any(PackMask m) { return m.bits() != 0; }
+
 inline bool all(PackMask m) { return m.bits() == 0xffu; }
 inline int count(PackMask m) { return std::popcount(m.bits()); }
 
@@ -279,6 +169,7 @@ inline float select(bool m, float a, float b) { return m ? a : b; }
 inline int select(bool m, int a, int b) { return m ? a : b; }
 inline float max(float a, float b) { return std::max(a, b); }
 inline float min(float a, float b) { return std::min(a, b); }
+inline float abs(float a) { return std::fabs(a); }
 inline bool any(bool m) { return m; }
 inline bool all(bool m) { return m; }
 inline int count(bool m) { return m ? 1 : 0; }
@@ -298,6 +189,12 @@ struct LaneTraits<Pack> {
     using Int = PackInt;
     static constexpr int width = pack_width;
 };
+template <>
+struct LaneTraits<Quad> {
+    using Mask = ScalarMask<4>;
+    using Int = ScalarInt<4>;
+    static constexpr int width = 4;
+};
 template <class L>
 using Mask = typename LaneTraits<L>::Mask;
 template <class L>
@@ -308,12 +205,33 @@ inline constexpr int lane_width = LaneTraits<L>::width;
 // The lane flags as bits (bit i = lane i) and back.
 inline unsigned mask_bits(bool m) { return m ? 1u : 0u; }
 inline unsigned mask_bits(PackMask m) { return m.bits(); }
+inline unsigned mask_bits(ScalarMask<4> m) { return m.bits(); }
 template <class L>
 Mask<L> mask_from_bits(unsigned bits) {
     if constexpr (std::is_same_v<L, float>)
         return (bits & 1u) != 0;
     else
-        return PackMask::from_bits(bits);
+        return Mask<L>::from_bits(bits);
+}
+
+// A lane type from one float per lane: lane i is f(i).
+template <class L, class F>
+L make_lanes(F f) {
+    if constexpr (std::is_same_v<L, float>) {
+        return f(0);
+    } else {
+        alignas(32) float t[lane_width<L>];
+        for (int i = 0; i < lane_width<L>; ++i) t[i] = f(i);
+        return L::load(t);
+    }
+}
+
+// Lane i of a value, as float.
+inline float lane(float v, int) { return v; }
+template <class L>
+    requires(!std::is_same_v<L, float>)
+float lane(const L& v, int i) {
+    return v[i];
 }
 
 }  // namespace rk

@@ -86,54 +86,61 @@ template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
 namespace detail {
 
 // texel_floor per lane: ⌊u⌋, clamped to ±2^30 (NaN → −2^30).
-inline PackInt texel_floor(Pack u) {
+template <class L>
+    requires(!std::is_same_v<L, float>)
+inline LaneInt<L> texel_floor(L u) {
     constexpr float limit = 1073741824.0f;
-    const Pack f = floor(u);
-    return select(f >= Pack(limit), PackInt(1 << 30), select(f > Pack(-limit), to_int(f), PackInt(-(1 << 30))));
+    const L f = floor(u);
+    return select(f >= L(limit), LaneInt<L>(1 << 30), select(f > L(-limit), to_int(f), LaneInt<L>(-(1 << 30))));
 }
 
 // wrap_texel per lane; the clamps in int lanes, the modular wraps lane by lane.
-template <Wrap W>
-inline PackInt wrap_texel(PackInt i, int size) {
+template <Wrap W, class I>
+inline I wrap_texel(I i, int size) {
     if constexpr (W == Wrap::clamp_to_edge) {
-        return min(max(i, PackInt(0)), PackInt(size - 1));
+        return min(max(i, I(0)), I(size - 1));
     } else if constexpr (W == Wrap::clamp_to_border) {
-        return min(max(i, PackInt(-1)), PackInt(size));
+        return min(max(i, I(-1)), I(size));
     } else {
-        alignas(32) int t[pack_width];
-        for (int k = 0; k < pack_width; ++k) t[k] = rk::wrap_texel(W, i[k], size);
-        PackInt r;
+        constexpr int n = sizeof(I) / sizeof(int);
+        alignas(32) int t[n];
+        for (int k = 0; k < n; ++k) t[k] = rk::wrap_texel(W, i[k], size);
+        I r;
         std::memcpy(&r, t, sizeof r);
         return r;
     }
 }
 
 // fetch_texel per lane: the texel at (i, j), or the border depth outside the level.
-template <Wrap WrapS, Wrap WrapT>
-inline Pack fetch_texel(const Image2D<float>& map, PackInt i, PackInt j, float border) {
+template <Wrap WrapS, Wrap WrapT, class L>
+inline L fetch_texel(const Image2D<float>& map, LaneInt<L> i, LaneInt<L> j, float border) {
     if constexpr (WrapS == Wrap::clamp_to_border || WrapT == Wrap::clamp_to_border) {
-        const PackMask inside = !(i < PackInt(0)) & !(j < PackInt(0)) & (i < PackInt(map.width)) &
-                                (j < PackInt(map.height));
-        const PackInt index = select(inside, j * PackInt(map.width) + i, PackInt(0));
-        return gather(map.texels.data(), index, inside, Pack(border));
+        using I = LaneInt<L>;
+        const Mask<L> inside = !(i < I(0)) & !(j < I(0)) & (i < I(map.width)) & (j < I(map.height));
+        const I index = select(inside, j * I(map.width) + i, I(0));
+        return gather(map.texels.data(), index, inside, L(border));
     } else {
-        return gather(map.texels.data(), j * PackInt(map.width) + i, PackMask::from_bits(0xffu), Pack(border));
+        return gather(map.texels.data(), j * LaneInt<L>(map.width) + i, mask_from_bits<L>(~0u), L(border));
     }
 }
 
 }  // namespace detail
 
-// Eight fragments: texture_shadow's arithmetic per lane, the state fixed at compile time.
-template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
-inline Pack texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, WrapS, WrapT, Func>& s, Pack u,
-                           Pack v, Pack d_ref) {
+// A quad or eight fragments: texture_shadow's arithmetic per lane, the state fixed at compile time.
+template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func, class L>
+    requires(!std::is_same_v<L, float>)
+inline L texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, WrapS, WrapT, Func>& s, L u, L v,
+                        L d_ref) {
+    using Pack = L;
+    using PackInt = LaneInt<L>;
+    using PackMask = Mask<L>;
     // The comparison of raster/depth.h per lane; Func is a constant, so its switch folds away.
     const auto compare = [&](Pack d_t) { return select(depth_compare<Pack>(Func, d_ref, d_t), Pack(1.0f), Pack(0.0f)); };
     const Pack w(static_cast<float>(map.width)), h(static_cast<float>(map.height));
     if constexpr (F == Filter::nearest) {
         const PackInt i = detail::wrap_texel<WrapS>(detail::texel_floor(u * w), map.width);
         const PackInt j = detail::wrap_texel<WrapT>(detail::texel_floor(v * h), map.height);
-        return compare(detail::fetch_texel<WrapS, WrapT>(map, i, j, s.border_depth));
+        return compare(detail::fetch_texel<WrapS, WrapT, L>(map, i, j, s.border_depth));
     } else {
         const Pack x = u * w - Pack(0.5f), y = v * h - Pack(0.5f);
         const PackInt iu = detail::texel_floor(x), iv = detail::texel_floor(y);
@@ -158,10 +165,10 @@ inline Pack texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F
         } else {
             const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width);
             const PackInt i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
-            t00 = detail::fetch_texel<WrapS, WrapT>(map, i0, j0, s.border_depth);
-            t10 = detail::fetch_texel<WrapS, WrapT>(map, i1, j0, s.border_depth);
-            t01 = detail::fetch_texel<WrapS, WrapT>(map, i0, j1, s.border_depth);
-            t11 = detail::fetch_texel<WrapS, WrapT>(map, i1, j1, s.border_depth);
+            t00 = detail::fetch_texel<WrapS, WrapT, L>(map, i0, j0, s.border_depth);
+            t10 = detail::fetch_texel<WrapS, WrapT, L>(map, i1, j0, s.border_depth);
+            t01 = detail::fetch_texel<WrapS, WrapT, L>(map, i0, j1, s.border_depth);
+            t11 = detail::fetch_texel<WrapS, WrapT, L>(map, i1, j1, s.border_depth);
         }
         const Pack one(1.0f);
         Pack r(0.0f);
