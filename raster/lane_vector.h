@@ -27,6 +27,14 @@ struct PackVec2 {
     PackVec2(L a, L b) : x(a), y(b) {}
     explicit PackVec2(L a) : x(a), y(a) {}
     PackVec2(const glm::vec2& v) : x(v.x), y(v.y) {}
+
+    friend PackVec2 operator+(const PackVec2& a, const PackVec2& b) { return {a.x + b.x, a.y + b.y}; }
+    friend PackVec2 operator-(const PackVec2& a, const PackVec2& b) { return {a.x - b.x, a.y - b.y}; }
+    friend PackVec2 operator*(const PackVec2& a, const PackVec2& b) { return {a.x * b.x, a.y * b.y}; }
+    friend PackVec2 operator/(const PackVec2& a, const PackVec2& b) { return {a.x / b.x, a.y / b.y}; }
+    friend PackVec2 operator*(const PackVec2& a, L s) { return {a.x * s, a.y * s}; }
+    friend PackVec2 operator*(L s, const PackVec2& a) { return {s * a.x, s * a.y}; }
+    friend PackVec2 operator/(const PackVec2& a, L s) { return {a.x / s, a.y / s}; }
 };
 
 template <class L>
@@ -68,8 +76,24 @@ struct PackVec4 {
         return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w};
     }
     friend PackVec4 operator*(const PackVec4& a, L s) { return {a.x * s, a.y * s, a.z * s, a.w * s}; }
+    friend PackVec4 operator/(const PackVec4& a, L s) { return {a.x / s, a.y / s, a.z / s, a.w / s}; }
     friend PackVec4 operator*(L s, const PackVec4& a) { return {s * a.x, s * a.y, s * a.z, s * a.w}; }
 };
+
+// glm's mat4 · vec4 (0.9.9, type_mat4x4.inl) per component: (m[0]·v.x + m[1]·v.y) + (m[2]·v.z + m[3]·v.w).
+template <class L>
+PackVec4<L> operator*(const glm::mat4& m, const PackVec4<L>& v) {
+    const auto row = [&](int r) {
+        return (L(m[0][r]) * v.x + L(m[1][r]) * v.y) + (L(m[2][r]) * v.z + L(m[3][r]) * v.w);
+    };
+    return {row(0), row(1), row(2), row(3)};
+}
+// The xyz of a vec4 (glm::vec3(v)).
+template <class L>
+PackVec3<L> xyz(const PackVec4<L>& v) {
+    return {v.x, v.y, v.z};
+}
+inline glm::vec3 xyz(const glm::vec4& v) { return glm::vec3(v); }
 
 template <class L>
 struct LaneVectors {
@@ -95,6 +119,12 @@ template <class L>
 L dot(const PackVec3<L>& a, const PackVec3<L>& b) {
     const PackVec3<L> t = a * b;
     return t.x + t.y + t.z;
+}
+// glm: tmp = a·b; (tmp.x + tmp.y) + (tmp.z + tmp.w).
+template <class L>
+L dot(const PackVec4<L>& a, const PackVec4<L>& b) {
+    const PackVec4<L> t = a * b;
+    return (t.x + t.y) + (t.z + t.w);
 }
 template <class L>
 L length(const PackVec3<L>& a) {

@@ -480,7 +480,7 @@ private:
         if (side < 8) throw std::invalid_argument("fireplace panels need at least 72x24 pixels");
         const int x0 = (req.width - (4 * side + 3 * gap)) / 2, y0 = (req.height - side) / 2;
 
-        const Sampler sampler = puff_sampler();
+        const Sampler sampler = puff_sampler().runtime();
         const SpriteShader sprite{&puff_, &glow_, sampler, mode};
         RenderState replace;  // blending off: the fragment's colour as it is
         RenderState blended;

@@ -18,6 +18,7 @@
 
 #include "pipeline/render_pass.h"
 #include "pipeline/shader.h"
+#include "raster/lane_texture.h"
 #include "raster/texture.h"
 
 #include <glm/glm.hpp>
@@ -83,13 +84,15 @@ struct ParticleVertex {
 void build_billboards(std::span<const Particle> particles, std::vector<ParticleVertex>& vertices,
                       std::vector<std::uint32_t>& indices);
 
-struct ParticleVaryings {
-    glm::vec2 uv;                       // texture coordinates of the sprite, (0, 0) .. (1, 1)
-    float alpha, heat, shade, variant;  // constant per particle
+template <class L>
+struct ParticleVaryingsOf {
+    Vec2<L> uv;                         // texture coordinates of the sprite, (0, 0) .. (1, 1)
+    L alpha, heat, shade, variant;      // constant per particle
     static constexpr std::array<Interpolation, 6> interpolation = {Interpolation::smooth, Interpolation::smooth,
                                                                    Interpolation::flat,   Interpolation::flat,
                                                                    Interpolation::flat,   Interpolation::flat};
 };
+using ParticleVaryings = ParticleVaryingsOf<float>;
 
 // The camera's right and up vectors in world space are the first two rows of the view
 // matrix's rotation part (glm::lookAt builds it from them).
@@ -127,56 +130,58 @@ enum class ParticleOutput : std::uint8_t {
 
 // The colour of burning gas by heat: dark red embers at 0 to bright orange at 1 (linear RGB,
 // matched to the exercise's figure, whose flames are orange, not white-hot).
-inline glm::vec3 fire_color(float heat) {
+template <class L>
+Vec3<L> fire_color(L heat) {
     const glm::vec3 ember(0.30f, 0.025f, 0.0f), flame(1.0f, 0.20f, 0.012f);
-    return ember + (flame - ember) * heat;
+    return Vec3<L>(ember) + Vec3<L>(flame - ember) * heat;
 }
 
 // The fragment colour for opacity a (= particle alpha × texture density) and the particle's
 // smoke colour. mix(x, y, h) is written x·(1 − h) + y·h so that h = 1 gives y exactly (α = 0
 // exactly for hot fire).
-inline glm::vec4 particle_color(ParticleOutput output, float a, float heat, const glm::vec3& smoke) {
-    const glm::vec3 fire = fire_color(heat);
+template <class L>
+Vec4<L> particle_color(ParticleOutput output, L a, L heat, const Vec3<L>& smoke) {
+    const Vec3<L> fire = fire_color(heat);
     switch (output) {
         case ParticleOutput::smoke_straight:
-            return {smoke, a};
+            return Vec4<L>(smoke, a);
         case ParticleOutput::fire_additive:
-            return {fire * a, a};
+            return Vec4<L>(fire * a, a);
         case ParticleOutput::premultiplied_smoke:
-            return {smoke * a, a};
+            return Vec4<L>(smoke * a, a);
         case ParticleOutput::premultiplied_fire:
-            return {fire * a, 0.0f};
+            return Vec4<L>(fire * a, L(0.0f));
         case ParticleOutput::premultiplied_mix: {
-            const glm::vec4 as_alpha(smoke * a, a), as_additive(fire * a, 0.0f);
-            return as_alpha * (1.0f - heat) + as_additive * heat;
+            const Vec4<L> as_alpha(smoke * a, a), as_additive(fire * a, L(0.0f));
+            return as_alpha * (L(1.0f) - heat) + as_additive * heat;
         }
     }
-    return {0.0f, 0.0f, 0.0f, 0.0f};
+    return Vec4<L>(L(0.0f));
 }
 
-// A quad shader, because the texture lookup needs screen-space derivatives: GLSL's texture()
-// takes λ from the quad's coarse derivatives of (s, t) (GL 4.5 §8.14.1), so a particle far away
-// (few pixels) reads a coarse mip level instead of aliasing. One λ per quad, as llvmpipe does.
+// The sprite texture's sampler: trilinear, clamp to edge.
+using PuffSampler = TrilinearSampler<Wrap::clamp_to_edge, Wrap::clamp_to_edge>;
+
+// The texture lookup takes screen-space derivatives: GLSL's texture() takes λ from the quad's
+// coarse derivatives of (s, t) (GL 4.5 §8.14.1), so a particle far away (few pixels) reads a
+// coarse mip level instead of aliasing. One λ per quad, as llvmpipe does.
 struct ParticleFragmentShader {
     // Drawn with straight alpha, additive and premultiplied blending (ParticleOutput).
     static constexpr BlendPaths blend_paths = {BlendPath::alpha_over, BlendPath::additive,
                                                BlendPath::premultiplied_over};
     const Texture2D<glm::vec4>* puff = nullptr;  // four density variants in R, G, B, A
-    Sampler sampler;                             // trilinear, clamp to edge (see puff_sampler)
+    PuffSampler sampler;
     glm::vec3 smoke{0.1f};                       // smoke colour (linear), × the particle's shade
     ParticleOutput output = ParticleOutput::smoke_straight;
 
-    void operator()(const FragmentQuad<ParticleVaryings>& q, FragmentQuadOut& out) const {
-        const glm::vec2 uv[4] = {q.in[0].uv, q.in[1].uv, q.in[2].uv, q.in[3].uv};
-        const float lambda =
-            texture_lambda(sampler, lod_from_derivatives({puff->width(), puff->height()}, dFdx(uv), dFdy(uv)));
-        for (int lane = 0; lane < 4; ++lane) {
-            if (q.is_helper(lane)) continue;  // a helper's output is never written
-            const ParticleVaryings& in = q.in[lane];
-            const glm::vec4 density = texture_at_lambda(*puff, sampler, uv[lane], lambda);
-            const float a = in.alpha * density[static_cast<int>(in.variant) & 3];
-            out.lane[lane].color0 = particle_color(output, a, in.heat, smoke * in.shade);
-        }
+    template <class L>
+    void operator()(const Lanes<ParticleVaryings, L>& in, LaneOut<L>& out) const {
+        const Vec4<L> density = texture(*puff, sampler, in.v.uv);
+        // The variant is flat, so the same for every lane of the triangle.
+        const int variant = static_cast<int>(lane(in.v.variant, 0)) & 3;
+        const L d = variant == 0 ? density.x : variant == 1 ? density.y : variant == 2 ? density.z : density.w;
+        const L a = in.v.alpha * d;
+        out.color0 = particle_color(output, a, in.v.heat, Vec3<L>(smoke) * in.v.shade);
     }
 };
 
@@ -221,6 +226,6 @@ Texture2D<glm::vec4> make_puff_texture(int size = 128, std::uint32_t seed = 7);
 
 // Trilinear (LINEAR_MIPMAP_LINEAR) with clamp to edge: the edge texels are 0, so nothing
 // outside [0, 1]² adds density.
-inline Sampler puff_sampler() { return trilinear_sampler(Wrap::clamp_to_edge, Wrap::clamp_to_edge); }
+inline PuffSampler puff_sampler() { return {}; }
 
 }  // namespace rk

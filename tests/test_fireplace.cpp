@@ -55,9 +55,10 @@ ParticleFragmentShader shader(ParticleOutput output) {
 template <class FS>
 struct Quantized {
     FS fs;
-    void operator()(const FragmentQuad<ParticleVaryings>& q, FragmentQuadOut& out) const {
-        fs(q, out);
-        for (FragmentOut& lane : out.lane) lane.color0 = glm::round(lane.color0 * 4096.0f) / 4096.0f;
+    template <class L>
+    void operator()(const Lanes<ParticleVaryings, L>& in, LaneOut<L>& out) const {
+        fs(in, out);
+        out.color0 = make_vec4_lanes<L>([&](int i) { return glm::round(lane(out.color0, i) * 4096.0f) / 4096.0f; });
     }
 };
 

@@ -349,7 +349,19 @@ struct PlaneDiscard {
     glm::mat4 inverse_view_projection;
     glm::vec2 viewport_size;
     glm::vec4 plane;
+    template <class V, class L>
+        requires LaneShader<Inner, V>
+    void operator()(const Lanes<V, L>& in, LaneOut<L>& out) const {
+        inner(in, out);
+        const Vec4<L>& fc = in.frag_coord;
+        const Vec4<L> ndc(L(2.0f) * fc.x / L(viewport_size.x) - L(1.0f), L(2.0f) * fc.y / L(viewport_size.y) - L(1.0f),
+                          L(2.0f) * fc.z - L(1.0f), L(1.0f));
+        const Vec4<L> h = inverse_view_projection * ndc;
+        const Vec3<L> world = xyz(h) / h.w;
+        out.discard(dot(Vec4<L>(world, L(1.0f)), Vec4<L>(plane)) < L(0.0f));
+    }
     template <class V>
+        requires QuadShader<Inner, V>
     void operator()(const FragmentQuad<V>& q, FragmentQuadOut& out) const {
         inner(q, out);
         for (int k = 0; k < 4; ++k) {
