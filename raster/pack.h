@@ -61,7 +61,10 @@ struct PackInt {
     PackInt(int x) : v(_mm256_set1_epi32(x)) {}
     friend PackInt operator+(PackInt a, PackInt b) { return {_mm256_add_epi32(a.v, b.v)}; }
     friend PackInt operator-(PackInt a, PackInt b) { return {_mm256_sub_epi32(a.v, b.v)}; }
-    friend PackInt operator*(PackInt a, PackInt b) { return {_mm256_mullo_epi32(a.v, b.v)}; }
+    friend PackInt operator*(PackInt a, PackInt b) { return {_mm256_mullo_epi32(a.v, b.v)}; }  // mod 2^32
+    friend PackInt operator^(PackInt a, PackInt b) { return {_mm256_xor_si256(a.v, b.v)}; }
+    // Logical shift right: the lanes as uint32.
+    friend PackInt operator>>(PackInt a, int n) { return {_mm256_srl_epi32(a.v, _mm_cvtsi32_si128(n))}; }
     friend PackMask operator<(PackInt a, PackInt b) { return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(b.v, a.v))}; }
     friend PackMask operator>(PackInt a, PackInt b) { return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(a.v, b.v))}; }
     int operator[](int i) const {

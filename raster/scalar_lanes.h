@@ -60,9 +60,14 @@ struct ScalarInt {
         for (int i = 0; i < N; ++i) r.v[i] = f(i);
         return r;
     }
-    friend ScalarInt operator+(ScalarInt a, ScalarInt b) { return map([&](int i) { return a.v[i] + b.v[i]; }); }
-    friend ScalarInt operator-(ScalarInt a, ScalarInt b) { return map([&](int i) { return a.v[i] - b.v[i]; }); }
-    friend ScalarInt operator*(ScalarInt a, ScalarInt b) { return map([&](int i) { return a.v[i] * b.v[i]; }); }
+    // + − · modulo 2^32, as the vector instructions compute them (in unsigned arithmetic: no overflow).
+    static int wrap(unsigned x) { return static_cast<int>(x); }
+    friend ScalarInt operator+(ScalarInt a, ScalarInt b) { return map([&](int i) { return wrap(unsigned(a.v[i]) + unsigned(b.v[i])); }); }
+    friend ScalarInt operator-(ScalarInt a, ScalarInt b) { return map([&](int i) { return wrap(unsigned(a.v[i]) - unsigned(b.v[i])); }); }
+    friend ScalarInt operator*(ScalarInt a, ScalarInt b) { return map([&](int i) { return wrap(unsigned(a.v[i]) * unsigned(b.v[i])); }); }
+    friend ScalarInt operator^(ScalarInt a, ScalarInt b) { return map([&](int i) { return a.v[i] ^ b.v[i]; }); }
+    // Logical shift right: the lanes as uint32.
+    friend ScalarInt operator>>(ScalarInt a, int n) { return map([&](int i) { return wrap(unsigned(a.v[i]) >> n); }); }
     friend ScalarMask<N> operator<(ScalarInt a, ScalarInt b) {
         ScalarMask<N> m;
         for (int i = 0; i < N; ++i) m.v[i] = a.v[i] < b.v[i];

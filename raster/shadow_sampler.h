@@ -116,7 +116,8 @@ template <Wrap WrapS, Wrap WrapT, class L>
 inline L fetch_texel(const Image2D<float>& map, LaneInt<L> i, LaneInt<L> j, float border) {
     if constexpr (WrapS == Wrap::clamp_to_border || WrapT == Wrap::clamp_to_border) {
         using I = LaneInt<L>;
-        const Mask<L> inside = !(i < I(0)) & !(j < I(0)) & (i < I(map.width)) & (j < I(map.height));
+        const Mask<L> outside = (i < I(0)) | (j < I(0)) | !(i < I(map.width)) | !(j < I(map.height));
+        const Mask<L> inside = !outside;
         const I index = select(inside, j * I(map.width) + i, I(0));
         return gather(map.texels.data(), index, inside, L(border));
     } else {
@@ -131,22 +132,20 @@ template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func, class L>
     requires(!std::is_same_v<L, float>)
 inline L texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, WrapS, WrapT, Func>& s, L u, L v,
                         L d_ref) {
-    using Pack = L;
-    using PackInt = LaneInt<L>;
-    using PackMask = Mask<L>;
+    using I = LaneInt<L>;
     // The comparison of raster/depth.h per lane; Func is a constant, so its switch folds away.
-    const auto compare = [&](Pack d_t) { return select(depth_compare<Pack>(Func, d_ref, d_t), Pack(1.0f), Pack(0.0f)); };
-    const Pack w(static_cast<float>(map.width)), h(static_cast<float>(map.height));
+    const auto compare = [&](L d_t) { return select(depth_compare<L>(Func, d_ref, d_t), L(1.0f), L(0.0f)); };
+    const L w(static_cast<float>(map.width)), h(static_cast<float>(map.height));
     if constexpr (F == Filter::nearest) {
-        const PackInt i = detail::wrap_texel<WrapS>(detail::texel_floor(u * w), map.width);
-        const PackInt j = detail::wrap_texel<WrapT>(detail::texel_floor(v * h), map.height);
+        const I i = detail::wrap_texel<WrapS>(detail::texel_floor(u * w), map.width);
+        const I j = detail::wrap_texel<WrapT>(detail::texel_floor(v * h), map.height);
         return compare(detail::fetch_texel<WrapS, WrapT, L>(map, i, j, s.border_depth));
     } else {
-        const Pack x = u * w - Pack(0.5f), y = v * h - Pack(0.5f);
-        const PackInt iu = detail::texel_floor(x), iv = detail::texel_floor(y);
-        const Pack alpha = x - floor(x), beta = y - floor(y);
-        const PackInt j0 = detail::wrap_texel<WrapT>(iv, map.height), j1 = detail::wrap_texel<WrapT>(iv + 1, map.height);
-        Pack t00, t10, t01, t11;  // D_t at (i0, j0), (i1, j0), (i0, j1), (i1, j1)
+        const L x = u * w - L(0.5f), y = v * h - L(0.5f);
+        const I iu = detail::texel_floor(x), iv = detail::texel_floor(y);
+        const L alpha = x - floor(x), beta = y - floor(y);
+        const I j0 = detail::wrap_texel<WrapT>(iv, map.height), j1 = detail::wrap_texel<WrapT>(iv + 1, map.height);
+        L t00, t10, t01, t11;  // D_t at (i0, j0), (i1, j0), (i0, j1), (i1, j1)
         if (WrapS == Wrap::clamp_to_edge && WrapT != Wrap::clamp_to_border && map.width >= 2) {
             // Both columns from one pair load per row. With i = clamp(iu, 0, W − 2), the pair holds
             // columns i and i + 1, and the clamped columns of the footprint are among them:
@@ -155,23 +154,23 @@ inline L texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, W
             //   iu ≥ W − 1:       i0 = i1 = W − 1 = i + 1
             // so D_t(i0) is the pair's second texel where iu > W − 2, else its first, and D_t(i1) is
             // its first where iu < 0, else its second: the same texels as fetch_texel's, bit for bit.
-            const PackInt i = min(max(iu, PackInt(0)), PackInt(map.width - 2));
-            const PackMask right = iu > PackInt(map.width - 2), left = iu < PackInt(0);
-            Pack a0, b0, a1, b1;
-            gather_pairs(map.texels.data(), j0 * PackInt(map.width) + i, a0, b0);
-            gather_pairs(map.texels.data(), j1 * PackInt(map.width) + i, a1, b1);
+            const I i = min(max(iu, I(0)), I(map.width - 2));
+            const Mask<L> right = iu > I(map.width - 2), left = iu < I(0);
+            L a0, b0, a1, b1;
+            gather_pairs(map.texels.data(), j0 * I(map.width) + i, a0, b0);
+            gather_pairs(map.texels.data(), j1 * I(map.width) + i, a1, b1);
             t00 = select(right, b0, a0), t10 = select(left, a0, b0);
             t01 = select(right, b1, a1), t11 = select(left, a1, b1);
         } else {
-            const PackInt i0 = detail::wrap_texel<WrapS>(iu, map.width);
-            const PackInt i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
+            const I i0 = detail::wrap_texel<WrapS>(iu, map.width);
+            const I i1 = detail::wrap_texel<WrapS>(iu + 1, map.width);
             t00 = detail::fetch_texel<WrapS, WrapT, L>(map, i0, j0, s.border_depth);
             t10 = detail::fetch_texel<WrapS, WrapT, L>(map, i1, j0, s.border_depth);
             t01 = detail::fetch_texel<WrapS, WrapT, L>(map, i0, j1, s.border_depth);
             t11 = detail::fetch_texel<WrapS, WrapT, L>(map, i1, j1, s.border_depth);
         }
-        const Pack one(1.0f);
-        Pack r(0.0f);
+        const L one(1.0f);
+        L r(0.0f);
         r = r + ((one - alpha) * (one - beta)) * compare(t00);
         r = r + (alpha * (one - beta)) * compare(t10);
         r = r + ((one - alpha) * beta) * compare(t01);

@@ -44,11 +44,13 @@ struct FireLight {
 };
 
 // The opaque surfaces lit by the fires: the logs' bark and the ground.
-struct FireLitVaryings {
-    glm::vec3 world;   // world-space position (lighting)
-    glm::vec3 normal;  // world-space normal
-    glm::vec3 local;   // object-space position (the bark pattern moves with the log)
+template <class L>
+struct FireLitVaryingsOf {
+    Vec3<L> world;   // world-space position (lighting)
+    Vec3<L> normal;  // world-space normal
+    Vec3<L> local;   // object-space position (the bark pattern moves with the log)
 };
+using FireLitVaryings = FireLitVaryingsOf<float>;
 
 // model is rigid (rotation + translation), so normals transform by its rotation part.
 struct FireLitVertexShader {
@@ -78,27 +80,29 @@ struct FireLitShader {
     Surface surface;
     std::uint32_t seed;
 
-    void operator()(const FireLitVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        const glm::vec3 n = glm::normalize(in.normal);
-        glm::vec3 irradiance = ambient;
+    template <class L>
+    void operator()(const Lanes<FireLitVaryings, L>& in, LaneOut<L>& out) const {
+        const Vec3<L> n = normalize(in.v.normal);
+        Vec3<L> irradiance(ambient);
         for (const FireLight& light : lights) {
-            const glm::vec3 d = light.position - in.world;
-            const float d2 = glm::dot(d, d);
-            const float cos_theta = std::max(glm::dot(n, d) / std::sqrt(d2), 0.0f);
-            irradiance += light.intensity * (cos_theta / (d2 + 1.0f));
+            const Vec3<L> d = Vec3<L>(light.position) - in.v.world;
+            const L d2 = dot(d, d);
+            const L cos_theta = max(dot(n, d) / sqrt(d2), L(0.0f));
+            irradiance = irradiance + Vec3<L>(light.intensity) * (cos_theta / (d2 + L(1.0f)));
         }
-        out.color0 = glm::vec4(albedo * pattern(in) * irradiance + emission, 1.0f);
+        out.color0 = Vec4<L>(Vec3<L>(albedo) * pattern(in.v) * irradiance + Vec3<L>(emission), L(1.0f));
     }
 
-    float pattern(const FireLitVaryings& in) const {
+    template <class L>
+    L pattern(const FireLitVaryingsOf<L>& in) const {
         if (surface == Surface::bark) {
             // The cylinder's axis is object y: noise squeezed across it gives lengthwise furrows.
             // (x, z) rather than the angle around the axis, which would have a seam.
-            const float a = fbm(glm::vec2(3.0f * in.local.x, 0.35f * in.local.y), 3, seed);
-            const float b = fbm(glm::vec2(3.0f * in.local.z, 0.35f * in.local.y), 3, seed + 1u);
-            return 0.45f + 2.2f * a * b;
+            const L a = noise::fbm_lanes<L>(L(3.0f) * in.local.x, L(0.35f) * in.local.y, 3, seed);
+            const L b = noise::fbm_lanes<L>(L(3.0f) * in.local.z, L(0.35f) * in.local.y, 3, seed + 1u);
+            return L(0.45f) + L(2.2f) * a * b;
         }
-        return 0.5f + fbm(0.35f * glm::vec2(in.world.x, in.world.z), 4, seed);
+        return L(0.5f) + noise::fbm_lanes<L>(L(0.35f) * in.world.x, L(0.35f) * in.world.z, 4, seed);
     }
 };
 
