@@ -17,6 +17,7 @@
 #include "pipeline/binned_draw.h"
 #include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
+#include "pipeline/shader_adapters.h"
 #include "raster/pack_pixels.h"
 #include "raster/blend.h"
 #include "raster/coverage.h"
@@ -408,6 +409,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         }
         in.frag_coord = Vec4<L>(cx, cy, z, inv_w);
         in.front_facing = t.front_facing;
+        in.live = bits;
         LaneOut<L> out;
         out.depth = z;
         fs(in, out);
@@ -535,7 +537,9 @@ inline constexpr std::size_t prefetch_distance = 4;  // triangles ahead
 template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack>
 void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRect& tile,
                     const std::uint32_t* triangle_ids, std::size_t count, PassStats& stats) {
-    const FS& fs = *static_cast<const FS*>(draw.fragment_shader.get());
+    // The shader in the lane form: itself, or the adapter of a per-fragment or quad shader.
+    const auto& fs = lane_form<V>(*static_cast<const FS*>(draw.fragment_shader.get()));
+    using LFS = std::remove_cvref_t<decltype(fs)>;
     const detail::FragmentContext ctx = detail::make_context<FS>(fb, draw.state);
     // Counted on this function's stack and added once at the end, so the counters can live in
     // registers in the loops below.
@@ -557,36 +561,30 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             }
             const TriangleSetup& t = draw.triangles[triangle_ids[n]];
             const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
-            if constexpr (uses_lane_path<V, FS>()) {
-                constexpr bool packed_out = decltype(packed)::value;
-                rasterize_area(
-                    t, tile,
-                    [&](int bx, int by, std::uint16_t mask) {
-                        detail::shade_block_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, bx, by, mask, local);
-                    },
-                    [&](int x16, int y16) {
-                        // Whole squares pay for float targets (measured on W1, docs/performance.md);
-                        // for RGBA8 the per-block calls were faster (the flattened square's body
-                        // ran out of registers), so those keep them.
-                        if (packed_out && ctx.fb.color) {
-                            detail::shade_square_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, x16, y16, local);
-                            return;
-                        }
-                        for (int by = y16; by < y16 + 16; by += block_size)
-                            for (int bx = x16; bx < x16 + 16; bx += block_size)
-                                detail::shade_block_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, bx, by,
-                                                                                   full_block_mask, local);
-                    });
-            } else {
-                rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
-                    detail::shade_block<V, FS, P>(fs, ctx, t, planes, bx, by, mask, local);
+            constexpr bool packed_out = decltype(packed)::value;
+            rasterize_area(
+                t, tile,
+                [&](int bx, int by, std::uint16_t mask) {
+                    detail::shade_block_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, bx, by, mask, local);
+                },
+                [&](int x16, int y16) {
+                    // Whole squares pay for float targets (measured on W1, docs/performance.md);
+                    // for RGBA8 the per-block calls were faster (the flattened square's body
+                    // ran out of registers), so those keep them.
+                    if (packed_out && ctx.fb.color) {
+                        detail::shade_square_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, x16, y16, local);
+                        return;
+                    }
+                    for (int by = y16; by < y16 + 16; by += block_size)
+                        for (int bx = x16; bx < x16 + 16; bx += block_size)
+                            detail::shade_block_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, bx, by,
+                                                                               full_block_mask, local);
                 });
-            }
         }
     };
     // The packed instantiation exists only where it can run (eight lanes, a specialised blend
     // path): the reference lanes and the general path compile one loop, not two equal ones.
-    if constexpr (uses_lane_path<V, FS>() && std::is_same_v<L, Pack> && P != BlendPath::general) {
+    if constexpr (std::is_same_v<L, Pack> && P != BlendPath::general) {
         if (detail::packed_output<P>(ctx)) {
             run(std::true_type{});
             stats += local;
@@ -601,9 +599,7 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
 // path, or its reference instantiation when reference_lanes() is set.
 template <class V, class FS, BlendPath P>
 BinnedDraw::TileFunction tile_function_for() {
-    // Only the lane path has a reference instantiation (for the others L changes nothing).
-    if constexpr (uses_lane_path<V, FS>())
-        if (reference_lanes()) return &rasterize_tile<V, FS, P, Quad>;
+    if (reference_lanes()) return &rasterize_tile<V, FS, P, Quad>;
     return &rasterize_tile<V, FS, P, Pack>;
 }
 template <class V, class FS>

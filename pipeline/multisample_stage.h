@@ -55,49 +55,36 @@ inline float& sample_texel(Image2D<float>& image, int samples, int x, int y, int
     return image.at(x * samples + s, y);
 }
 
-// The fragment shader once for the live lanes of the quad, whichever form it has; `out` per lane.
+// The fragment shader once for the quad (its live lanes, and helpers for derivatives), in the
+// lane form (pipeline/shader_adapters.h) with L = Quad; `out` per lane.
 template <class V, class FS>
 inline void shade_sample_quad(const FS& fs, const TriangleSetup& t, const Plane* planes, const QuadLanes& q,
                               FragmentOut (&out)[4], PassStats& stats) {
     float inv_w[4];
     for (int lane = 0; lane < 4; ++lane) inv_w[lane] = t.inv_w.at(q.dx[lane], q.dy[lane]);
-    const auto frag_coord = [&](int lane) {
-        return glm::vec4(q.qx + (lane & 1) + 0.5f, q.qy + (lane >> 1) + 0.5f, q.z[lane], inv_w[lane]);
-    };
-    if constexpr (QuadShader<FS, V>) {
-        FragmentQuad<V> quad;
-        FragmentQuadOut qout;
-        quad.front_facing = t.front_facing;
-        quad.live = q.live;
-        for (int lane = 0; lane < 4; ++lane) {
-            quad.in[lane] = interpolate<V>(planes, q.dx[lane], q.dy[lane], 1.0f / inv_w[lane]);
-            quad.frag_coord[lane] = frag_coord(lane);
-            qout.lane[lane].depth = q.z[lane];
-        }
-        fs(quad, qout);
-        for (int lane = 0; lane < 4; ++lane) out[lane] = qout.lane[lane];
-    } else {
-        for (int lane = 0; lane < 4; ++lane) {
-            if (!(q.live & (1u << lane))) continue;
-            const V in = interpolate<V>(planes, q.dx[lane], q.dy[lane], 1.0f / inv_w[lane]);
-            out[lane].depth = q.z[lane];
-            if constexpr (LaneShader<FS, V>) {
-                // The one-fragment instantiation: Lanes<V, float>::v is V itself.
-                Lanes<V, float> lin;
-                lin.v = in;
-                const glm::vec4 fc = frag_coord(lane);
-                lin.frag_coord = Vec4<float>(fc.x, fc.y, fc.z, fc.w);
-                lin.front_facing = t.front_facing;
-                LaneOut<float> lout;
-                lout.depth = q.z[lane];
-                fs(lin, lout);
-                out[lane] = fragment_out(lout, 0);
-                out[lane].depth = lout.depth;
-                out[lane].discarded = lout.discarded;
-            } else {
-                fs(in, FragmentIn{frag_coord(lane), t.front_facing}, out[lane]);
-            }
-        }
+    Lanes<V, Quad> in;
+    if constexpr (0 < varying_count<V>) {
+        // interpolate: smooth varyings as (v/w)(x, y) · w, the others as they are.
+        Quad f[varying_count<V>];
+        for (int k = 0; k < varying_count<V>; ++k)
+            f[k] = Quad::map([&](int lane) {
+                const float v = planes[k].at(q.dx[lane], q.dy[lane]);
+                return interpolation_of<V>(k) == Interpolation::smooth ? v * (1.0f / inv_w[lane]) : v;
+            });
+        std::memcpy(static_cast<void*>(&in.v), f, sizeof f);
+    }
+    in.frag_coord = Vec4<Quad>(Quad::map([&](int lane) { return float(q.qx + (lane & 1)) + 0.5f; }),
+                               Quad::map([&](int lane) { return float(q.qy + (lane >> 1)) + 0.5f; }),
+                               Quad::map([&](int lane) { return q.z[lane]; }), Quad::map([&](int lane) { return inv_w[lane]; }));
+    in.front_facing = t.front_facing;
+    in.live = q.live;
+    LaneOut<Quad> lout;
+    lout.depth = in.frag_coord.z;
+    lane_form<V>(fs)(in, lout);
+    for (int lane = 0; lane < 4; ++lane) {
+        out[lane] = fragment_out(lout, lane);
+        out[lane].depth = lout.depth[lane];
+        out[lane].discarded = lout.discarded[lane];
     }
     stats.fragments_shaded += static_cast<unsigned>(std::popcount(q.live));
 }

@@ -166,9 +166,19 @@ constexpr bool writes_depth() {
 
 // ---- Lane-generic shaders ------------------------------------------------------------------------
 
-// V's varyings with every float an L: V = T<float> gives T<L>; NoVaryings stays empty.
+// V's floats, each an L, in V's order: the lane varyings of a varyings struct that is not a
+// class template over its float type (the per-fragment and quad shaders' varyings).
 template <class V, class L>
-struct RebindVaryings {};
+struct FloatLanes {
+    L f[varying_count<V>];
+};
+
+// V's varyings with every float an L: V = T<float> gives T<L>; NoVaryings stays empty; any other
+// struct of floats gives FloatLanes<V, L>.
+template <class V, class L>
+struct RebindVaryings {
+    using type = FloatLanes<V, L>;
+};
 template <template <class> class T, class L>
 struct RebindVaryings<T<float>, L> {
     using type = T<L>;
@@ -185,6 +195,8 @@ struct Lanes {
     LaneVaryings<V, L> v;
     Vec4<L> frag_coord;  // gl_FragCoord per lane: (x + ½, y + ½, z_w, 1/w_clip)
     bool front_facing;   // gl_FrontFacing (one triangle per call)
+    unsigned live;       // bit i: lane i is a real fragment; the others are helper invocations
+    bool is_helper(int lane) const { return !(live & (1u << lane)); }
 };
 
 template <class L>
@@ -214,6 +226,8 @@ struct DepthOnly {
     static constexpr bool multisample = true;  // a depth pre-pass may fill a multisample depth buffer
     template <class V>
     void operator()(const V&, const FragmentIn&, FragmentOut&) const {}
+    template <class V, class L>
+    void operator()(const Lanes<V, L>&, LaneOut<L>&) const {}
 };
 
 }  // namespace rk

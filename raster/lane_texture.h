@@ -50,15 +50,6 @@ Sampler runtime_sampler(const FixedSampler<Min, Mag, WrapS, WrapT>& s) {
     return s.runtime();
 }
 
-// A Vec4<L> from one glm::vec4 per lane: lane i is f(i).
-template <class L, class F>
-Vec4<L> make_vec4_lanes(F f) {
-    glm::vec4 v[lane_width<L>];
-    for (int i = 0; i < lane_width<L>; ++i) v[i] = f(i);
-    return Vec4<L>(make_lanes<L>([&](int i) { return v[i].x; }), make_lanes<L>([&](int i) { return v[i].y; }),
-                   make_lanes<L>([&](int i) { return v[i].z; }), make_lanes<L>([&](int i) { return v[i].w; }));
-}
-
 namespace detail {
 
 #if RK_PACK_AVX2

@@ -307,11 +307,11 @@ RenderedFrame tiles_frame(const FrameRequest& req) {
 
 // ---- 2×2 quads ---------------------------------------------------------------------------------------
 
-struct LaneVaryings {
+struct QuadLaneVaryings {
     float unused;
 };
 struct LaneVertexShader {
-    using Varyings = LaneVaryings;
+    using Varyings = QuadLaneVaryings;
     void operator()(const FlatVertex& in, VertexOut<Varyings>& out) const {
         out.position = glm::vec4(2.0f * in.position.x / quad_w - 1.0f, 2.0f * in.position.y / quad_h - 1.0f, 0, 1);
         out.varyings.unused = 0.0f;
@@ -323,7 +323,7 @@ struct LaneVertexShader {
 // tile, so no two worker threads write the same pixel.
 struct LaneRecorder {
     Image2D<float>* lanes;  // 0 untouched, 1 live, 2 helper
-    void operator()(const FragmentQuad<LaneVaryings>& q, FragmentQuadOut& out) const {
+    void operator()(const FragmentQuad<QuadLaneVaryings>& q, FragmentQuadOut& out) const {
         for (int i = 0; i < 4; ++i) {
             const int x = int(q.frag_coord[i].x), y = int(q.frag_coord[i].y);
             if (x >= 0 && y >= 0 && x < lanes->width && y < lanes->height)
