@@ -1,17 +1,20 @@
 // The fragment stage of a draw call, run per 64×64 tile (docs/pipeline.md, the second half of a draw):
-//   coverage (4×4 blocks) → per 2×2 quad: lane positions and depth → early depth test (when the
-//   shader allows) → fragment shading → late depth test → blend unit → colour attachments.
+//   coverage (4×4 blocks) → per group of lanes: positions and depth → early depth test (when the
+//   shader allows) → interpolation → fragment shading → discard → late depth test → blend unit →
+//   colour attachments.
 // Templated on the varyings and the fragment shader, so the shader is inlined into the loop.
-// Each stage below is one function; rasterize_tile only strings them together.
 //
-// Lane-generic shaders (pipeline/shader.h) and depth-only passes take the lane path instead:
-// one function, shade_lanes<L>, written once for a lane type L. With L = float it shades one
-// fragment at a time — the readable reference; with L = Pack it shades eight (two rows of a 4×4
-// block) at once — the path that runs. Both evaluate the same IEEE operations per fragment, so
-// their frames are bit-identical (tests/test_lane_paths.cpp renders every scene both ways);
-// `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes draws
-// recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
-// shading them in any order, or together, leaves the same framebuffer.
+// There is one body, shade_lanes<L>, written once for a lane type L, and every draw runs it:
+// lane shaders directly, per-fragment and quad shaders through their adapters
+// (pipeline/shader_adapters.h), depth-only passes without shading. With L = Quad it shades one
+// 2×2 quad at a time — the readable reference; with L = Pack eight lanes (two rows of a 4×4
+// block, two quads) at once — the path that runs. Lanes come in whole quads so that shaders can
+// take derivatives (raster/lane_derivatives.h). Both evaluate the same IEEE operations per
+// fragment, so their frames are bit-identical (tests/test_lane_paths.cpp renders every scene both
+// ways); `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes
+// draws recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
+// shading them in any order, or together, leaves the same framebuffer. The multisample stage
+// (pipeline/multisample_stage.h) shades through the same lane form.
 #pragma once
 
 #include "pipeline/binned_draw.h"
@@ -33,23 +36,6 @@
 namespace rk {
 
 namespace detail {
-
-// Interpolates the varyings of one fragment: smooth ones as (v/w)(x, y) · w, i.e. GL's
-// f = Σ aᵢ fᵢ/wᵢ / Σ aᵢ/wᵢ (§14.6.1 eq. 14.9); noperspective ones linearly; flat ones are
-// constant planes.
-template <class V>
-V interpolate(const Plane* planes, float dx, float dy, float w) {
-    V v;
-    if constexpr (0 < varying_count<V>) {
-        float f[varying_count<V>];
-        for (int k = 0; k < varying_count<V>; ++k) {
-            f[k] = planes[k].at(dx, dy);
-            if (interpolation_of<V>(k) == Interpolation::smooth) f[k] *= w;
-        }
-        std::memcpy(&v, f, sizeof(V));
-    }
-    return v;
-}
 
 // What stays the same for every fragment of a draw inside one tile.
 struct FragmentContext {
@@ -93,34 +79,6 @@ struct QuadLanes {
     float* depth[4];     // the lanes' depth-buffer texels, or null without a depth test
 };
 
-// Stage: lane positions and depth (straight-line code the compiler can keep in one vector
-// register per quantity).
-inline void locate_quad(const TriangleSetup& t, const FragmentContext& c, QuadLanes& q) {
-    for (int lane = 0; lane < 4; ++lane) {
-        q.dx[lane] = float(q.qx + (lane & 1)) + 0.5f - t.ref_x;
-        q.dy[lane] = float(q.qy + (lane >> 1)) + 0.5f - t.ref_y;
-    }
-    for (int lane = 0; lane < 4; ++lane) q.z[lane] = std::clamp(t.depth_at(q.dx[lane], q.dy[lane]), c.zmin, c.zmax);
-    for (float*& d : q.depth) d = nullptr;
-    if (c.depth_test) {
-        float* row0 = c.fb.depth->row(q.qy) + q.qx;
-        float* row1 = c.fb.depth->row(q.qy + 1) + q.qx;
-        q.depth[0] = row0, q.depth[1] = row0 + 1, q.depth[2] = row1, q.depth[3] = row1 + 1;
-    }
-}
-
-// Stage: early depth test, before shading. Allowed when the shader can neither discard nor
-// change depth, because the result is then the same as testing afterwards (§14.9).
-inline void early_depth(const FragmentContext& c, QuadLanes& q, PassStats& stats) {
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(q.live & (1u << lane))) continue;
-        if (!depth_test_and_write(c.state.depth.func, c.depth_write, q.z[lane], *q.depth[lane])) {
-            ++stats.fragments_depth_rejected;
-            q.live &= ~(1u << lane);
-        }
-    }
-}
-
 static_assert(std::tuple_size_v<decltype(BlendState::extra_write_mask)> == Framebuffer::max_extra_color,
               "one write mask per extra draw buffer");
 
@@ -162,47 +120,6 @@ template <class FS, BlendPath P>
     if (!c.write_color) return;
     write_color<P>(c, px, py, out);
     ++stats.fragments_written;
-}
-
-// Stage: shading of one quad by a quad shader (called once; helper lanes are shaded for
-// derivatives but never written).
-template <class V, class FS, BlendPath P>
-inline void shade_quad(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                       const QuadLanes& q, PassStats& stats) {
-    FragmentQuad<V> quad;
-    FragmentQuadOut out;
-    quad.front_facing = t.front_facing;
-    quad.live = q.live;
-    for (int lane = 0; lane < 4; ++lane) {
-        const float inv_w = t.inv_w.at(q.dx[lane], q.dy[lane]);
-        quad.in[lane] = interpolate<V>(planes, q.dx[lane], q.dy[lane], 1.0f / inv_w);
-        quad.frag_coord[lane] = glm::vec4(q.qx + (lane & 1) + 0.5f, q.qy + (lane >> 1) + 0.5f, q.z[lane], inv_w);
-        out.lane[lane].depth = q.z[lane];
-    }
-    fs(quad, out);
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(q.live & (1u << lane))) continue;  // helpers never write
-        ++stats.fragments_shaded;
-        output_fragment<FS, P>(c, q.qx + (lane & 1), q.qy + (lane >> 1), q.z[lane], q.depth[lane], out.lane[lane],
-                               stats);
-    }
-}
-
-// Stage: shading of a quad's live lanes one fragment at a time.
-template <class V, class FS, BlendPath P>
-inline void shade_fragments(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                            const QuadLanes& q, PassStats& stats) {
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(q.live & (1u << lane))) continue;
-        const float inv_w = t.inv_w.at(q.dx[lane], q.dy[lane]);
-        const V in = interpolate<V>(planes, q.dx[lane], q.dy[lane], 1.0f / inv_w);
-        FragmentOut out;
-        out.depth = q.z[lane];
-        const float fx = q.qx + (lane & 1) + 0.5f, fy = q.qy + (lane >> 1) + 0.5f;
-        fs(in, FragmentIn{glm::vec4(fx, fy, q.z[lane], inv_w), t.front_facing}, out);
-        ++stats.fragments_shaded;
-        output_fragment<FS, P>(c, q.qx + (lane & 1), q.qy + (lane >> 1), q.z[lane], q.depth[lane], out, stats);
-    }
 }
 
 // ---- The lane path ------------------------------------------------------------------------------
@@ -484,31 +401,6 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
     }
 }
 
-// A covered 4×4 block (coverage `mask`, bit 4·row + column) as four 2×2 quads.
-template <class V, class FS, BlendPath P>
-inline void shade_block(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes, int bx,
-                        int by, std::uint16_t mask, PassStats& stats) {
-    constexpr bool late_depth = may_discard<FS>() || writes_depth<FS>();
-    for (int qi = 0; qi < 4; ++qi) {
-        QuadLanes q;
-        q.qx = bx + 2 * (qi & 1);
-        q.qy = by + 2 * (qi >> 1);
-        const unsigned shift = 8 * (qi >> 1) + 2 * (qi & 1);
-        q.live = ((mask >> shift) & 3u) | (((mask >> (shift + 4)) & 3u) << 2);
-        if (!q.live) continue;
-        locate_quad(t, c, q);
-        if constexpr (!late_depth)
-            if (c.depth_test) early_depth(c, q, stats);
-        // Depth-only passes (shadow maps) stop here: no interpolation, no shading.
-        if constexpr (std::is_same_v<FS, DepthOnly>) continue;
-        if (!q.live) continue;
-        if constexpr (QuadShader<FS, V>)
-            shade_quad<V, FS, P>(fs, c, t, planes, q, stats);
-        else
-            shade_fragments<V, FS, P>(fs, c, t, planes, q, stats);
-    }
-}
-
 }  // namespace detail
 
 // Whether draws recorded from now on take the reference (one-fragment) instantiation of the lane
@@ -522,13 +414,6 @@ inline std::atomic<bool>& reference_lanes_flag() {
 }
 inline void set_reference_lanes(bool on) { reference_lanes_flag().store(on); }
 inline bool reference_lanes() { return reference_lanes_flag().load(); }
-
-// Whether draws of shader FS go through the lane path (lane-generic shaders and depth-only
-// passes); the others shade quads or single fragments, whatever L is.
-template <class V, class FS>
-constexpr bool uses_lane_path() {
-    return LaneShader<FS, V> || std::is_same_v<FS, DepthOnly>;
-}
 
 // The tile function of a draw. L is the lane type of the lane path (used when FS is lane-generic
 // or DepthOnly): Pack runs, float is the reference.
