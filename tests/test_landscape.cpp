@@ -10,14 +10,14 @@
 //   - below the water the kept side of the plane flips and the oblique near plane still has the
 //     mirrored eye on its negative side;
 //   - every frame renders for every camera; frames are bit-identical for 1 and 2 threads.
-//   - the terrain's lookup with its sampler state fixed equals texture_at_lambda bit for bit;
+//   - the terrain's lookup (raster's vectorised trilinear REPEAT lanes) equals the one-fragment
+//     lookup bit for bit;
 //   - a frame on the passes and targets kept from earlier frames (of other sizes, cameras, kinds,
 //     times, with or without AOVs) equals the same frame from a new scene, bit for bit.
 #include "scenes/landscape/heightfield.h"
 #include "scenes/landscape/landscape_scene.h"
 #include "scenes/landscape/landscape_shaders.h"
 #include "scenes/landscape/terrain_patches.h"
-#include "scenes/landscape/terrain_sampling.h"
 #include "scenes/landscape/terrain_textures.h"
 #include "scenes/scene.h"
 
@@ -454,38 +454,44 @@ TEST_CASE("kept passes and targets: a frame equals the same frame from a new sce
     CHECK(same(scene.render(one), reference));
 }
 
-// terrain_sampling.h claims the same bits as the general lookup for the terrain's sampler state.
-// Checked over coordinates inside, far outside and below zero (REPEAT), λ from magnification to
-// past the last level (every level pair and both single-level cases), on the scene's textures
-// (power-of-two sides: the masked wrap) and on a small texture with sides 6 × 10 (the modulo).
-TEST_CASE("the terrain's fixed-state texture lookup equals texture_at_lambda bit for bit") {
+// The terrain's lookups take raster/lane_texture.h's vectorised trilinear REPEAT path for eight
+// lanes (TerrainSampler fixes the state). It must give the one-fragment textureLod's bits:
+// checked over coordinates inside, far outside and below zero, λ from magnification to past the
+// last level (every level pair and both single-level cases), the two quads of a Pack at the same
+// λ and at different ones (different levels), on the scene's textures (power-of-two sides: the
+// masked wrap) and on a small texture with sides 6 × 10 (the modulo).
+TEST_CASE("the terrain's lane texture lookup equals the one-fragment lookup bit for bit") {
     const TerrainTextures textures = make_terrain_textures(64);
     Texture2D<glm::vec4> odd;
     odd.levels.emplace_back(6, 10);
     for (int y = 0; y < 10; ++y)
         for (int x = 0; x < 6; ++x) odd.levels[0].at(x, y) = glm::vec4(0.1f * float(x), 0.07f * float(y), 0.3f, 1.0f);
     generate_mipmaps(odd);
-    const Sampler sampler = terrain_sampler();
-    REQUIRE(repeat_trilinear(sampler));
-    REQUIRE(repeat_trilinear(WaterShader::sampler_waves()));  // the water's waves use the lookup too
+    const TerrainSampler sampler = terrain_sampler();
+    const Sampler runtime = sampler.runtime();
     const Texture2D<glm::vec4>* all[] = {&textures.grass, &textures.rock, &textures.sand, &textures.waves, &odd};
     for (const Texture2D<glm::vec4>* tex : all) {
         int mismatches = 0, lookups = 0;
         const float q = float(tex->level_count() - 1);
         for (float lambda = -1.0f; lambda <= q + 1.0f; lambda += 0.37f)
-            for (float s = -37.3f; s < 40.0f; s += 1.93f)
-                for (float t = -21.1f; t < 25.0f; t += 2.71f) {
-                    const glm::vec2 st(s + 0.013f * lambda, t - 0.021f * lambda);
-                    const glm::vec4 a = terrain_texture(*tex, st, lambda);
-                    const glm::vec4 b = texture_at_lambda(*tex, sampler, st, lambda);
-                    mismatches += std::memcmp(&a, &b, sizeof a) != 0;
-                    ++lookups;
-                }
-        CHECK(lookups > 10000);  // 10,332 for the 6 × 10 texture, 16,236 for the 64² ones
+            for (const float other : {0.0f, 1.3f})  // quad 1's λ − quad 0's
+                for (float s = -37.3f; s < 40.0f; s += 1.93f)
+                    for (float t = -21.1f; t < 25.0f; t += 2.71f) {
+                        const auto lane_st = [&](int i) {
+                            return glm::vec2(s + 0.013f * lambda + 0.37f * float(i), t - 0.021f * lambda - 0.11f * float(i));
+                        };
+                        const auto lane_lambda = [&](int i) { return quad_of_lane<Pack>(i) == 0 ? lambda : lambda + other; };
+                        const PackVec2<Pack> st(make_lanes<Pack>([&](int i) { return lane_st(i).x; }),
+                                                make_lanes<Pack>([&](int i) { return lane_st(i).y; }));
+                        const PackVec4<Pack> a = texture_lod(*tex, sampler, st, make_lanes<Pack>(lane_lambda));
+                        for (int i = 0; i < pack_width; ++i) {
+                            const glm::vec4 got = lane(a, i);
+                            const glm::vec4 want = texture_lod(*tex, runtime, lane_st(i), lane_lambda(i));
+                            mismatches += std::memcmp(&got, &want, sizeof got) != 0;
+                            ++lookups;
+                        }
+                    }
+        CHECK(lookups > 100000);
         CHECK(mismatches == 0);
     }
-    // The fast path is only taken for that state.
-    Sampler clamp = sampler;
-    clamp.wrap_t = Wrap::clamp_to_edge;
-    CHECK_FALSE(repeat_trilinear(clamp));
 }

@@ -6,17 +6,20 @@
 // (cos θ → 0) R → 1: water seen flat is a mirror, seen from straight above it is nearly clear.
 #pragma once
 
-#include <algorithm>
+#include "raster/pack.h"
 
 namespace rk {
 
 inline constexpr float water_fresnel_r0 = 0.02f;
 
-// cos_theta is clamped to [0, 1] (a normal turned away from the eye counts as grazing).
-inline float schlick_fresnel(float cos_theta, float r0) {
-    const float c = 1.0f - std::clamp(cos_theta, 0.0f, 1.0f);
-    const float c2 = c * c;
-    return r0 + (1.0f - r0) * (c2 * c2 * c);
+// cos_theta is clamped to [0, 1] (a normal turned away from the eye counts as grazing). For one
+// fragment (L = float) or lanes (raster/pack.h), the same operations per lane.
+template <class L>
+L schlick_fresnel(L cos_theta, float r0) {
+    // std::clamp(x, 0, 1) = min(max(x, 0), 1), NaN and −0 included.
+    const L c = L(1.0f) - min(max(cos_theta, L(0.0f)), L(1.0f));
+    const L c2 = c * c;
+    return L(r0) + L(1.0f - r0) * (c2 * c2 * c);
 }
 
 }  // namespace rk

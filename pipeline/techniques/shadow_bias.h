@@ -24,6 +24,7 @@
 #pragma once
 
 #include "raster/depth.h"
+#include "raster/pack.h"
 
 #include <glm/glm.hpp>
 
@@ -49,19 +50,23 @@ struct ShadowBias {
 // (the course adds it to the stored depth instead, docs/course.md: D_ref ≤ D_t + b is the same test):
 //     none: 0,   constant: b,   slope-scaled: max(k·(1 − N·L), b_min),
 //     grazing-scaled: b·(1 + s·(1 − N·L))
-// n_dot_l is clamped to [0, 1] (a surface facing away is unlit anyway).
-inline float shadow_bias(const ShadowBias& b, float n_dot_l) {
+// n_dot_l is clamped to [0, 1] (a surface facing away is unlit anyway). One function for one
+// fragment (L = float) and for lanes (raster/pack.h): the same operations per lane.
+template <class L>
+L shadow_bias(const ShadowBias& b, L n_dot_l) {
+    // std::clamp(x, 0, 1) = min(max(x, 0), 1), NaN and −0 included.
+    const auto unit = [](L x) { return min(max(x, L(0.0f)), L(1.0f)); };
     switch (b.depth) {
         case DepthBias::none:
-            return 0.0f;
+            return L(0.0f);
         case DepthBias::constant:
-            return b.constant;
+            return L(b.constant);
         case DepthBias::slope_scaled:
-            return std::max(b.slope_scale * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)), b.slope_min);
+            return max(L(b.slope_scale) * (L(1.0f) - unit(n_dot_l)), L(b.slope_min));
         case DepthBias::grazing_scaled:
-            return b.constant * (1.0f + b.grazing_scale * (1.0f - std::clamp(n_dot_l, 0.0f, 1.0f)));
+            return L(b.constant) * (L(1.0f) + L(b.grazing_scale) * (L(1.0f) - unit(n_dot_l)));
     }
-    return 0.0f;
+    return L(0.0f);
 }
 
 // The point the shadow map is looked up at: p + k·w_texel·N (normal offset), or p when k = 0.

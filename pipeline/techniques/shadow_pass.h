@@ -18,6 +18,8 @@
 #include "pipeline/render_pass.h"
 #include "pipeline/techniques/spot_light.h"
 #include "pipeline/techniques/texture_space.h"
+#include "raster/lane_vector.h"
+#include "raster/pack.h"
 #include "raster/shadow_sampler.h"
 
 #include <glm/glm.hpp>
@@ -77,11 +79,43 @@ float linear_light_depth(const LightMatrices& light, float window_depth);
 // outside its frustum, like a point outside the map's sides: lit. D_ref is clamped to 1 first,
 // as GL clamps it for a fixed-point depth texture (GL 4.5 §8.23.1): a receiver beyond the light's
 // far plane has no caster behind it, and D_ref > 1 against an empty texel (1) would fail.
+//
+// One body for every lane type (shadow_visibility_with): one fragment (L = float, glm::vec4 q),
+// or the lanes of a lane shader (L = Quad or Pack, PackVec4<L> q; lanes with q.w ≤ 0 get 1).
+// The lookup is shadow_pcf with a run-time sampler and kernel size (lanes: per lane), or
+// texture_shadow with a FixedShadowSampler, whose filter is the kernel (NEAREST = pcf 1, LINEAR =
+// pcf 2, the same bits as shadow_pcf with those sizes) and which lanes evaluate in vector registers.
+namespace detail {
+template <class V4, class L, class Pcf>
+[[gnu::always_inline]] inline L shadow_visibility_with(const V4& q, L bias, const Pcf& pcf) {
+    const Mask<L> in_front = q.w > L(0.0f);
+    if (!any(in_front)) return L(1.0f);
+    const auto p = xyz(q) / q.w;  // dehomogenize
+    return select(in_front, pcf(p.x, p.y, min(p.z, L(1.0f)) - bias), L(1.0f));
+}
+}  // namespace detail
+
 inline float shadow_visibility(const Image2D<float>& map, const ShadowSampler& sampler, int pcf_size,
                                const glm::vec4& q, float bias) {
-    if (!(q.w > 0.0f)) return 1.0f;
-    const glm::vec3 p = dehomogenize(q);
-    return shadow_pcf(map, sampler, glm::vec3(p.x, p.y, std::min(p.z, 1.0f) - bias), pcf_size);
+    return detail::shadow_visibility_with(q, bias, [&](float s, float t, float d_ref) {
+        return shadow_pcf(map, sampler, glm::vec3(s, t, d_ref), pcf_size);
+    });
+}
+template <class L>
+L shadow_visibility(const Image2D<float>& map, const ShadowSampler& sampler, int pcf_size, const PackVec4<L>& q,
+                    L bias) {
+    return detail::shadow_visibility_with(q, bias, [&](L s, L t, L d_ref) {
+        return make_lanes<L>([&](int i) {
+            return shadow_pcf(map, sampler, glm::vec3(lane(s, i), lane(t, i), lane(d_ref, i)), pcf_size);
+        });
+    });
+}
+template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func, class V4, class L>
+L shadow_visibility(const Image2D<float>& map, const FixedShadowSampler<F, WrapS, WrapT, Func>& sampler, const V4& q,
+                    L bias) {
+    return detail::shadow_visibility_with(q, bias, [&](L s, L t, L d_ref) {
+        return texture_shadow(map, sampler, s, t, d_ref);
+    });
 }
 
 // Pass 1: the casters' depth as the light sees it. Position-only vertex shader; the fragment

@@ -151,15 +151,17 @@ struct HeightShader {
     static constexpr bool may_discard = true;
     bool discard;
     glm::vec4 plane;
-    void operator()(const TerrainVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        if (discard && glm::dot(glm::vec4(in.world, 1.0f), plane) < 0.0f) out.discard();
-        out.color0 = glm::vec4(in.world.y);
+    template <class L>
+    void operator()(const Lanes<TerrainVaryings, L>& in, LaneOut<L>& out) const {
+        if (discard) out.discard(dot(Vec4<L>(in.v.world, L(1.0f)), Vec4<L>(plane)) < L(0.0f));
+        out.color0 = Vec4<L>(in.v.world.y);
     }
 };
 
 struct BlackShader {
-    void operator()(const TerrainVaryings&, const FragmentIn&, FragmentOut& out) const {
-        out.color0 = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    template <class L>
+    void operator()(const Lanes<TerrainVaryings, L>&, LaneOut<L>& out) const {
+        out.color0 = Vec4<L>(L(0.0f), L(0.0f), L(0.0f), L(1.0f));
     }
 };
 
@@ -438,7 +440,7 @@ private:
         fs.textures = &assets().textures;
         fs.sampler = terrain_sampler();
         fs.shadow = &shadow;
-        fs.shadow_sampler = ShadowSampler{};
+        fs.shadow_sampler = TerrainShadowSampler{};
         // 3 units where the sun faces the ground, up to 12 where it grazes it.
         fs.bias.depth = DepthBias::grazing_scaled;
         fs.bias.constant = 3.0f / (shadow.light.far_plane - shadow.light.near_plane);
@@ -511,13 +513,9 @@ private:
         const WaterVertex quad[4] = {
             {{b.lo.x, h, b.lo.z}}, {{b.lo.x, h, b.hi.z}}, {{b.hi.x, h, b.hi.z}}, {{b.hi.x, h, b.lo.z}}};
         const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
-        Sampler clamp;
-        clamp.wrap_s = clamp.wrap_t = Wrap::clamp_to_edge;
-        clamp.min_filter = Filter::linear;
-        clamp.mag_filter = Filter::linear;
         const glm::vec3 surface = glm::pow(glm::vec3(0.6f, 0.8f, 0.8f), glm::vec3(1.5f));
-        const WaterShader fs{&reflection, clamp,   &assets().textures,      rvp_to_tex, eye, h,
-                             0.06f,       surface, lookup,  out};
+        const WaterShader fs{&reflection, ReflectionSampler{}, &assets().textures, rvp_to_tex, eye, h,
+                             0.06f,       surface,             lookup,             out};
         RenderState s;
         s.depth.test = true;
         s.raster.cull = CullFace::none;  // seen from above and from below

@@ -1,7 +1,7 @@
 // The landscape's shaders: terrain (vertex displacement, slope/height texturing, sun with shadow
 // map, Beer's-law absorption), water (Schlick Fresnel, reflection map through RVP_to_tex,
-// dual-source output), sky (gradient and sun disk) and the rocket. Straight-line float code, no
-// virtual calls, no allocation.
+// dual-source output), sky (gradient and sun disk) and the rocket. Lane shaders (pipeline/shader.h):
+// one body for the reference quad and the eight wide lanes, no virtual calls, no allocation.
 #pragma once
 
 #include "pipeline/blend_path.h"
@@ -11,11 +11,12 @@
 #include "pipeline/techniques/shadow_bias.h"
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/techniques/texture_space.h"
+#include "raster/lane_bilinear.h"
+#include "raster/lane_texture.h"
 #include "raster/shadow_sampler.h"
 #include "raster/texture.h"
 #include "scenes/landscape/heightfield.h"
 #include "scenes/landscape/terrain_patches.h"
-#include "scenes/landscape/terrain_sampling.h"
 #include "scenes/landscape/terrain_textures.h"
 #include "scenes/meshes.h"
 
@@ -44,18 +45,29 @@ enum class TerrainOutput : std::uint8_t {
 };
 
 // The false-colour ramp of the path-length frame: s/60 through blue, cyan, green, yellow, red.
-inline glm::vec3 false_colour(float s) {
-    const float t = std::clamp(s / 60.0f, 0.0f, 1.0f) * 4.0f;
+// For one value (L = float) or lanes: stop k = min(⌊t⌋, 3) (t ≥ 0: int(t) = ⌊t⌋), picked by selects.
+template <class L>
+Vec3<L> false_colour(L s) {
+    using std::floor;  // lanes find theirs by argument-dependent lookup
+    const L t = min(max(s / L(60.0f), L(0.0f)), L(1.0f)) * L(4.0f);  // std::clamp(s / 60, 0, 1) · 4
     const glm::vec3 stops[5] = {{0, 0, 0.4f}, {0, 0.5f, 1}, {0, 0.8f, 0}, {1, 0.9f, 0}, {1, 0, 0}};
-    const int k = std::min(static_cast<int>(t), 3);
-    return glm::mix(stops[k], stops[k + 1], t - float(k));
+    const L k = min(floor(t), L(3.0f));
+    Vec3<L> lo(stops[0]), hi(stops[1]);
+    for (int i = 1; i < 4; ++i) {
+        const Mask<L> at = k == L(static_cast<float>(i));
+        lo = select(at, Vec3<L>(stops[i]), lo);
+        hi = select(at, Vec3<L>(stops[i + 1]), hi);
+    }
+    return mix(lo, hi, t - k);
 }
 
-struct TerrainVaryings {
-    glm::vec3 world;
-    glm::vec3 normal;
-    glm::vec4 shadow_coord;
+template <class L>
+struct TerrainVaryingsOf {
+    Vec3<L> world;
+    Vec3<L> normal;
+    Vec4<L> shadow_coord;
 };
+using TerrainVaryings = TerrainVaryingsOf<float>;
 
 // Vertex displacement: a grid point (i, j) moves up to the height field's height there; its
 // normal comes from the four neighbours (Heightfield::normal).
@@ -75,23 +87,29 @@ struct TerrainVertexShader {
     }
 };
 
-// GLSL smoothstep(e0, e1, x).
-inline float smoothstep(float e0, float e1, float x) {
-    const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-    return t * t * (3.0f - 2.0f * t);
+// GLSL smoothstep(e0, e1, x), for one value or lanes (std::clamp(v, 0, 1) = min(max(v, 0), 1)).
+template <class L>
+L smoothstep(float e0, float e1, L x) {
+    const L t = min(max((x - L(e0)) / L(e1 - e0), L(0.0f)), L(1.0f));
+    return t * t * (L(3.0f) - L(2.0f) * t);
 }
 
-// The terrain's material and light. A quad shader: the three textures are read with the LOD of
-// the quad's derivatives of their coordinates (world xz / period), as GLSL texture() does.
+// The shadow map's lookup: 2×2 PCF, i.e. one LINEAR compare (shadow_pcf with n = 2), LEQUAL,
+// CLAMP_TO_BORDER with border depth 1 (outside the light's frustum is lit).
+using TerrainShadowSampler =
+    FixedShadowSampler<Filter::linear, Wrap::clamp_to_border, Wrap::clamp_to_border, CompareFunc::lequal>;
+
+// The terrain's material and light. The three textures are read with texture(), the LOD from the
+// quad's derivatives of their coordinates (world xz / period), as GLSL does.
 // Discard = true: the reflection pass's "clip in the fragment shader" variant, which throws away
 // every fragment with dot((world, 1), clip_plane) < 0 (slide "Clipping im Fragment Shader?").
 template <bool Discard>
 struct TerrainShader {
     static constexpr bool may_discard = Discard;
     const TerrainTextures* textures;
-    Sampler sampler;
+    TerrainSampler sampler;
     const ShadowMap* shadow;
-    ShadowSampler shadow_sampler;
+    TerrainShadowSampler shadow_sampler;
     ShadowBias bias;  // the receiver's depth bias (pipeline/techniques/shadow_bias.h)
     SunLight sun;
     float water_height;
@@ -102,92 +120,68 @@ struct TerrainShader {
     TerrainOutput output;
     glm::vec4 clip_plane{0.0f};
 
-    void operator()(const FragmentQuad<TerrainVaryings>& q, FragmentQuadOut& out) const {
-        glm::vec2 g[4], r[4], s[4];
-        for (int k = 0; k < 4; ++k) {
-            const glm::vec2 xz(q.in[k].world.x, q.in[k].world.z);
-            g[k] = xz / textures->grass_period;
-            r[k] = xz / textures->rock_period;
-            s[k] = xz / textures->sand_period;
+    template <class L>
+    void operator()(const Lanes<TerrainVaryings, L>& in, LaneOut<L>& out) const {
+        const L zero(0.0f), one(1.0f);
+        const Vec3<L>& world = in.v.world;
+        Mask<L> live = mask_from_bits<L>(~0u);
+        if constexpr (Discard) {
+            const Mask<L> behind = dot(Vec4<L>(world, one), Vec4<L>(clip_plane)) < zero;
+            out.discard(behind);
+            live = !behind;
         }
         // The material weights first. Slope: cos θ = n·y, sin θ = √(1 − cos²θ); grass below
         // min_rock, rock above min_rock + margin, smoothstep between. Sand up to water_height +
         // beach_margin, then linearly within one unit to grass/rock.
-        glm::vec3 n[4];
-        float rockiness[4], land[4];
-        bool live[4];
-        bool need_grass = false, need_rock = false, need_sand = false;
-        for (int k = 0; k < 4; ++k) {
-            const TerrainVaryings& in = q.in[k];
-            live[k] = !q.is_helper(k) && !(Discard && glm::dot(glm::vec4(in.world, 1.0f), clip_plane) < 0.0f);
-            n[k] = glm::normalize(in.normal);
-            const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - n[k].y * n[k].y));
-            rockiness[k] = smoothstep(min_rock, min_rock + rock_margin, sin_theta);
-            land[k] = std::clamp(in.world.y - (water_height + beach_margin), 0.0f, 1.0f);
-            if (!live[k]) continue;
-            need_sand = need_sand || land[k] < 1.0f;
-            need_grass = need_grass || (land[k] > 0.0f && rockiness[k] < 1.0f);
-            need_rock = need_rock || (land[k] > 0.0f && rockiness[k] > 0.0f);
-        }
+        const Vec3<L> n = normalize(in.v.normal);
+        const L sin_theta = sqrt(max(zero, one - n.y * n.y));
+        const L rockiness = smoothstep(min_rock, min_rock + rock_margin, sin_theta);
+        const L land = min(max(world.y - L(water_height + beach_margin), zero), one);
+        const Mask<L> upper = land > zero;
         // A texture whose weight in the mix below is exactly 0 is not read: mix(x, y, a) =
         // x·(1 − a) + y·a, and for a texel x ≥ 0 (finite) x·0 = +0 and +0 + y = y, so reading
         // it or taking 0 for it gives the same bits (no fused multiply-add is formed: the
         // build uses -ffp-contract=off). Most of the terrain is plain grass or plain rock
-        // above the beach, where this reads one texture of three. Its quad's λ is needed only
-        // when some lane reads it.
-        const glm::ivec2 size(textures->grass.width(), textures->grass.height());
-        const auto lambda = [&](const glm::vec2(&c)[4]) {
-            return texture_lambda(sampler, lod_from_derivatives(size, dFdx(c), dFdy(c)));
+        // above the beach, where this reads one texture of three. A group of lanes reads a
+        // texture when one of its lanes that is not discarded needs it; every lane that does
+        // not takes 0.
+        const PackVec2<L> xz(world.x, world.z);
+        const auto read = [&](const Texture2D<glm::vec4>& tex, float period, Mask<L> weighted) {
+            if (!any(weighted & live)) return Vec3<L>(zero);
+            return select(weighted, xyz(texture(tex, sampler, xz / L(period))), Vec3<L>(zero));
         };
-        // The lookup with the sampler's state known at compile time when it is the terrain's
-        // (terrain_sampling.h: the same bits as texture_at_lambda).
-        const bool fixed_state = repeat_trilinear(sampler);
-        const auto read = [&](const Texture2D<glm::vec4>& tex, glm::vec2 st, float lod) {
-            return glm::vec3(fixed_state ? terrain_texture(tex, st, lod) : texture_at_lambda(tex, sampler, st, lod));
-        };
-        const float lg = need_grass ? lambda(g) : 0.0f;
-        const float lr = need_rock ? lambda(r) : 0.0f;
-        const float ls = need_sand ? lambda(s) : 0.0f;
-        for (int k = 0; k < 4; ++k) {
-            if (q.is_helper(k)) continue;
-            const TerrainVaryings& in = q.in[k];
-            FragmentOut& o = out.lane[k];
-            if (!live[k]) {
-                o.discard();
-                continue;
-            }
-            const bool upper = land[k] > 0.0f;
-            const glm::vec3 grass = upper && rockiness[k] < 1.0f ? read(textures->grass, g[k], lg) : glm::vec3(0.0f);
-            const glm::vec3 rock = upper && rockiness[k] > 0.0f ? read(textures->rock, r[k], lr) : glm::vec3(0.0f);
-            const glm::vec3 sand = land[k] < 1.0f ? read(textures->sand, s[k], ls) : glm::vec3(0.0f);
-            const glm::vec3 albedo = glm::mix(sand, glm::mix(grass, rock, rockiness[k]), land[k]);
+        const Vec3<L> grass = read(textures->grass, textures->grass_period, upper & (rockiness < one));
+        const Vec3<L> rock = read(textures->rock, textures->rock_period, upper & (rockiness > zero));
+        const Vec3<L> sand = read(textures->sand, textures->sand_period, land < one);
+        const Vec3<L> albedo = mix(sand, mix(grass, rock, rockiness), land);
 
-            const float n_dot_l = glm::dot(n[k], -sun.direction);
-            // Facing away from the sun, max(n·l, 0)·visibility is ±0 for any visibility in [0, 1]
-            // (the sign is n·l's): the shadow map is not read there.
-            const float visibility =
-                n_dot_l > 0.0f
-                    ? shadow_visibility(shadow->depth, shadow_sampler, 2, in.shadow_coord, shadow_bias(bias, n_dot_l))
-                    : 1.0f;
-            const glm::vec3 light =
-                sun.irradiance * (std::max(n_dot_l, 0.0f) * visibility) + sun.ambient * (0.5f + 0.5f * n[k].y);
-            const glm::vec3 lit = albedo * light;
-            // Absorption: the camera ray's and the sun ray's submerged lengths.
-            const float d_eye = underwater_length_to_eye(in.world, eye, water_height);
-            const float d_sun = underwater_length_to_sun(in.world, -sun.direction, water_height);
-            switch (output) {
-                case TerrainOutput::absorbed:
-                    o.color0 = glm::vec4(lit * transmittance(sigma_t, d_eye + d_sun), 1.0f);
-                    break;
-                case TerrainOutput::unabsorbed:
-                    o.color0 = glm::vec4(lit, 1.0f);
-                    break;
-                case TerrainOutput::path_length:
-                    o.color0 = glm::vec4(false_colour(d_eye + d_sun), 1.0f);
-                    break;
-            }
-            o.extra_color[0] = glm::vec4(d_eye, d_sun, d_eye + d_sun, 1.0f);
+        const L n_dot_l = dot(n, Vec3<L>(-sun.direction));
+        // Facing away from the sun, max(n·l, 0)·visibility is ±0 for any visibility in [0, 1]
+        // (the sign is n·l's): the shadow map is not read there.
+        const Mask<L> facing = n_dot_l > zero;
+        L visibility = one;
+        if (any(facing & live))
+            visibility = select(
+                facing, shadow_visibility(shadow->depth, shadow_sampler, in.v.shadow_coord, shadow_bias(bias, n_dot_l)),
+                one);
+        const Vec3<L> light = Vec3<L>(sun.irradiance) * (max(n_dot_l, zero) * visibility) +
+                              Vec3<L>(sun.ambient) * (L(0.5f) + L(0.5f) * n.y);
+        const Vec3<L> lit = albedo * light;
+        // Absorption: the camera ray's and the sun ray's submerged lengths.
+        const L d_eye = underwater_length_to_eye(world, eye, water_height);
+        const L d_sun = underwater_length_to_sun(world, -sun.direction, water_height);
+        switch (output) {
+            case TerrainOutput::absorbed:
+                out.color0 = Vec4<L>(lit * transmittance(sigma_t, d_eye + d_sun), one);
+                break;
+            case TerrainOutput::unabsorbed:
+                out.color0 = Vec4<L>(lit, one);
+                break;
+            case TerrainOutput::path_length:
+                out.color0 = Vec4<L>(false_colour(d_eye + d_sun), one);
+                break;
         }
+        out.extra_color[0] = Vec4<L>(d_eye, d_sun, d_eye + d_sun, one);
     }
 };
 
@@ -198,11 +192,13 @@ struct TerrainShader {
 struct SkyVertex {
     glm::vec2 ndc;
 };
-struct SkyVaryings {
-    glm::vec2 ndc;
+template <class L>
+struct SkyVaryingsOf {
+    Vec2<L> ndc;
     static constexpr std::array<Interpolation, 2> interpolation = {Interpolation::noperspective,
                                                                    Interpolation::noperspective};
 };
+using SkyVaryings = SkyVaryingsOf<float>;
 struct SkyVertexShader {
     using Varyings = SkyVaryings;
     void operator()(const SkyVertex& in, VertexOut<Varyings>& out) const {
@@ -227,14 +223,17 @@ struct SkyShader {
     glm::vec3 eye;
     glm::vec3 toward_sun;
     SkyColors colors;
-    void operator()(const SkyVaryings& in, const FragmentIn&, FragmentOut& out) const {
-        const glm::vec3 far = dehomogenize(inverse_view_projection * glm::vec4(in.ndc, 1.0f, 1.0f));
-        const glm::vec3 d = glm::normalize(far - eye);
+    template <class L>
+    void operator()(const Lanes<SkyVaryings, L>& in, LaneOut<L>& out) const {
+        const L zero(0.0f), one(1.0f);
+        const Vec4<L> h = inverse_view_projection * Vec4<L>(in.v.ndc.x, in.v.ndc.y, one, one);
+        const Vec3<L> far = xyz(h) / h.w;  // dehomogenize
+        const Vec3<L> d = normalize(far - Vec3<L>(eye));
         // Elevation: 0 at the horizon, 1 straight up; below the horizon the horizon colour.
-        const float e = std::sqrt(std::clamp(d.y, 0.0f, 1.0f));
-        glm::vec3 c = glm::mix(colors.horizon, colors.zenith, e);
-        if (glm::dot(d, toward_sun) > colors.sun_cos_radius) c = colors.sun;
-        out.color0 = glm::vec4(c, 1.0f);
+        const L e = sqrt(min(max(d.y, zero), one));
+        const Vec3<L> sky = mix(Vec3<L>(colors.horizon), Vec3<L>(colors.zenith), e);
+        const Mask<L> sun_disk = dot(d, Vec3<L>(toward_sun)) > L(colors.sun_cos_radius);
+        out.color0 = Vec4<L>(select(sun_disk, Vec3<L>(colors.sun), sky), one);
     }
 };
 
@@ -263,9 +262,11 @@ enum class WaterOutput : std::uint8_t {
 struct WaterVertex {
     glm::vec3 position;
 };
-struct WaterVaryings {
-    glm::vec3 world;
+template <class L>
+struct WaterVaryingsOf {
+    Vec3<L> world;
 };
+using WaterVaryings = WaterVaryingsOf<float>;
 struct WaterVertexShader {
     using Varyings = WaterVaryings;
     glm::mat4 view_projection;
@@ -275,9 +276,12 @@ struct WaterVertexShader {
     }
 };
 
+// The reflection map's sampler: LINEAR, clamp to edge (one level: a render target).
+using ReflectionSampler = BilinearSampler<Wrap::clamp_to_edge, Wrap::clamp_to_edge>;
+
 struct WaterShader {
     const Image2D<glm::vec4>* reflection;  // the reflection map (float RGBA)
-    Sampler sampler;                       // LINEAR, clamp to edge
+    ReflectionSampler sampler;
     const TerrainTextures* textures;       // the wave normal map
     glm::mat4 rvp_to_tex;                  // T(½)·S(½)·P_oblique·V_reflected
     glm::vec3 eye;
@@ -287,52 +291,46 @@ struct WaterShader {
     ReflectionLookup lookup;
     WaterOutput output;
 
-    void operator()(const FragmentQuad<WaterVaryings>& q, FragmentQuadOut& out) const {
-        glm::vec2 w[4];
-        for (int k = 0; k < 4; ++k) w[k] = glm::vec2(q.in[k].world.x, q.in[k].world.z) / textures->wave_period;
-        const float lw =
-            texture_lambda(sampler_waves(),
-                           lod_from_derivatives({textures->waves.width(), textures->waves.height()}, dFdx(w), dFdy(w)));
-        for (int k = 0; k < 4; ++k) {
-            if (q.is_helper(k)) continue;
-            const glm::vec3 p = q.in[k].world;
-            // sampler_waves() is the terrain's: terrain_texture is its lookup (terrain_sampling.h).
-            const glm::vec3 t(terrain_texture(textures->waves, w[k], lw));
-            // Tangent space (x, y, z-up) → world (x, z, y-up), tilted by wave_strength.
-            const glm::vec3 n = glm::normalize(glm::vec3(wave_strength * t.x, t.z, wave_strength * t.y));
-            const glm::vec3 v = glm::normalize(eye - p);  // towards the eye
-            // Seen from below the water the surface's normal faces down.
-            const glm::vec3 nv = eye.y >= water_height ? n : -n;
-            const float cos_theta = std::clamp(glm::dot(nv, v), 0.0f, 1.0f);
-            const float r = schlick_fresnel(cos_theta, water_fresnel_r0);
-            const glm::vec3 dir = glm::reflect(-v, nv);
-            const glm::vec4 h =
-                lookup == ReflectionLookup::point ? rvp_to_tex * glm::vec4(p, 1.0f) : rvp_to_tex * glm::vec4(dir, 0.0f);
-            const glm::vec2 st = glm::vec2(h) / h.w;
-            const glm::vec3 reflected(sample_bilinear(*reflection, sampler, st));
-            const glm::vec3 add = r * reflected;
-            const glm::vec3 mul = (1.0f - r) * surface_transmission;
-            FragmentOut& o = out.lane[k];
-            o.extra_color[0] = glm::vec4(add, r);
-            o.extra_color[1] = glm::vec4(mul, 1.0f);
-            switch (output) {
-                case WaterOutput::blended:
-                    o.color0 = glm::vec4(add, 0.0f);
-                    o.color1 = glm::vec4(mul, 1.0f);
-                    break;
-                case WaterOutput::fresnel:
-                    o.color0 = glm::vec4(glm::vec3(r), 1.0f);
-                    break;
-                case WaterOutput::add_color:
-                    o.color0 = glm::vec4(add, 1.0f);
-                    break;
-                case WaterOutput::mul_color:
-                    o.color0 = glm::vec4(mul, 1.0f);
-                    break;
-            }
+    template <class L>
+    void operator()(const Lanes<WaterVaryings, L>& in, LaneOut<L>& out) const {
+        const L zero(0.0f), one(1.0f);
+        const Vec3<L>& p = in.v.world;
+        // The waves with the terrain's sampler (trilinear, repeat), LOD from the quad.
+        const Vec4<L> t = texture(textures->waves, sampler_waves(), PackVec2<L>(p.x, p.z) / L(textures->wave_period));
+        // Tangent space (x, y, z-up) → world (x, z, y-up), tilted by wave_strength.
+        const L strength(wave_strength);
+        const Vec3<L> n = normalize(Vec3<L>(strength * t.x, t.z, strength * t.y));
+        const Vec3<L> v = normalize(Vec3<L>(eye) - p);  // towards the eye
+        // Seen from below the water the surface's normal faces down.
+        const Vec3<L> nv = eye.y >= water_height ? n : -n;
+        const L cos_theta = min(max(dot(nv, v), zero), one);  // std::clamp(·, 0, 1)
+        const L r = schlick_fresnel(cos_theta, water_fresnel_r0);
+        const Vec3<L> dir = -v - nv * dot(nv, -v) * L(2.0f);  // glm::reflect(I, N) = I − N·dot(N, I)·2
+        const Vec4<L> h =
+            lookup == ReflectionLookup::point ? rvp_to_tex * Vec4<L>(p, one) : rvp_to_tex * Vec4<L>(dir, zero);
+        const PackVec2<L> st = PackVec2<L>(h.x, h.y) / h.w;
+        const Vec3<L> reflected = xyz(sample_bilinear(*reflection, sampler, st));
+        const Vec3<L> add = r * reflected;
+        const Vec3<L> mul = (one - r) * Vec3<L>(surface_transmission);
+        out.extra_color[0] = Vec4<L>(add, r);
+        out.extra_color[1] = Vec4<L>(mul, one);
+        switch (output) {
+            case WaterOutput::blended:
+                out.color0 = Vec4<L>(add, zero);
+                out.color1 = Vec4<L>(mul, one);
+                break;
+            case WaterOutput::fresnel:
+                out.color0 = Vec4<L>(Vec3<L>(r), one);
+                break;
+            case WaterOutput::add_color:
+                out.color0 = Vec4<L>(add, one);
+                break;
+            case WaterOutput::mul_color:
+                out.color0 = Vec4<L>(mul, one);
+                break;
         }
     }
-    static Sampler sampler_waves() { return terrain_sampler(); }
+    static TerrainSampler sampler_waves() { return terrain_sampler(); }
 };
 
 // ---- Clipping a shader in the fragment stage --------------------------------------------------------
@@ -375,9 +373,11 @@ struct PlaneDiscard {
 
 // ---- Rocket ---------------------------------------------------------------------------------------
 
-struct LitVaryings {
-    glm::vec3 normal;
+template <class L>
+struct LitVaryingsOf {
+    Vec3<L> normal;
 };
+using LitVaryings = LitVaryingsOf<float>;
 struct LitVertexShader {
     using Varyings = LitVaryings;
     glm::mat4 view_projection;
@@ -391,11 +391,13 @@ struct LitShader {
     glm::vec3 albedo;
     SunLight sun;
     glm::vec3 emission{0.0f};
-    void operator()(const LitVaryings& in, const FragmentIn& frag, FragmentOut& out) const {
-        glm::vec3 n = glm::normalize(in.normal);
-        if (!frag.front_facing) n = -n;
-        const glm::vec3 light = sun.irradiance * std::max(glm::dot(n, -sun.direction), 0.0f) + sun.ambient;
-        out.color0 = glm::vec4(albedo * light + emission, 1.0f);
+    template <class L>
+    void operator()(const Lanes<LitVaryings, L>& in, LaneOut<L>& out) const {
+        Vec3<L> n = normalize(in.v.normal);
+        if (!in.front_facing) n = -n;
+        const Vec3<L> light =
+            Vec3<L>(sun.irradiance) * max(dot(n, Vec3<L>(-sun.direction)), L(0.0f)) + Vec3<L>(sun.ambient);
+        out.color0 = Vec4<L>(Vec3<L>(albedo) * light + Vec3<L>(emission), L(1.0f));
     }
 };
 

@@ -92,6 +92,4 @@ TerrainTextures make_terrain_textures(int size) {
     return t;
 }
 
-Sampler terrain_sampler() { return trilinear_sampler(Wrap::repeat, Wrap::repeat); }
-
 }  // namespace rk

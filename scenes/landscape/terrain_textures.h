@@ -1,8 +1,9 @@
 // The terrain's procedural textures (grass, rock, sand) and the water's wave normals: tiling
-// RGBA32F textures with a full mip chain, sampled trilinearly by the terrain's quad shader
-// (raster/texture.h) so that distant ground reads a coarse level instead of aliasing.
+// RGBA32F textures with a full mip chain, sampled trilinearly by the terrain's lane shader
+// (raster/lane_texture.h) so that distant ground reads a coarse level instead of aliasing.
 #pragma once
 
+#include "raster/lane_texture.h"
 #include "raster/texture.h"
 
 #include <glm/glm.hpp>
@@ -21,7 +22,9 @@ struct TerrainTextures {
 // All four, `size` × `size` texels each (a power of two: the noise tiles with that period).
 TerrainTextures make_terrain_textures(int size = 256);
 
-// Trilinear (LINEAR_MIPMAP_LINEAR), repeat.
-Sampler terrain_sampler();
+// Trilinear (LINEAR_MIPMAP_LINEAR), repeat, fixed at compile time (raster/lane_texture.h: the lane
+// shaders' lookups then take the vectorised trilinear REPEAT path).
+using TerrainSampler = TrilinearSampler<Wrap::repeat, Wrap::repeat>;
+inline TerrainSampler terrain_sampler() { return {}; }
 
 }  // namespace rk
