@@ -1,5 +1,8 @@
 #include "bench/workloads.h"
 
+#include "bench/particle_workload.h"
+#include "bench/textured_terrain_workload.h"
+#include "bench/workload_checks.h"
 #include "bench/workload_geometry.h"
 #include "bench/workload_shaders.h"
 #include "pipeline/render_pass.h"
@@ -15,65 +18,11 @@ namespace {
 constexpr int W = frame_width, H = frame_height;
 constexpr double pixels = double(W) * H;
 
-// The reference's check values are printed with 5 decimals (depth with 6): a mean matches when
-// it rounds to the same printed value, i.e. lies within half a unit of the last printed digit.
-constexpr double mean_tolerance = 0.5e-5;
-
-std::string format_mean(const glm::dvec4& m) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "(%.5f, %.5f, %.5f, %.5f)", m.r, m.g, m.b, m.a);
-    return buf;
-}
-
-template <class Texel>
-glm::dvec4 mean_of(const Image2D<Texel>& image) {
-    glm::dvec4 sum(0.0);
-    for (const Texel& t : image.texels) {
-        if constexpr (std::is_same_v<Texel, Rgba8>)
-            sum += glm::dvec4(t.r, t.g, t.b, t.a) / 255.0;
-        else
-            sum += glm::dvec4(t);
-    }
-    return sum / double(image.texels.size());
-}
-
 // An RGBA8 target may end one step of 1/255 away from llvmpipe's: rasterkit blends fixed-point
 // targets exactly as GL's equations say (in float, then rounded once to the nearest byte), while
 // llvmpipe blends in 8-bit arithmetic that can round differently. Observed on W1_8: red 159/255
 // against llvmpipe's 158/255, green, blue and alpha equal; allowed: one step, no margin.
 constexpr double unorm8_step = 1.0 / 255.0;
-
-// Empty when `mean` matches the reference's printed `want` (within `extra` more), else what differs.
-std::string check_mean(const char* what, const glm::dvec4& mean, const glm::dvec4& want, double extra = 0.0) {
-    for (int k = 0; k < 4; ++k)
-        if (!(std::fabs(mean[k] - want[k]) <= mean_tolerance + extra))
-            return std::string(what) + " mean " + format_mean(mean) + ", the reference has " + format_mean(want);
-    return {};
-}
-
-std::string check_count(const char* what, std::uint64_t got, std::uint64_t want) {
-    if (got == want) return {};
-    return std::string(what) + " " + std::to_string(got) + ", the reference has " + std::to_string(want);
-}
-
-// Runs the checks in order and returns the first failure.
-std::string first_failure(std::initializer_list<std::string> results) {
-    for (const std::string& r : results)
-        if (!r.empty()) return r;
-    return {};
-}
-
-// The counters of one frame.
-PassStats frame_stats(RenderPass& pass, const std::function<void()>& frame) {
-    const PassStats before = pass.stats();
-    frame();
-    PassStats s = pass.stats();
-    s.fragments_shaded -= before.fragments_shaded;
-    s.fragments_depth_rejected -= before.fragments_depth_rejected;
-    s.fragments_written -= before.fragments_written;
-    s.triangles_rasterized -= before.triangles_rasterized;
-    return s;
-}
 
 // ---- W0: clear only.
 std::vector<Measurement> make_w0(int threads) {
@@ -109,10 +58,7 @@ std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_me
         fb.color = image.get();
     auto pass = std::make_shared<RenderPass>(fb, threads);
     auto quad = std::make_shared<std::vector<glm::vec2>>(w1_quad());
-    RenderState state;
-    state.blend.enabled = true;
-    state.blend.src_factor_rgb = state.blend.src_factor_alpha = BlendFactor::one;
-    state.blend.dst_factor_rgb = state.blend.dst_factor_alpha = BlendFactor::one_minus_src_alpha;
+    const RenderState state = premultiplied_over();
     Measurement m;
     m.id = id;
     m.frame = [pass, quad, state] {
@@ -134,14 +80,6 @@ std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_me
 
 // ---- W2 and W3: identity-MVP colour triangles, depth LESS with writes.
 
-
-RenderState depth_less() {
-    RenderState s;
-    s.depth.test = true;
-    s.depth.func = CompareFunc::less;
-    s.depth.write = true;
-    return s;
-}
 
 std::vector<Measurement> make_triangles(int threads, const char* id, std::shared_ptr<IndexedMesh> mesh,
                                         double triangles, std::uint64_t want_passing, std::uint64_t want_rasterized,
@@ -209,9 +147,7 @@ std::vector<Measurement> make_w4(int threads) {
         };
         const auto check_map = [light_pass, map, shadow_frame] {
             shadow_frame();
-            const double depth = mean_of(*map).x;
-            if (std::fabs(depth - 0.726615) <= 0.5e-6) return std::string();
-            return "shadow-map mean depth " + std::to_string(depth) + ", the reference has 0.726615";
+            return check_depth_mean("shadow map", *map, 0.726615);
         };
         const std::string base = std::string("W4_") + names[f];
         Measurement both;
@@ -276,6 +212,8 @@ std::vector<WorkloadGroup> bench_workloads() {
                                    {0.30923, 0.30914, 0.30888, 0.61813});
          }},
         {"W4", make_w4},
+        {"W5", w5_measurements},
+        {"W6", w6_measurements},
     };
 }
 
