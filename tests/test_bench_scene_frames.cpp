@@ -1,8 +1,13 @@
 // The scene and model frames of `rasterkit bench` (tools/bench/scene_workloads.h): the bit-for-bit
 // comparison that makes a fast wrong frame fail (bench/frame_comparison.h), the measurement that
-// applies it to a scene, and the table of each built-in scene's final frame.
+// applies it to a scene, and the table of each built-in scene's final frame. And the data of the
+// workloads W5 and W6 against the reference benchmark's: texture checksums, particle and mesh
+// counts, matrices (their check values: tests/cli/bench_frames.sh).
 #include "bench/frame_comparison.h"
+#include "bench/particle_workload.h"
+#include "bench/procedural_textures.h"
 #include "bench/scene_workloads.h"
+#include "bench/textured_terrain_workload.h"
 #include "pipeline/fragment_stage.h"
 
 #include <doctest/doctest.h>
@@ -174,4 +179,83 @@ TEST_CASE("the scene groups: one per built-in scene, of family scenes, ids namin
     REQUIRE(standard.size() == 2);
     CHECK((standard[0].width == 512 && standard[0].height == 512 && standard[0].tag == "512"));
     CHECK((standard[1].width == 1920 && standard[1].height == 1080 && standard[1].tag == "1080"));
+}
+
+TEST_CASE("W5 and W6 textures: the reference's bytes (FNV-1a over levels 0..8)") {
+    CHECK(hash32(0) == 0u);
+    CHECK(fnv1a(puff_texture()) == 0xc8368dc3u);
+    CHECK(fnv1a(albedo_texture(Albedo::grass)) == 0xd1488941u);
+    CHECK(fnv1a(albedo_texture(Albedo::rock)) == 0xb6ebb2a1u);
+    CHECK(fnv1a(albedo_texture(Albedo::sand)) == 0x46756e85u);
+    const MipChain8 puff = puff_texture();
+    REQUIRE(puff.levels.size() == 9);
+    CHECK(puff.levels[8].size() == 4);
+    // The integer box filter rounds half up: (a + b + c + d + 2) >> 2.
+    MipChain8 chain;
+    chain.levels.push_back(std::vector<std::uint8_t>(256 * 256 * 4, 0));
+    chain.levels[0][0] = chain.levels[0][4] = 1;  // texels (0, 0) and (1, 0), red: sum 2 -> 1
+    chain.levels[0][1] = 1;                       // texel (0, 0), green: sum 1 -> 0
+    build_box_mips(chain);
+    CHECK(chain.levels[1][0] == 1);
+    CHECK(chain.levels[1][1] == 0);
+    // As RGBA32F: byte / 255.
+    const Texture2D<glm::vec4> tex = to_texture(chain);
+    CHECK(tex.levels.size() == 9);
+    CHECK(tex.levels[0].at(0, 0) == glm::vec4(1.0f / 255.0f, 1.0f / 255.0f, 0.0f, 0.0f));
+}
+
+namespace {
+
+// Equal to the reference's printed float32 entries (9 significant digits: exact).
+void check_matrix(const glm::mat4& m, const float (&rows)[4][4]) {
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+            CAPTURE(r);
+            CAPTURE(c);
+            CHECK(m[c][r] == rows[r][c]);
+        }
+}
+
+}  // namespace
+
+TEST_CASE("W5 particles: 4096 sprites drawn back to front, 873 sparks, the reference's camera") {
+    const SpriteField f = w5_sprites();
+    CHECK(f.vertices.size() == 4 * 4096);
+    CHECK(f.indices.size() == 6 * 4096);
+    CHECK(f.sparks == 873);
+    for (std::size_t p = 1; p < 4096; ++p) CHECK(f.vertices[4 * p - 4].center.z <= f.vertices[4 * p].center.z);
+    const float projection[4][4] = {
+        {1.20628512f, 0, 0, 0}, {0, 2.14450693f, 0, 0}, {0, 0, -1.002002f, -0.2002002f}, {0, 0, -1, 0}};
+    check_matrix(f.projection, projection);
+    const float view[4][4] = {{1, 0, 0, 0}, {0, 1, 0, -1.79999995f}, {0, 0, 1, -6}, {0, 0, 0, 1}};
+    check_matrix(f.view, view);
+}
+
+TEST_CASE("W6 terrain: 522,242 triangles, heights -13.73 to 20.87, the reference's sun, light and camera") {
+    const Terrain t = w6_terrain();
+    CHECK(t.vertices.size() == 512 * 512);
+    CHECK(t.indices.size() == 1566726);
+    float lo = 1e30f, hi = -1e30f;
+    for (const TerrainVertex& v : t.vertices) lo = std::min(lo, v.position.y), hi = std::max(hi, v.position.y);
+    CHECK(lo == doctest::Approx(-13.73).epsilon(0.0005));
+    CHECK(hi == doctest::Approx(20.87).epsilon(0.0005));
+    CHECK(t.light_dir.x == doctest::Approx(-0.840941370).epsilon(1e-7));
+    CHECK(t.light_dir.y == doctest::Approx(0.473029494).epsilon(1e-7));
+    CHECK(t.light_dir.z == doctest::Approx(0.262794167).epsilon(1e-7));
+    // The light's box is fitted to the terrain's bounding box (x, z = ±127.75, heights −14.3 ..
+    // 23.3774): every corner lands in the clip volume, and the box touches each of its six faces.
+    glm::vec3 clip_lo(1e30f), clip_hi(-1e30f);
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec4 p = t.light_view_projection * glm::vec4((c & 1) ? 127.75f : -127.75f,
+                                                               (c & 2) ? 23.3774f : -14.3f, (c & 4) ? 127.75f : -127.75f, 1.0f);
+        clip_lo = glm::min(clip_lo, glm::vec3(p)), clip_hi = glm::max(clip_hi, glm::vec3(p));
+    }
+    for (int k = 0; k < 3; ++k) {
+        CAPTURE(k);
+        CHECK(clip_lo[k] == doctest::Approx(-1.0).epsilon(1e-5));
+        CHECK(clip_hi[k] == doctest::Approx(1.0).epsilon(1e-5));
+    }
+    // The camera sees the terrain from above at (0, 45, −120): its eye maps to w = 0.
+    const glm::vec4 eye = t.camera_view_projection * glm::vec4(0.0f, 45.0f, -120.0f, 1.0f);
+    CHECK(std::fabs(eye.w) < 1e-4f);
 }

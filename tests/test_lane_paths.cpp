@@ -3,6 +3,9 @@
 // benchmark workloads rendered both ways (set_reference_lanes), every channel compared bit for
 // bit. Sizes that are not multiples of 4 put blocks on the framebuffer's edge, which the wide
 // path hands to the reference one.
+#include "bench/particle_workload.h"
+#include "bench/procedural_textures.h"
+#include "bench/textured_terrain_workload.h"
 #include "bench/workload_shaders.h"
 #include "pipeline/render_pass.h"
 #include "scenes/model.h"
@@ -205,5 +208,53 @@ TEST_CASE("benchmark W4 (shadow pass, PCF and nearest camera passes): wide lanes
         const auto [ref_near, wide_near] =
             both_ways([&] { return render(TerrainFS<TerrainShadowSampler<Filter::nearest>>{}, w, h); });
         CHECK(same_bits(ref_near.second->color, wide_near.second->color));
+    }
+}
+
+TEST_CASE("benchmark W5 (textured particles, premultiplied over): wide lanes equal the reference") {
+    const SpriteField field = w5_sprites();
+    const Texture2D<glm::vec4> puff = to_texture(puff_texture());
+    for (const auto& size : {std::pair{480, 270}, std::pair{130, 98}}) {
+        const int w = size.first, h = size.second;
+        INFO(w << "x" << h);
+        const auto [reference, wide] = both_ways([&] {
+            Image2D<glm::vec4> image(w, h, glm::vec4(0.0f));
+            Framebuffer fb;
+            fb.color = &image;
+            RenderPass pass(fb, 2);
+            draw_sprites(pass, field, puff);
+            pass.finish();
+            CHECK(pass.stats().draws_general_blend == 0);
+            return image;
+        });
+        CHECK(same_bits(reference, wide));
+    }
+}
+
+TEST_CASE("benchmark W6 (shadow pass, textured PCF camera pass into RGBA8): wide lanes equal the reference") {
+    const Terrain terrain = w6_terrain();
+    const LandscapeTextures textures{to_texture(albedo_texture(Albedo::grass)), to_texture(albedo_texture(Albedo::rock)),
+                                     to_texture(albedo_texture(Albedo::sand))};
+    for (const auto& size : {std::pair{480, 270}, std::pair{130, 98}}) {
+        const int w = size.first, h = size.second;
+        INFO(w << "x" << h);
+        const auto [reference, wide] = both_ways([&] {
+            auto map = std::make_unique<Image2D<float>>(w4_shadow_map_size / 4, w4_shadow_map_size / 4, 1.0f);
+            RenderPass light(Framebuffer{nullptr, map.get()}, 2);
+            light.draw(std::span<const TerrainVertex>(terrain.vertices), std::span<const std::uint32_t>(terrain.indices),
+                       LightVS{terrain.light_view_projection}, DepthOnly{}, depth_less());
+            light.finish();
+            auto color = std::make_unique<Image2D<Rgba8>>(w, h);
+            auto depth = std::make_unique<Image2D<float>>(w, h, 1.0f);
+            RenderPass camera(Framebuffer{nullptr, depth.get(), color.get()}, 2);
+            camera.draw(std::span<const TerrainVertex>(terrain.vertices), std::span<const std::uint32_t>(terrain.indices),
+                        LandscapeVS{terrain.camera_view_projection, terrain.light_view_projection},
+                        LandscapeFS{map.get(), &textures, terrain.light_dir, {}, {}}, depth_less());
+            camera.finish();
+            return std::make_tuple(std::move(map), std::move(color), std::move(depth));
+        });
+        CHECK(same_bits(*std::get<0>(reference), *std::get<0>(wide)));
+        CHECK(same_bits(*std::get<1>(reference), *std::get<1>(wide)));
+        CHECK(same_bits(*std::get<2>(reference), *std::get<2>(wide)));
     }
 }

@@ -1,7 +1,8 @@
 # `rasterkit bench`'s scene and model frames: every built-in scene's final frame and a model's
 # frame print their RESULT line with a passing check (the frame on two threads equals the
 # reference path's on one, bit for bit), `--only` selects all scenes, one scene or the model, and
-# a bad --model is a one-line error with a non-zero exit before anything is timed. The hidden
+# a bad --model is a one-line error with a non-zero exit before anything is timed; W5 and W6 pass
+# their checks. The hidden
 # --size 64x64 keeps this fast: at the benchmark's own sizes (512² and 1920×1080),
 # `bench --only scenes --frames 1 --warmup 0` took 25.6 s of wall time in the Release build and
 # 125 s under ASan + UBSan (-O1, clang 14), load average 6-7; this script takes 5.4 s and 21 s.
@@ -38,6 +39,14 @@ check "RESULT lines have twelve fields" \
   test -z "$(grep '^RESULT,' <<<"$out" | awk -F, 'NF != 12')"
 check "RESULT units are Mfrag/s and Mtri/s" \
   test -z "$(grep '^RESULT,' <<<"$out" | awk -F, '$9 != "Mfrag/s" || $11 != "Mtri/s"')"
+
+# W5 and W6 at their own size (1920×1080, shadow map 2048²): one timed frame each, and the check
+# frame after it compares fragment counts, texture checksums and means with the reference's.
+run bench --frames 1 --warmup 0 --threads 2 --only W5,W6
+expect_status 0 "--only W5,W6"
+check "--only W5,W6: the four measurements (got: $(result_ids))" \
+  test "$(result_ids)" = "W5_particles_trilinear W6_terrain_both W6_terrain_shadow_pass W6_terrain_camera_pass "
+check "--only W5,W6: all checks ok" test "$(grep -c 'check ok' <<<"$out")" -eq 4
 
 expect_error 1 "$BAD/does_not_exist.gltf: no such file" "bench --model missing" "${B[@]}" --only model \
   --model "$BAD/does_not_exist.gltf"

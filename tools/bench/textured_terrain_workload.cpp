@@ -4,8 +4,6 @@
 #include "bench/workload_checks.h"
 #include "pipeline/render_pass.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -45,28 +43,26 @@ TerrainVertex terrain_vertex(float x, float z) {
             {static_cast<float>(-hx / l), static_cast<float>(1.0 / l), static_cast<float>(-hz / l)}};
 }
 
-// The light's view-projection: ortho(l, r, b, t, n, f) · lookAt(400 L, 0, +y), the box the light-view
-// bounds (in float, each row summed left to right) of the terrain's bounding box, heights
-// −A .. A + C (A − H0)², A = Σ a.
-glm::mat4 fitted_light(const glm::vec3& light_dir) {
-    const glm::mat4 view = glm::lookAt(400.0f * light_dir, glm::vec3(0.0f), glm::vec3(0, 1, 0));
-    double amplitude = 0.0;
-    for (const Wave& w : waves) amplitude += w.a;
-    const float low = static_cast<float>(-amplitude);
-    const float high = static_cast<float>(amplitude + mountain_steepening * (amplitude - mountain_base) *
-                                                          (amplitude - mountain_base));
-    const float extent = float(vertices_per_side - 1) * 0.5f * spacing;
-    glm::vec3 lo(1e30f), hi(-1e30f);
-    for (int c = 0; c < 8; ++c) {
-        const glm::vec3 p((c & 1) ? extent : -extent, (c & 2) ? high : low, (c & 4) ? extent : -extent);
-        for (int r = 0; r < 3; ++r) {
-            const float q = view[0][r] * p.x + view[1][r] * p.y + view[2][r] * p.z + view[3][r];
-            lo[r] = std::min(lo[r], q);
-            hi[r] = std::max(hi[r], q);
-        }
-    }
-    return glm::ortho(lo.x, hi.x, lo.y, hi.y, -hi.z, -lo.z) * view;
+// The light's and the camera's view-projection as the reference has them in float32 (its own
+// lookAt, ortho, perspective and a left-to-right matrix product; glm's round differently, by up to
+// 3e-5 of the light's depth offset). The light's is ortho(l, r, b, t, n, f) · lookAt(400 L, 0, +y)
+// with the box the bounds, in the light's view, of the terrain's bounding box (x, z = ±127.75,
+// heights −A .. A + C (A − H0)², A = Σ a): l, r, b, t = min/max of x and y, n = −max z, f = −min z.
+// The camera's is perspective(40°, 1920/1080, 1, 400) · lookAt((0, 45, −120), (0, 0, −62), +y).
+glm::mat4 from_rows(const float (&rows)[4][4]) {
+    glm::mat4 m;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m[c][r] = rows[r][c];
+    return m;
 }
+constexpr float light_rows[4][4] = {{0.00186375913f, 0.0f, 0.00596402958f, 0.0f},
+                                    {0.004891566f, 0.00954534858f, -0.00152861432f, -0.0433234833f},
+                                    {0.0056095114f, -0.00315534999f, -0.00175297225f, 0.0143208504f},
+                                    {0.0f, 0.0f, 0.0f, 1.0f}};
+constexpr float camera_rows[4][4] = {{-1.54545593f, 0.0f, 0.0f, 0.0f},
+                                     {0.0f, 2.17074108f, 1.68419564f, 104.420128f},
+                                     {0.0f, -0.616069794f, 0.794045508f, 121.003593f},
+                                     {0.0f, -0.612997115f, 0.790085196f, 122.395096f}};
 
 }  // namespace
 
@@ -84,10 +80,8 @@ Terrain w6_terrain() {
             t.indices.insert(t.indices.end(), {v00, v01, v11, v00, v11, v10});
         }
     t.light_dir = glm::normalize(glm::vec3(-0.8f, 0.45f, 0.25f));
-    t.light_view_projection = fitted_light(t.light_dir);
-    t.camera_view_projection =
-        glm::perspective(glm::radians(40.0f), float(frame_width) / frame_height, 1.0f, 400.0f) *
-        glm::lookAt(glm::vec3(0.0f, 45.0f, -120.0f), glm::vec3(0.0f, 0.0f, -62.0f), glm::vec3(0, 1, 0));
+    t.light_view_projection = from_rows(light_rows);
+    t.camera_view_projection = from_rows(camera_rows);
     return t;
 }
 

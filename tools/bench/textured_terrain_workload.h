@@ -14,7 +14,8 @@ namespace rk::bench {
 
 // The mesh (x = (i − 255.5)·0.5, z likewise, height and analytic normal in double), the sun
 // (light_dir), the light's orthographic box fitted to the terrain's bounds and the camera
-// perspective(40°, 1920/1080, 1, 400) · lookAt((0, 45, −120), (0, 0, −62), +y).
+// perspective(40°, 1920/1080, 1, 400) · lookAt((0, 45, −120), (0, 0, −62), +y), both matrices
+// the reference's float32 entries.
 Terrain w6_terrain();
 
 inline constexpr float w6_sand_level = -5.5f;  // sand below this height, over a one-unit ramp

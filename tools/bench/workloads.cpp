@@ -145,7 +145,7 @@ std::vector<Measurement> make_w4(int threads) {
                                   check_count("camera fragments rejected by depth", s.fragments_depth_rejected, 0),
                                   check_mean("camera colour", mean_of(target->color), want)});
         };
-        const auto check_map = [light_pass, map, shadow_frame] {
+        const auto check_map = [map, shadow_frame] {
             shadow_frame();
             return check_depth_mean("shadow map", *map, 0.726615);
         };
