@@ -84,11 +84,20 @@ template <Wrap W>
     return select(f >= Pack(limit), PackInt(1 << 30), select(f > Pack(-limit), to_int(f), PackInt(-(1 << 30))));
 }
 
-// One RGBA32F texel per lane: four gathers of its channels.
+// One RGBA32F texel per lane: eight 16-byte loads, transposed to the four channels (the same
+// values as four gathers of the channels, with a quarter of the loads).
 [[gnu::always_inline]] inline PackVec4<Pack> gather_rgba(const float* base, PackInt texel) {
-    const PackInt index = PackInt(_mm256_slli_epi32(texel.v, 2));
-    return {Pack(_mm256_i32gather_ps(base, index.v, 4)), Pack(_mm256_i32gather_ps(base + 1, index.v, 4)),
-            Pack(_mm256_i32gather_ps(base + 2, index.v, 4)), Pack(_mm256_i32gather_ps(base + 3, index.v, 4))};
+    alignas(32) int index[pack_width];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(index), texel.v);
+    const auto pair = [&](int lo, int hi) {  // texel of lane lo in the low half, of lane hi in the high
+        return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(base + 4 * std::ptrdiff_t(index[lo]))),
+                                    _mm_loadu_ps(base + 4 * std::ptrdiff_t(index[hi])), 1);
+    };
+    const __m256 t04 = pair(0, 4), t15 = pair(1, 5), t26 = pair(2, 6), t37 = pair(3, 7);
+    const __m256 xy01 = _mm256_unpacklo_ps(t04, t15), zw01 = _mm256_unpackhi_ps(t04, t15);  // and 4, 5
+    const __m256 xy23 = _mm256_unpacklo_ps(t26, t37), zw23 = _mm256_unpackhi_ps(t26, t37);  // and 6, 7
+    return {Pack(_mm256_shuffle_ps(xy01, xy23, 0x44)), Pack(_mm256_shuffle_ps(xy01, xy23, 0xee)),
+            Pack(_mm256_shuffle_ps(zw01, zw23, 0x44)), Pack(_mm256_shuffle_ps(zw01, zw23, 0xee))};
 }
 
 // sample_bilinear on eight lanes of one level (wraps fixed, no border texels):
