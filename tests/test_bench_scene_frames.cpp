@@ -182,7 +182,6 @@ TEST_CASE("the scene groups: one per built-in scene, of family scenes, ids namin
 }
 
 TEST_CASE("W5 and W6 textures: the reference's bytes (FNV-1a over levels 0..8)") {
-    CHECK(hash32(0) == 0u);
     CHECK(fnv1a(puff_texture()) == 0xc8368dc3u);
     CHECK(fnv1a(albedo_texture(Albedo::grass)) == 0xd1488941u);
     CHECK(fnv1a(albedo_texture(Albedo::rock)) == 0xb6ebb2a1u);

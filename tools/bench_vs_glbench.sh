@@ -3,15 +3,15 @@
 # alternately, A B A B, and prints the ratio table: ratio = llvmpipe ms / rasterkit ms (above 1 =
 # rasterkit faster), from the median over the rounds of each side's per-run median.
 #   tools/bench_vs_glbench.sh GLBENCH RASTERKIT [ROUNDS] [THREADS] [ONLY] [FRAMES]
-#   e.g. tools/bench_vs_glbench.sh build/bench/glbench build/rasterkit 5 2 W1,W1_8,W2,W3,W4 30
+#   e.g. tools/bench_vs_glbench.sh build/bench/glbench build/rasterkit 5 2 W1,W1_8,W2,W3,W4,W5,W6 30
 # THREADS is both LP_NUM_THREADS (llvmpipe's rasterizer threads) and rasterkit's --threads;
 # THREADS=0 runs llvmpipe entirely on one core, and rasterkit then gets --threads 1.
 set -euo pipefail
 if [ $# -lt 2 ]; then
-    echo "usage: $0 GLBENCH RASTERKIT [ROUNDS=5] [THREADS=2] [ONLY=W0,W1,W1_8,W2,W3,W4] [FRAMES=30]" >&2
+    echo "usage: $0 GLBENCH RASTERKIT [ROUNDS=5] [THREADS=2] [ONLY=W0,W1,W1_8,W2,W3,W4,W5,W6] [FRAMES=30]" >&2
     exit 2
 fi
-glbench=$1 rasterkit=$2 rounds=${3:-5} threads=${4:-2} only=${5:-W0,W1,W1_8,W2,W3,W4} frames=${6:-30}
+glbench=$1 rasterkit=$2 rounds=${3:-5} threads=${4:-2} only=${5:-W0,W1,W1_8,W2,W3,W4,W5,W6} frames=${6:-30}
 for exe in "$glbench" "$rasterkit"; do
     [ -x "$exe" ] || { echo "$0: $exe: not an executable" >&2; exit 2; }
 done

@@ -1,21 +1,14 @@
 #include "bench/procedural_textures.h"
 
+#include "scenes/noise.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace rk::bench {
 
-std::uint32_t hash32(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
-
-float hash_f01(std::uint32_t key) { return static_cast<float>(hash32(key) >> 8) * (1.0f / 16777216.0f); }
+float hash_f01(std::uint32_t key) { return static_cast<float>(noise::hash_u32(key) >> 8) * (1.0f / 16777216.0f); }
 
 float value_noise(float u, float v, int period, std::uint32_t seed) {
     const float fu = std::floor(u), fv = std::floor(v);

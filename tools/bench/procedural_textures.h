@@ -14,8 +14,7 @@
 
 namespace rk::bench {
 
-// lowbias32 integer hash, and its top 24 bits as a float in [0, 1).
-std::uint32_t hash32(std::uint32_t x);
+// The top 24 bits of the lowbias32 hash of key (scenes/noise.h's hash_u32) as a float in [0, 1).
 float hash_f01(std::uint32_t key);
 
 // Tileable value noise over a P × P lattice (P a power of two ≤ 256): lattice value

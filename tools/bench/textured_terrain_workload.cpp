@@ -1,6 +1,7 @@
 #include "bench/textured_terrain_workload.h"
 
 #include "bench/procedural_textures.h"
+#include "bench/two_pass_measurements.h"
 #include "bench/workload_checks.h"
 #include "pipeline/render_pass.h"
 
@@ -140,34 +141,9 @@ std::vector<Measurement> w6_measurements(int threads) {
                                          filtering_tolerance),
                               check_depth_mean("camera", *depth, 0.989684)});
     };
-    Measurement both;
-    both.id = "W6_terrain_both";
-    both.frame = [shadow_frame, camera_frame] {
-        shadow_frame();
-        camera_frame();
-    };
-    both.work1 = 2.0 * triangles / 1e6;
-    both.unit1 = "Mtri/s";
-    both.work2 = double(camera_rasterized) / 1e6;
-    both.unit2 = "Mfrag/s(cam)";
-    both.check = [check_map, check_camera] { return first_failure({check_map(), check_camera()}); };
-    Measurement shadow;
-    shadow.id = "W6_terrain_shadow_pass";
-    shadow.frame = shadow_frame;
-    shadow.work1 = triangles / 1e6;
-    shadow.unit1 = "Mtri/s";
-    shadow.work2 = double(shadow_passing) / 1e6;
-    shadow.unit2 = "Mfrag/s";
-    shadow.check = check_map;
-    Measurement camera;
-    camera.id = "W6_terrain_camera_pass";
-    camera.frame = camera_frame;
-    camera.work1 = triangles / 1e6;
-    camera.unit1 = "Mtri/s";
-    camera.work2 = double(camera_rasterized) / 1e6;
-    camera.unit2 = "Mfrag/s";
-    camera.check = check_camera;
-    return {both, shadow, camera};
+    return two_pass_measurements({"W6_terrain_both", "W6_terrain_shadow_pass", "W6_terrain_camera_pass", shadow_frame,
+                                  camera_frame, check_map, check_camera, triangles, double(shadow_passing),
+                                  double(camera_rasterized)});
 }
 
 }  // namespace rk::bench

@@ -2,6 +2,7 @@
 
 #include "bench/particle_workload.h"
 #include "bench/textured_terrain_workload.h"
+#include "bench/two_pass_measurements.h"
 #include "bench/workload_checks.h"
 #include "bench/workload_geometry.h"
 #include "bench/workload_shaders.h"
@@ -150,36 +151,10 @@ std::vector<Measurement> make_w4(int threads) {
             return check_depth_mean("shadow map", *map, 0.726615);
         };
         const std::string base = std::string("W4_") + names[f];
-        Measurement both;
-        both.id = base + "_both";
-        both.frame = [shadow_frame, camera_frame] {
-            shadow_frame();
-            camera_frame();
-        };
-        both.work1 = 2.0 * triangles / 1e6;
-        both.unit1 = "Mtri/s";
-        both.work2 = double(camera_fragments) / 1e6;
-        both.unit2 = "Mfrag/s(cam)";
-        both.check = [check_map, check_camera] { return first_failure({check_map(), check_camera()}); };
-        Measurement shadow;
-        shadow.id = f == 0 ? "W4_shadow_pass" : "W4_shadow_pass_rep";
-        shadow.frame = shadow_frame;
-        shadow.work1 = triangles / 1e6;
-        shadow.unit1 = "Mtri/s";
-        shadow.work2 = 2331645.0 / 1e6;
-        shadow.unit2 = "Mfrag/s";
-        shadow.check = check_map;
-        Measurement camera;
-        camera.id = base + "_camera_pass";
-        camera.frame = camera_frame;
-        camera.work1 = triangles / 1e6;
-        camera.unit1 = "Mtri/s";
-        camera.work2 = double(camera_fragments) / 1e6;
-        camera.unit2 = "Mfrag/s";
-        camera.check = check_camera;
-        out.push_back(both);
-        out.push_back(shadow);
-        out.push_back(camera);
+        for (Measurement& m : two_pass_measurements({base + "_both", f == 0 ? "W4_shadow_pass" : "W4_shadow_pass_rep",
+                                                     base + "_camera_pass", shadow_frame, camera_frame, check_map,
+                                                     check_camera, triangles, 2331645.0, double(camera_fragments)}))
+            out.push_back(std::move(m));
     };
     add(0, TerrainFS<TerrainShadowSampler<Filter::linear>>{map.get(), {}, terrain->light_dir});
     add(1, TerrainFS<TerrainShadowSampler<Filter::nearest>>{map.get(), {}, terrain->light_dir});
