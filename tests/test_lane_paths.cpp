@@ -248,7 +248,7 @@ TEST_CASE("benchmark W6 (shadow pass, textured PCF camera pass into RGBA8): wide
             auto depth = std::make_unique<Image2D<float>>(w, h, 1.0f);
             RenderPass camera(Framebuffer{nullptr, depth.get(), color.get()}, 2);
             camera.draw(std::span<const TerrainVertex>(terrain.vertices), std::span<const std::uint32_t>(terrain.indices),
-                        LandscapeVS{terrain.camera_view_projection, terrain.light_view_projection},
+                        LandscapeVS{{terrain.camera_view_projection, terrain.light_view_projection}},
                         LandscapeFS{map.get(), &textures, terrain.light_dir, {}, {}}, depth_less());
             camera.finish();
             return std::make_tuple(std::move(map), std::move(color), std::move(depth));

@@ -119,7 +119,7 @@ std::vector<Measurement> w6_measurements(int threads) {
     const auto camera_frame = [camera_pass, terrain, textures, vertices, indices, fs] {
         camera_pass->clear(glm::vec4(0.0f), 1.0f);
         camera_pass->draw(vertices, indices,
-                          LandscapeVS{terrain->camera_view_projection, terrain->light_view_projection}, fs,
+                          LandscapeVS{{terrain->camera_view_projection, terrain->light_view_projection}}, fs,
                           depth_less());
         camera_pass->finish();
     };

@@ -29,16 +29,15 @@ struct LandscapeVaryingsOf {
 };
 using LandscapeVaryings = LandscapeVaryingsOf<float>;
 
+// W4's vertex shader (TerrainVS) and the world position.
 struct LandscapeVS {
     using Varyings = LandscapeVaryings;
-    glm::mat4 camera, light;
+    TerrainVS terrain;
     void operator()(const TerrainVertex& v, VertexOut<LandscapeVaryings>& out) const {
-        const glm::vec4 p(v.position, 1.0f);
-        const glm::vec4 lc = light * p;
-        out.varyings.position = v.position;
-        out.varyings.normal = v.normal;
-        out.varyings.shadow = glm::vec3(lc) / lc.w * 0.5f + 0.5f;
-        out.position = camera * p;
+        VertexOut<TerrainVaryings> t;
+        terrain(v, t);
+        out.position = t.position;
+        out.varyings = {v.position, t.varyings.normal, t.varyings.shadow};
     }
 };
 
