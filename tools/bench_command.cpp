@@ -1,4 +1,4 @@
-// rasterkit bench: the benchmark workloads W0–W4 (tools/bench/workloads.h), the MSAA frames, the
+// rasterkit bench: the benchmark workloads W0–W6 (tools/bench/workloads.h), the MSAA frames, the
 // final frame of every built-in scene (tools/bench/scene_workloads.h) and, with --model, a model
 // file's frame (tools/bench_model.h), timed the way the
 // OpenGL reference benchmark times them on llvmpipe — warm-up frames, then timed frames, the
@@ -74,10 +74,10 @@ Timing time_frames(const std::function<void()>& frame, int warmup, int frames) {
 
 CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
     CLI::App* cmd = app.add_subcommand(
-        "bench", "time the benchmark workloads W0-W4, MSAA, the scenes' final frames and a model's, and verify them");
+        "bench", "time the benchmark workloads W0-W6, MSAA, the scenes' final frames and a model's, and verify them");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--only", a.only,
-                    "comma-separated groups: W0,W1,W1_8,W2,W3,W4,MSAA,CPU, scenes (all built-in scenes) or\n"
+                    "comma-separated groups: W0,W1,W1_8,W2,W3,W4,W5,W6,MSAA,CPU, scenes (all built-in scenes) or\n"
                     "one scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
@@ -112,7 +112,7 @@ void run_bench(const BenchArgs& a) {
         sizes = {bench::custom_frame_size(w, h)};
     }
     std::vector<bench::WorkloadGroup> groups = bench::bench_workloads();
-    groups.push_back(msaa_workload_group());  // after the reference's W0–W4
+    groups.push_back(msaa_workload_group());  // after the reference's W0–W6
     groups.push_back(bench::cpu_pairing_group());
     for (bench::WorkloadGroup& g : bench::scene_workload_groups(sizes)) groups.push_back(std::move(g));
     const bool model_wanted = only.empty() || std::find(only.begin(), only.end(), "model") != only.end();

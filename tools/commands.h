@@ -71,7 +71,7 @@ struct InfoArgs {
 CLI::App* add_info_command(CLI::App& app, InfoArgs& args);
 void run_info(const InfoArgs& args);
 
-// rasterkit bench — the benchmark workloads W0–W4, MSAA, the built-in scenes' final frames and a
+// rasterkit bench — the benchmark workloads W0–W6, MSAA, the built-in scenes' final frames and a
 // model's frame, timed, with their check values verified.
 struct BenchArgs {
     int threads = 0;

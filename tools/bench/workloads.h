@@ -1,8 +1,9 @@
-// The workloads of `rasterkit bench` (docs/performance.md): W0–W4 exactly as the OpenGL
-// reference benchmark draws them on llvmpipe — same geometry (bench/workload_geometry.h), the
-// same states and shaders — with the reference's check values, so a fast but wrong frame fails.
+// The workloads of `rasterkit bench` (docs/performance.md): W0–W6 exactly as the OpenGL
+// reference benchmark draws them on llvmpipe — same geometry (bench/workload_geometry.h; W5 and
+// W6: bench/particle_workload.h, bench/textured_terrain_workload.h), the same states and shaders —
+// with the reference's check values, so a fast but wrong frame fails.
 //
-// A workload group (W0, W1, W1_8, W2, W3, W4) makes one or more measurements; each has the
+// A workload group (W0, W1, W1_8, W2, W3, W4, W5, W6) makes one or more measurements; each has the
 // reference's id, a frame (the clears, the draws and RenderPass::finish, as the reference's
 // frame ends with glFinish) and the work per frame for the throughput columns. Its check renders
 // one more frame after the timed ones and compares fragment counts and mean colours.
@@ -27,7 +28,7 @@ struct Measurement {
     double work2 = 0.0;           // 0 = no second column
     std::string unit2;
     // Compares a frame with the reference's check values — one more frame rendered after the
-    // timed ones (W0–W4), or the last timed frame (scenes, model): empty when they match, else a
+    // timed ones (W0–W6), or the last timed frame (scenes, model): empty when they match, else a
     // one-line description of what differs.
     std::function<std::string()> check;
     // Optional, run once before the warm-up frames, untimed: e.g. renders the reference frame the
@@ -36,12 +37,12 @@ struct Measurement {
 };
 
 struct WorkloadGroup {
-    std::string name;  // W0, W1, W1_8, W2, W3, W4, MSAA, a scene's name, model (what --only selects)
+    std::string name;  // W0, W1, W1_8, W2, W3, W4, W5, W6, MSAA, a scene's name, model (what --only selects)
     std::function<std::vector<Measurement>(int threads)> make;
     std::string family = {};  // another name --only selects it by, shared by several groups: "scenes"
 };
 
-// W0–W4 in the reference benchmark's order.
+// W0–W6 in the reference benchmark's order.
 std::vector<WorkloadGroup> bench_workloads();
 
 }  // namespace rk::bench
