@@ -17,9 +17,12 @@ struct WorldPositionVertex {
     glm::vec3 position;  // world space
 };
 
-struct WorldPositionVaryings {
-    glm::vec3 world;
+// Templates over the float type, so that lane shaders read them as lanes (pipeline/shader.h).
+template <class L>
+struct WorldPositionVaryingsOf {
+    Vec3<L> world;
 };
+using WorldPositionVaryings = WorldPositionVaryingsOf<float>;
 
 struct WorldPositionVertexShader {
     using Varyings = WorldPositionVaryings;
@@ -30,11 +33,13 @@ struct WorldPositionVertexShader {
     }
 };
 
-struct ShadowReceiverVaryings {
-    glm::vec3 world;         // world position
-    glm::vec3 normal;        // world normal (interpolated; normalise in the fragment shader)
-    glm::vec4 shadow_coord;  // T(½)S(½)·P_light·V_light·p (ShadowMap::world_to_texture)
+template <class L>
+struct ShadowReceiverVaryingsOf {
+    Vec3<L> world;         // world position
+    Vec3<L> normal;        // world normal (interpolated; normalise in the fragment shader)
+    Vec4<L> shadow_coord;  // T(½)S(½)·P_light·V_light·p (ShadowMap::world_to_texture)
 };
+using ShadowReceiverVaryings = ShadowReceiverVaryingsOf<float>;
 
 // Vertex: any type with glm::vec3 `position` and `normal` in world space.
 template <class Vertex>

@@ -5,19 +5,21 @@
 // is the half vector of view and reflection direction). R0 is the reflectance at normal incidence,
 // ((n1 − n2)/(n1 + n2))² = ((1 − 1.33)/(1 + 1.33))² ≈ 0.02 for air to water. At grazing angles
 // (cos θ → 0) R → 1: water seen flat is a mirror, seen from straight above it is nearly clear.
+// For one value (L = float) or lanes (raster/pack.h), the same operations per lane.
 #pragma once
 
-#include <algorithm>
+#include "raster/pack.h"
 
 namespace rk {
 
 inline constexpr float water_fresnel_r0 = 0.02f;
 
 // Schlick's weight (1 − cos θ)⁵. cos_theta is clamped to [0, 1] (a normal turned away from the eye
-// counts as grazing).
-inline float schlick_weight(float cos_theta) {
-    const float c = 1.0f - std::clamp(cos_theta, 0.0f, 1.0f);
-    const float c2 = c * c;
+// counts as grazing); std::clamp(x, 0, 1) = min(max(x, 0), 1), NaN and −0 included.
+template <class L>
+L schlick_weight(L cos_theta) {
+    const L c = L(1.0f) - min(max(cos_theta, L(0.0f)), L(1.0f));
+    const L c2 = c * c;
     return c2 * c2 * c;
 }
 
@@ -27,6 +29,9 @@ inline R schlick_mix(R r0, float weight) {
     return r0 + (1.0f - r0) * weight;
 }
 
-inline float schlick_fresnel(float cos_theta, float r0) { return schlick_mix(r0, schlick_weight(cos_theta)); }
+template <class L>
+L schlick_fresnel(L cos_theta, float r0) {
+    return L(r0) + L(1.0f - r0) * schlick_weight(cos_theta);
+}
 
 }  // namespace rk
