@@ -1,22 +1,26 @@
 // The fragment stage of a draw call, run per 64×64 tile (docs/pipeline.md, the second half of a draw):
-//   coverage (4×4 blocks) → per 2×2 quad: lane positions and depth → early depth test (when the
-//   shader allows) → fragment shading → late depth test → blend unit → colour attachments.
+//   coverage (4×4 blocks) → per group of lanes: positions and depth → early depth test (when the
+//   shader allows) → interpolation → fragment shading → discard → late depth test → blend unit →
+//   colour attachments.
 // Templated on the varyings and the fragment shader, so the shader is inlined into the loop.
-// Each stage below is one function; rasterize_tile only strings them together.
 //
-// Lane-generic shaders (pipeline/shader.h) and depth-only passes take the lane path instead:
-// one function, shade_lanes<L>, written once for a lane type L. With L = float it shades one
-// fragment at a time — the readable reference; with L = Pack it shades eight (two rows of a 4×4
-// block) at once — the path that runs. Both evaluate the same IEEE operations per fragment, so
-// their frames are bit-identical (tests/test_lane_paths.cpp renders every scene both ways);
-// `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes draws
-// recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
-// shading them in any order, or together, leaves the same framebuffer.
+// There is one body, shade_lanes<L>, written once for a lane type L, and every draw runs it:
+// lane shaders directly, per-fragment and quad shaders through their adapters
+// (pipeline/shader_adapters.h), depth-only passes without shading. With L = Quad it shades one
+// 2×2 quad at a time — the readable reference; with L = Pack eight lanes (two rows of a 4×4
+// block, two quads) at once — the path that runs. Lanes come in whole quads so that shaders can
+// take derivatives (raster/lane_derivatives.h). Both evaluate the same IEEE operations per
+// fragment, so their frames are bit-identical (tests/test_lane_paths.cpp renders every scene both
+// ways); `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes
+// draws recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
+// shading them in any order, or together, leaves the same framebuffer. The multisample stage
+// (pipeline/multisample_stage.h) shades through the same lane form.
 #pragma once
 
 #include "pipeline/binned_draw.h"
 #include "pipeline/blend_path.h"
 #include "pipeline/shader.h"
+#include "pipeline/shader_adapters.h"
 #include "raster/pack_pixels.h"
 #include "raster/blend.h"
 #include "raster/coverage.h"
@@ -32,23 +36,6 @@
 namespace rk {
 
 namespace detail {
-
-// Interpolates the varyings of one fragment: smooth ones as (v/w)(x, y) · w, i.e. GL's
-// f = Σ aᵢ fᵢ/wᵢ / Σ aᵢ/wᵢ (§14.6.1 eq. 14.9); noperspective ones linearly; flat ones are
-// constant planes.
-template <class V>
-V interpolate(const Plane* planes, float dx, float dy, float w) {
-    V v;
-    if constexpr (0 < varying_count<V>) {
-        float f[varying_count<V>];
-        for (int k = 0; k < varying_count<V>; ++k) {
-            f[k] = planes[k].at(dx, dy);
-            if (interpolation_of<V>(k) == Interpolation::smooth) f[k] *= w;
-        }
-        std::memcpy(&v, f, sizeof(V));
-    }
-    return v;
-}
 
 // What stays the same for every fragment of a draw inside one tile.
 struct FragmentContext {
@@ -91,34 +78,6 @@ struct QuadLanes {
     float z[4];          // window depth, clamped to the depth range
     float* depth[4];     // the lanes' depth-buffer texels, or null without a depth test
 };
-
-// Stage: lane positions and depth (straight-line code the compiler can keep in one vector
-// register per quantity).
-inline void locate_quad(const TriangleSetup& t, const FragmentContext& c, QuadLanes& q) {
-    for (int lane = 0; lane < 4; ++lane) {
-        q.dx[lane] = float(q.qx + (lane & 1)) + 0.5f - t.ref_x;
-        q.dy[lane] = float(q.qy + (lane >> 1)) + 0.5f - t.ref_y;
-    }
-    for (int lane = 0; lane < 4; ++lane) q.z[lane] = std::clamp(t.depth_at(q.dx[lane], q.dy[lane]), c.zmin, c.zmax);
-    for (float*& d : q.depth) d = nullptr;
-    if (c.depth_test) {
-        float* row0 = c.fb.depth->row(q.qy) + q.qx;
-        float* row1 = c.fb.depth->row(q.qy + 1) + q.qx;
-        q.depth[0] = row0, q.depth[1] = row0 + 1, q.depth[2] = row1, q.depth[3] = row1 + 1;
-    }
-}
-
-// Stage: early depth test, before shading. Allowed when the shader can neither discard nor
-// change depth, because the result is then the same as testing afterwards (§14.9).
-inline void early_depth(const FragmentContext& c, QuadLanes& q, PassStats& stats) {
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(q.live & (1u << lane))) continue;
-        if (!depth_test_and_write(c.state.depth.func, c.depth_write, q.z[lane], *q.depth[lane])) {
-            ++stats.fragments_depth_rejected;
-            q.live &= ~(1u << lane);
-        }
-    }
-}
 
 static_assert(std::tuple_size_v<decltype(BlendState::extra_write_mask)> == Framebuffer::max_extra_color,
               "one write mask per extra draw buffer");
@@ -163,47 +122,6 @@ template <class FS, BlendPath P>
     ++stats.fragments_written;
 }
 
-// Stage: shading of one quad by a quad shader (called once; helper lanes are shaded for
-// derivatives but never written).
-template <class V, class FS, BlendPath P>
-inline void shade_quad(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                       const QuadLanes& q, PassStats& stats) {
-    FragmentQuad<V> quad;
-    FragmentQuadOut out;
-    quad.front_facing = t.front_facing;
-    quad.live = q.live;
-    for (int lane = 0; lane < 4; ++lane) {
-        const float inv_w = t.inv_w.at(q.dx[lane], q.dy[lane]);
-        quad.in[lane] = interpolate<V>(planes, q.dx[lane], q.dy[lane], 1.0f / inv_w);
-        quad.frag_coord[lane] = glm::vec4(q.qx + (lane & 1) + 0.5f, q.qy + (lane >> 1) + 0.5f, q.z[lane], inv_w);
-        out.lane[lane].depth = q.z[lane];
-    }
-    fs(quad, out);
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(q.live & (1u << lane))) continue;  // helpers never write
-        ++stats.fragments_shaded;
-        output_fragment<FS, P>(c, q.qx + (lane & 1), q.qy + (lane >> 1), q.z[lane], q.depth[lane], out.lane[lane],
-                               stats);
-    }
-}
-
-// Stage: shading of a quad's live lanes one fragment at a time.
-template <class V, class FS, BlendPath P>
-inline void shade_fragments(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                            const QuadLanes& q, PassStats& stats) {
-    for (int lane = 0; lane < 4; ++lane) {
-        if (!(q.live & (1u << lane))) continue;
-        const float inv_w = t.inv_w.at(q.dx[lane], q.dy[lane]);
-        const V in = interpolate<V>(planes, q.dx[lane], q.dy[lane], 1.0f / inv_w);
-        FragmentOut out;
-        out.depth = q.z[lane];
-        const float fx = q.qx + (lane & 1) + 0.5f, fy = q.qy + (lane >> 1) + 0.5f;
-        fs(in, FragmentIn{glm::vec4(fx, fy, q.z[lane], inv_w), t.front_facing}, out);
-        ++stats.fragments_shaded;
-        output_fragment<FS, P>(c, q.qx + (lane & 1), q.qy + (lane >> 1), q.z[lane], q.depth[lane], out, stats);
-    }
-}
-
 // ---- The lane path ------------------------------------------------------------------------------
 
 // Plane::at for lanes: a0 + dadx·dx + dady·dy, in that order.
@@ -218,44 +136,63 @@ template <class L>
     return select(v < L(lo), L(lo), select(L(hi) < v, L(hi), v));
 }
 
-// The pixels of lane group g of the 4×4 block at (bx, by): 16 groups of one pixel (row-major)
-// for L = float, 2 groups of two rows for L = Pack. Lane i of the group is block pixel
-// p = g·width + i, at (bx + p mod 4, by + p div 4) — bit p of the block's coverage mask.
+// The pixels of lane group g of the 4×4 block at (bx, by). Lane i of a group is pixel (x(i), y(i))
+// and bit p of the block's coverage mask is its pixel (bx + p mod 4, by + p div 4):
+//   Quad: 4 groups, the block's 2×2 quads (g = 0 1 / 2 3 from the bottom left), lane i at
+//         (qx + i mod 2, qy + i div 2);
+//   Pack: 2 groups of two rows, lane i at (bx + i mod 4, by + 2g + i div 4), i.e. two quads.
 template <class L>
 struct LaneGroup {
     static constexpr int width = lane_width<L>;
     static constexpr int count = 16 / width;
+    static_assert(width == 4 || width == 8, "a lane group is one quad or two");
     int bx, by, g;
-    [[gnu::always_inline]] int x(int i) const { return bx + ((g * width + i) & 3); }
-    [[gnu::always_inline]] int y(int i) const { return by + ((g * width + i) >> 2); }
-    [[gnu::always_inline]] unsigned bits(std::uint16_t mask) const { return (mask >> (g * width)) & ((1u << width) - 1u); }
+    // The lane's offset from (bx, by) in x and y.
+    [[gnu::always_inline]] static constexpr int lane_dx(int g, int i) {
+        return width == 4 ? 2 * (g & 1) + (i & 1) : i & 3;
+    }
+    [[gnu::always_inline]] static constexpr int lane_dy(int g, int i) {
+        return width == 4 ? 2 * (g >> 1) + (i >> 1) : 2 * g + (i >> 2);
+    }
+    [[gnu::always_inline]] int x(int i) const { return bx + lane_dx(g, i); }
+    [[gnu::always_inline]] int y(int i) const { return by + lane_dy(g, i); }
+    [[gnu::always_inline]] unsigned bits(std::uint16_t mask) const {
+        if constexpr (width == 4) {
+            const unsigned shift = 8 * (g >> 1) + 2 * (g & 1);
+            return ((mask >> shift) & 3u) | (((mask >> (shift + 4)) & 3u) << 2);
+        } else {
+            return (mask >> (g * width)) & ((1u << width) - 1u);
+        }
+    }
     // Pixel centres x + ½, y + ½ per lane.
     [[gnu::always_inline]] L centre_x() const {
-        if constexpr (width == 1)
-            return float(x(0)) + 0.5f;
+        if constexpr (width == 4)
+            return L::map([&](int i) { return float(x(i)) + 0.5f; });
         else
             return (L(float(bx)) + select(lane_index() < L(4.0f), lane_index(), lane_index() - L(4.0f))) + L(0.5f);
     }
     [[gnu::always_inline]] L centre_y() const {
-        if constexpr (width == 1)
-            return float(y(0)) + 0.5f;
+        if constexpr (width == 4)
+            return L::map([&](int i) { return float(y(i)) + 0.5f; });
         else
             return (L(float(by + 2 * g)) + select(lane_index() < L(4.0f), L(0.0f), L(1.0f))) + L(0.5f);
     }
     template <class T>
     [[gnu::always_inline]] T* row_at(Image2D<T>& image, int row) const {
-        return image.row(by + width / 4 * g + row) + bx;
+        return image.row(by + 2 * g + row) + bx;
     }
-    // A depth-buffer value per lane, and its write where `m` is set.
-    [[gnu::always_inline]] L load(Image2D<float>& image) const {
-        if constexpr (width == 1)
-            return image.at(x(0), y(0));
+    // A depth-buffer value per lane (the lanes in `bits`; a quad may reach past the framebuffer's
+    // edge, the others read 0), and its write where `m` is set.
+    [[gnu::always_inline]] L load(Image2D<float>& image, unsigned bits) const {
+        if constexpr (width == 4)
+            return L::map([&](int i) { return bits >> i & 1u ? image.at(x(i), y(i)) : 0.0f; });
         else
             return Pack::load_rows(row_at(image, 0), row_at(image, 1));
     }
     [[gnu::always_inline]] void store(Image2D<float>& image, Mask<L> m, L v, L old) const {
-        if constexpr (width == 1) {
-            if (m) image.at(x(0), y(0)) = v;
+        if constexpr (width == 4) {
+            for (int i = 0; i < width; ++i)
+                if (m[i]) image.at(x(i), y(i)) = v[i];
         } else {
             if (any(m)) select(m, v, old).store_rows(row_at(image, 0), row_at(image, 1));
         }
@@ -361,7 +298,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
                       c.zmin, c.zmax);
     if constexpr (!late_depth) {
         if (c.depth_test) {
-            const L stored = grp.load(*c.fb.depth);
+            const L stored = grp.load(*c.fb.depth, bits);
             const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
             if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
             const unsigned passed = mask_bits(pass);
@@ -389,6 +326,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         }
         in.frag_coord = Vec4<L>(cx, cy, z, inv_w);
         in.front_facing = t.front_facing;
+        in.live = bits;
         LaneOut<L> out;
         out.depth = z;
         fs(in, out);
@@ -401,7 +339,7 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         if constexpr (late_depth) {
             if constexpr (writes_depth<FS>()) z = clamp_lanes(out.depth, c.zmin, c.zmax);
             if (c.depth_test) {
-                const L stored = grp.load(*c.fb.depth);
+                const L stored = grp.load(*c.fb.depth, bits);
                 const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
                 if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
                 const unsigned passed = mask_bits(pass);
@@ -424,9 +362,9 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
 template <class V, class FS, BlendPath P, bool Packed, class L>
 [[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
                               int bx, int by, std::uint16_t mask, PassStats& stats) {
-    if constexpr (!std::is_same_v<L, float>) {
+    if constexpr (!std::is_same_v<L, Quad>) {
         if (bx + block_size > c.width || by + block_size > c.height) {
-            shade_block_lanes<V, FS, P, false, float>(fs, c, t, planes, bx, by, mask, stats);
+            shade_block_lanes<V, FS, P, false, Quad>(fs, c, t, planes, bx, by, mask, stats);
             return;
         }
     }
@@ -463,31 +401,6 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
     }
 }
 
-// A covered 4×4 block (coverage `mask`, bit 4·row + column) as four 2×2 quads.
-template <class V, class FS, BlendPath P>
-inline void shade_block(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes, int bx,
-                        int by, std::uint16_t mask, PassStats& stats) {
-    constexpr bool late_depth = may_discard<FS>() || writes_depth<FS>();
-    for (int qi = 0; qi < 4; ++qi) {
-        QuadLanes q;
-        q.qx = bx + 2 * (qi & 1);
-        q.qy = by + 2 * (qi >> 1);
-        const unsigned shift = 8 * (qi >> 1) + 2 * (qi & 1);
-        q.live = ((mask >> shift) & 3u) | (((mask >> (shift + 4)) & 3u) << 2);
-        if (!q.live) continue;
-        locate_quad(t, c, q);
-        if constexpr (!late_depth)
-            if (c.depth_test) early_depth(c, q, stats);
-        // Depth-only passes (shadow maps) stop here: no interpolation, no shading.
-        if constexpr (std::is_same_v<FS, DepthOnly>) continue;
-        if (!q.live) continue;
-        if constexpr (QuadShader<FS, V>)
-            shade_quad<V, FS, P>(fs, c, t, planes, q, stats);
-        else
-            shade_fragments<V, FS, P>(fs, c, t, planes, q, stats);
-    }
-}
-
 }  // namespace detail
 
 // Whether draws recorded from now on take the reference (one-fragment) instantiation of the lane
@@ -502,13 +415,6 @@ inline std::atomic<bool>& reference_lanes_flag() {
 inline void set_reference_lanes(bool on) { reference_lanes_flag().store(on); }
 inline bool reference_lanes() { return reference_lanes_flag().load(); }
 
-// Whether draws of shader FS go through the lane path (lane-generic shaders and depth-only
-// passes); the others shade quads or single fragments, whatever L is.
-template <class V, class FS>
-constexpr bool uses_lane_path() {
-    return LaneShader<FS, V> || std::is_same_v<FS, DepthOnly>;
-}
-
 // The tile function of a draw. L is the lane type of the lane path (used when FS is lane-generic
 // or DepthOnly): Pack runs, float is the reference.
 inline constexpr std::size_t prefetch_distance = 4;  // triangles ahead
@@ -516,7 +422,9 @@ inline constexpr std::size_t prefetch_distance = 4;  // triangles ahead
 template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack>
 void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRect& tile,
                     const std::uint32_t* triangle_ids, std::size_t count, PassStats& stats) {
-    const FS& fs = *static_cast<const FS*>(draw.fragment_shader.get());
+    // The shader in the lane form: itself, or the adapter of a per-fragment or quad shader.
+    const auto& fs = lane_form<V>(*static_cast<const FS*>(draw.fragment_shader.get()));
+    using LFS = std::remove_cvref_t<decltype(fs)>;
     const detail::FragmentContext ctx = detail::make_context<FS>(fb, draw.state);
     // Counted on this function's stack and added once at the end, so the counters can live in
     // registers in the loops below.
@@ -538,36 +446,30 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             }
             const TriangleSetup& t = draw.triangles[triangle_ids[n]];
             const Plane* planes = draw.planes.data() + static_cast<std::size_t>(triangle_ids[n]) * varying_count<V>;
-            if constexpr (uses_lane_path<V, FS>()) {
-                constexpr bool packed_out = decltype(packed)::value;
-                rasterize_area(
-                    t, tile,
-                    [&](int bx, int by, std::uint16_t mask) {
-                        detail::shade_block_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, bx, by, mask, local);
-                    },
-                    [&](int x16, int y16) {
-                        // Whole squares pay for float targets (measured on W1, docs/performance.md);
-                        // for RGBA8 the per-block calls were faster (the flattened square's body
-                        // ran out of registers), so those keep them.
-                        if (packed_out && ctx.fb.color) {
-                            detail::shade_square_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, x16, y16, local);
-                            return;
-                        }
-                        for (int by = y16; by < y16 + 16; by += block_size)
-                            for (int bx = x16; bx < x16 + 16; bx += block_size)
-                                detail::shade_block_lanes<V, FS, P, packed_out, L>(fs, ctx, t, planes, bx, by,
-                                                                                   full_block_mask, local);
-                    });
-            } else {
-                rasterize_area(t, tile, [&](int bx, int by, std::uint16_t mask) {
-                    detail::shade_block<V, FS, P>(fs, ctx, t, planes, bx, by, mask, local);
+            constexpr bool packed_out = decltype(packed)::value;
+            rasterize_area(
+                t, tile,
+                [&](int bx, int by, std::uint16_t mask) {
+                    detail::shade_block_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, bx, by, mask, local);
+                },
+                [&](int x16, int y16) {
+                    // Whole squares pay for float targets (measured on W1, docs/performance.md);
+                    // for RGBA8 the per-block calls were faster (the flattened square's body
+                    // ran out of registers), so those keep them.
+                    if (packed_out && ctx.fb.color) {
+                        detail::shade_square_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, x16, y16, local);
+                        return;
+                    }
+                    for (int by = y16; by < y16 + 16; by += block_size)
+                        for (int bx = x16; bx < x16 + 16; bx += block_size)
+                            detail::shade_block_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, bx, by,
+                                                                               full_block_mask, local);
                 });
-            }
         }
     };
     // The packed instantiation exists only where it can run (eight lanes, a specialised blend
     // path): the reference lanes and the general path compile one loop, not two equal ones.
-    if constexpr (uses_lane_path<V, FS>() && std::is_same_v<L, Pack> && P != BlendPath::general) {
+    if constexpr (std::is_same_v<L, Pack> && P != BlendPath::general) {
         if (detail::packed_output<P>(ctx)) {
             run(std::true_type{});
             stats += local;
@@ -582,9 +484,7 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
 // path, or its reference instantiation when reference_lanes() is set.
 template <class V, class FS, BlendPath P>
 BinnedDraw::TileFunction tile_function_for() {
-    // Only the lane path has a reference instantiation (for the others L changes nothing).
-    if constexpr (uses_lane_path<V, FS>())
-        if (reference_lanes()) return &rasterize_tile<V, FS, P, float>;
+    if (reference_lanes()) return &rasterize_tile<V, FS, P, Quad>;
     return &rasterize_tile<V, FS, P, Pack>;
 }
 template <class V, class FS>

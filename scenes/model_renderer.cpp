@@ -266,6 +266,7 @@ SurfaceMaterial ModelRenderer::surface_material(const Material& m) const {
     s.alpha_cutoff = m.alpha_cutoff;
     s.metallic = m.metallic_factor;
     s.roughness = m.roughness_factor;
+    s.specular = m.specular_factor;
     s.normal_scale = m.normal_scale;
     s.occlusion_strength = m.occlusion_strength;
     s.emissive_factor = m.emissive_factor * m.emissive_strength;
@@ -455,11 +456,14 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
             s.position = l.position;
             PassStats stats;
             bool reused = true;
+            const glm::vec3 axis = glm::normalize(l.direction);
             for (int face = 0; face < s.faces; ++face) {
                 const LightMatrices m =
                     cube ? cube_face_matrices(l.position, face, n, fp, point_shadow_map_size, shadow_margin_texels)
-                         : spot_shadow_matrices(l.position, l.direction, l.outer_cone_angle, n, fp,
-                                                point_shadow_map_size, shadow_margin_texels);
+                         : spot_light_matrices(l.position, axis, light_up(axis),
+                                               spot_map_fov(l.outer_cone_angle, point_shadow_map_size,
+                                                            shadow_margin_texels),
+                                               n, fp);
                 const auto map = shadow_map(m, point_shadow_map_size,
                                             (*shadow_caches_)[std::size_t(6 * shadows.size() - 5 + face)], stats,
                                             reused);
@@ -513,11 +517,22 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     {
         RenderPass pass(fb, opt.threads);
         pass.clear(background, 1.0f);
+        PassStats model;  // the model's triangles alone (the ground's left out)
         const auto draw_all = [&]<SurfaceOutput Out>() {
+            const PassStats start = pass.stats();
             draws.draw_opaque<Out>(pass);
+            const PassStats opaque = pass.stats();
             // After the model, so that the early depth test skips the ground it hides.
             draw_ground.template operator()<Out>(pass);
+            const PassStats ground = pass.stats();
             draws.draw_blended<Out>(pass, view.view);
+            const PassStats& end = pass.stats();
+            model.triangles_submitted = opaque.triangles_submitted - start.triangles_submitted +
+                                        end.triangles_submitted - ground.triangles_submitted;
+            model.triangles_culled =
+                opaque.triangles_culled - start.triangles_culled + end.triangles_culled - ground.triangles_culled;
+            model.triangles_rasterized = opaque.triangles_rasterized - start.triangles_rasterized +
+                                         end.triangles_rasterized - ground.triangles_rasterized;
         };
         if (aovs)
             draw_all.template operator()<SurfaceOutput::shaded_aovs>();
@@ -525,6 +540,14 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
             draw_all.template operator()<SurfaceOutput::shaded>();
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
+        if (model.triangles_submitted > 0 && model.triangles_rasterized == 0)
+            f.warnings.push_back(
+                "nothing of the model is drawn: of its " + std::to_string(model.triangles_submitted) +
+                (model.triangles_submitted == 1 ? " triangle " : " triangles ") + std::to_string(model.triangles_culled) +
+                " face away from the camera (back faces of one-sided materials are culled; the file's winding may "
+                "be the other way round) and " +
+                std::to_string(model.triangles_submitted - model.triangles_culled) +
+                " are outside the view or too small to cover a pixel");
     }
     if (n > 1) {
         resolve_box(ms_color, n, f.color);

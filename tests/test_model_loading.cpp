@@ -363,7 +363,7 @@ TEST_CASE("OBJ: every library of every mtllib line is read once, in order") {
     CHECK(model.warnings.empty());
 }
 
-TEST_CASE("OBJ: a concave face is ear-clipped (no fan across its notch); vertex colours become COLOR_0") {
+TEST_CASE("OBJ: a concave face is triangulated without a fan across its notch; vertex colours become COLOR_0") {
     // A 4×3 rectangle with a notch down to (2, 1) at the top, counter-clockwise; the notch's
     // corner (2, 1) is reflex. Area 8 (shoelace). A fan from the first corner would cover the
     // notch with a clockwise triangle: its unsigned areas would sum to 10.
@@ -481,7 +481,7 @@ TEST_CASE("every malformed input is a one-line ModelError naming the file and th
         {"malformed_json.gltf", "malformed JSON"},
         {"wrong_types.gltf", "contains no triangles"},
         {"wrong_field_type.gltf", "tinygltf: 'count' property is not a positive integer"},
-        {"version_1.gltf", "reads glTF 2.x"},
+        {"version_1.gltf", "glTF 1.0 is not supported (glTF 2.0 needed)"},
         {"required_extension.gltf", "requires the extension KHR_draco_mesh_compression"},
         {"bad_reference.gltf", "refers to accessor 9"},
         {"index_out_of_range.gltf", "index out of range"},

@@ -15,7 +15,9 @@ namespace rk::cli {
 
 // rasterkit render — one frame or a sequence of a built-in scene or a model file.
 struct RenderArgs {
-    std::string scene = "basic";
+    // The default shows the project: the landscape's final frame (its first), with its shadows,
+    // reflection, water and particles. `--scene basic` is the plain smoke-test cube.
+    std::string scene = "landscape";
     std::string frame;
     std::string model;
     CameraFlags camera;
@@ -37,6 +39,8 @@ struct RenderArgs {
     float exposure = 0.0f;
     std::string exr_compression;  // empty: zip
     std::string up_axis = "y";
+    bool double_sided = false;                 // --double-sided
+    std::optional<float> smooth_normals;       // --smooth-normals [ANGLE]: the crease angle, degrees
     std::string background;                // empty = the renderer's dark grey
     std::optional<float> turntable_speed;  // degrees per second
     std::optional<int> turntable_frames;   // one revolution in N frames
@@ -71,7 +75,7 @@ struct InfoArgs {
 CLI::App* add_info_command(CLI::App& app, InfoArgs& args);
 void run_info(const InfoArgs& args);
 
-// rasterkit bench — the benchmark workloads W0–W4, MSAA, the built-in scenes' final frames and a
+// rasterkit bench — the benchmark workloads W0–W6, MSAA, the built-in scenes' final frames and a
 // model's frame, timed, with their check values verified.
 struct BenchArgs {
     int threads = 0;

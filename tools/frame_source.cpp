@@ -1,6 +1,7 @@
 #include "tools/frame_source.h"
 
 #include "scenes/model.h"
+#include "scenes/model_adjustments.h"
 #include "scenes/model_environment.h"
 #include "scenes/model_scene.h"
 #include "tools/cli_errors.h"
@@ -22,6 +23,10 @@ std::string aov_list_text() {
     return s + ", all";
 }
 
+double elapsed_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& aovs, int& width, int& height,
@@ -33,6 +38,8 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     const auto start = std::chrono::steady_clock::now();
     Model model = load_model(a.model);
     if (a.up_axis == "z") turn_z_up_to_y_up(model);
+    if (a.double_sided) make_double_sided(model);
+    if (a.smooth_normals) smooth_normals(model, *a.smooth_normals);
     const int gltf_camera = find_model_camera(model, a.camera.camera);
     if (a.size.empty()) {
         // The file's camera knows its picture's shape: keep it (at the default height).
@@ -48,16 +55,25 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     FrameSource source;
     ModelRenderOptions options;
     if (!a.env.empty()) {
-        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(pbr::prefilter_environment(
-            bounded_environment(environment ? read_environment(*environment) : read_environment(a.env))));
+        Image2D<glm::vec4> env =
+            bounded_environment(environment ? read_environment(*environment) : read_environment(a.env));
+        const auto prefilter_start = std::chrono::steady_clock::now();
+        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(pbr::prefilter_environment(env));
         options.environment = source.environment.get();
+        source.environment_ms = elapsed_since(prefilter_start);
+    } else if (a.env_intensity > 0.0f) {
+        // The studio is prefiltered on first use: here, so that its time is its own row of --stats.
+        const auto prefilter_start = std::chrono::steady_clock::now();
+        pbr::default_studio_environment();
+        source.environment_ms = elapsed_since(prefilter_start);
     }
     options.environment_intensity = a.env_intensity;
     options.environment_rotation_degrees = a.env_rotation;
     if (!a.background.empty()) {
-        const glm::vec4 bg = parse_background(a.background);
-        options.background = glm::vec3(bg);
-        options.background_alpha = bg.a;
+        // Rendered transparent; the output lays the (display-referred) background under it
+        // after the tone curve (OutputOptions::background, tools/frame_output.h).
+        options.background = glm::vec3(0.0f);
+        options.background_alpha = 0.0f;
     }
     options.stage = a.stage;
     options.samples = a.samples.value_or(default_model_samples);
@@ -66,7 +82,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
     auto scene = std::make_unique<ModelScene>(model, options);
-    source.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    source.load_ms = elapsed_since(start) - source.environment_ms;
 
     const BoundingSphere sphere = scene->renderer().bounds();
     const float reach = a.stage ? scene->renderer().stage_reach() : sphere.radius;

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <set>
 #include <iostream>
 
 namespace rk::cli {
@@ -30,7 +31,8 @@ namespace rk::cli {
 namespace {
 
 const char* const render_footer = R"(
-Input: a built-in scene (default: basic; see `rasterkit scenes`) or --model FILE (.gltf, .glb, .obj).
+Input: a built-in scene (default: landscape, its final frame; see `rasterkit scenes`) or --model FILE
+(.gltf, .glb, .obj).
 Output: each --out is .png, .jpg or .tif (sRGB 8-bit; models tone-mapped, --tonemap), .exr (linear
 float RGBA + Z, the raw depth buffer) or .hdr (linear). Models are lit by a built-in studio (--env)
 and their KHR_lights_punctual lights.
@@ -40,7 +42,8 @@ number (padded to the number of #s); time = frame / fps; models turn 30 degrees 
 a camera is given (--turntable-* set it).
 
 Examples:
-  rasterkit render --out basic.png
+  rasterkit render --out landscape.png
+  rasterkit render --scene basic --out basic.png
   rasterkit render --scene shadow --frame pcf --size 1024x1024 --out pcf.png
   rasterkit render --model helmet.glb --stage --out helmet.png --aov normal,depth
   rasterkit render --model scene.gltf --camera 0 --out view.exr --aov depth
@@ -63,6 +66,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
         const char* model_only = a.camera.any_orbit()    ? "--azimuth/--elevation/--distance/--zoom"
                                  : a.camera.print_camera ? "--print-camera"
                                  : a.up_axis != "y"      ? "--up-axis"
+                                 : a.double_sided        ? "--double-sided"
+                                 : a.smooth_normals      ? "--smooth-normals"
                                  : !a.background.empty() ? "--background"
                                  : a.turntable_speed || a.turntable_frames || !a.turntable_axis.empty()
                                      ? "--turntable-*"
@@ -137,6 +142,47 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
+// --skip-existing: a frame is complete when every file it writes exists — its main outputs and,
+// next to each that is not an EXR, its AOV files. Which AOV files a frame writes is known exactly
+// once one frame has been written (`suffixes`, from aov_suffixes_of); before that from --aov
+// (planned_files names one file per AOV, and a multi-channel AOV that is written as one file per
+// channel then never counts as present: the frame is rendered), and with --aov all not at all.
+bool frame_complete(const std::vector<std::string>& paths, const std::vector<std::string>& aovs,
+                    const std::optional<std::vector<std::string>>& suffixes) {
+    std::vector<std::string> files;
+    if (suffixes) {
+        for (const std::string& p : paths) {
+            files.push_back(p);
+            if (!has_extension(p, ".exr"))
+                for (const std::string& s : *suffixes) files.push_back(aov_png_path(p, s));
+        }
+    } else if (std::find(aovs.begin(), aovs.end(), "all") != aovs.end()) {
+        return false;
+    } else {
+        files = planned_files(paths, aovs);
+    }
+    return std::all_of(files.begin(), files.end(), [](const std::string& f) {
+        std::error_code ec;
+        return std::filesystem::exists(f, ec);
+    });
+}
+
+// The AOV suffixes of a written frame: "f.depth.png" next to "f.png" is "depth".
+std::vector<std::string> aov_suffixes_of(const std::vector<std::string>& paths,
+                                         const std::vector<std::string>& written) {
+    std::vector<std::string> suffixes;
+    const auto main =
+        std::find_if(paths.begin(), paths.end(), [](const std::string& p) { return !has_extension(p, ".exr"); });
+    if (main == paths.end()) return suffixes;
+    const std::string ext = std::filesystem::path(*main).extension().string();
+    const std::string stem = std::filesystem::path(*main).replace_extension().string() + ".";
+    for (const std::string& f : written)
+        if (std::find(paths.begin(), paths.end(), f) == paths.end() && f.size() > stem.size() + ext.size() &&
+            f.compare(0, stem.size(), stem) == 0 && f.compare(f.size() - ext.size(), ext.size(), ext) == 0)
+            suffixes.push_back(f.substr(stem.size(), f.size() - stem.size() - ext.size()));
+    return suffixes;
+}
+
 // The OpenImageIO module, when an output or --env needs it, is loaded before anything is
 // rendered: a module that cannot be loaded (or not mapped, under a memory limit) costs no
 // render, and the memory check that follows sees what it maps.
@@ -182,7 +228,7 @@ void check_memory(const RenderArgs& a, bool is_model, const std::vector<std::str
 CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     CLI::App* cmd = app.add_subcommand("render", "render a frame or a sequence of a built-in scene or a model file");
     cmd->footer(render_footer);
-    a.scene_option = cmd->add_option("--scene", a.scene, "built-in scene (default basic; see `rasterkit scenes`)")
+    a.scene_option = cmd->add_option("--scene", a.scene, "built-in scene (default landscape; see `rasterkit scenes`)")
                          ->type_name("NAME")
                          ->group("Input");
     cmd->add_option("--frame", a.frame, "named frame of the scene (default: its first)")
@@ -193,13 +239,26 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                              ->group("Input");
     model->excludes(a.scene_option);
     cmd->add_flag("--stage", a.stage, "models: add a ground plane, a sun and its shadows")->group("Input");
+    cmd->add_flag("--double-sided", a.double_sided,
+                  "models: light both sides of every material (no back-face culling), for files that need it")
+        ->group("Input");
+    cmd->add_option("--smooth-normals", a.smooth_normals,
+                    "models: smooth vertex normals for meshes without any (default: flat, as glTF\n"
+                    "requires); edges sharper than ANGLE degrees stay sharp (default 60)")
+        ->type_name("[ANGLE]")
+        ->expected(0, 1)
+        ->default_str("60")
+        ->check(CLI::Range(0.0f, 180.0f))
+        ->group("Input");
     cmd->add_option("--up-axis", a.up_axis, "models: the file's up axis, y (glTF) or z (OBJ/CAD files; turned to +Y)")
         ->type_name("y|z")
         ->check(CLI::IsMember({"y", "z"}))
         ->group("Input");
     cmd->add_option("--background", a.background,
-                    "models: clear colour R,G,B[,A] (linear 0..1) or none (transparent: PNG RGBA,\n"
-                    "EXR alpha = coverage)")
+                    "models: background R,G,B[,A] (0..1, display-referred: laid under the frame\n"
+                    "after the tone curve, so 1,1,1 is white, 255; EXR gets the same values,\n"
+                    "linear, under the unmapped frame) or none (transparent: PNG RGBA, EXR alpha\n"
+                    "= coverage)")
         ->type_name("RGB[A]|none")
         ->group("Output");
     a.camera.add_to(*cmd);
@@ -246,7 +305,7 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->type_name("FPS")
         ->group("Sequence");
     cmd->add_flag("--skip-existing", a.skip_existing,
-                  "sequences: a frame whose outputs all exist is not rendered again")
+                  "sequences: a frame whose files all exist (AOV files included) is not rendered again")
         ->group("Sequence");
     cmd->add_option("--turntable-speed", a.turntable_speed,
                     "models: degrees per second the camera turns in a sequence (default 30; 0 when a camera is given)")
@@ -289,6 +348,7 @@ void run_render(const RenderArgs& a) {
     output.exr.compression = a.exr_compression.empty() ? "zip" : a.exr_compression;
     output.exr.date_time = source_date_epoch_time();
     output.straight_alpha = !a.background.empty() && parse_background(a.background).a < 1.0f;
+    if (!a.background.empty() && parse_background(a.background).a > 0.0f) output.background = parse_background(a.background);
 
     int width = default_height, height = default_height;
     if (!a.size.empty()) std::tie(width, height) = parse_size(a.size);
@@ -321,13 +381,12 @@ void run_render(const RenderArgs& a) {
     environment.reset();  // decoded and prefiltered: the file's bytes are not needed any more
 
     ProgressBar progress(int(frames.size()));
+    std::optional<std::vector<std::string>> aov_suffixes;  // learnt from the first frame written
+    std::set<std::string> warned;                          // each frame warning once per run
     for (std::size_t k = 0; k < frames.size(); ++k) {
         const int n = frames[k];
         const std::vector<std::string> paths = paths_of(n);
-        if (a.skip_existing && std::all_of(paths.begin(), paths.end(), [](const std::string& p) {
-                std::error_code ec;
-                return std::filesystem::exists(p, ec);
-            })) {
+        if (a.skip_existing && frame_complete(paths, aovs, aov_suffixes)) {
             progress.update(int(k) + 1, paths.front() + " (exists, skipped)");
             continue;
         }
@@ -335,11 +394,15 @@ void run_render(const RenderArgs& a) {
         const double time = a.frames.empty() ? a.time : n / a.fps;
         StepTimes times;
         times.load_ms = k == 0 ? source.load_ms : 0.0;
+        times.environment_ms = k == 0 ? source.environment_ms : 0.0;
         auto start = std::chrono::steady_clock::now();
         const RenderedFrame frame = render_at(source, time);
         times.render_ms = elapsed_ms(start);
+        for (const std::string& w : frame.warnings)
+            if (warned.insert(w).second) std::cerr << "rasterkit: warning: " << detail::one_line(w, 2000) << "\n";
         start = std::chrono::steady_clock::now();
-        write_frame(frame, paths, aovs, a.half, output);
+        const std::vector<std::string> written = write_frame(frame, paths, aovs, a.half, output);
+        if (!aov_suffixes) aov_suffixes = aov_suffixes_of(paths, written);
         times.write_ms = elapsed_ms(start);
         if (a.stats) {
             std::string title = paths.front() + " (" + std::to_string(width) + "x" + std::to_string(height);

@@ -39,6 +39,14 @@ expect_file "$SCRATCH/readme/default.exr" "render (default scene)"
 check "default.png is 512x512 (got $(png_size "$SCRATCH/readme/default.png"))" \
   test "$(png_size "$SCRATCH/readme/default.png")" = 512x512
 check "only the two files are written" test "$(ls -A "$SCRATCH/readme" | wc -l)" -eq 2
+# The default is the landscape's final frame.
+run render --size 64x64 --out "$SCRATCH/readme/default64.png"
+run render --scene landscape --frame final --size 64x64 --out "$SCRATCH/readme/final64.png"
+check "render without --scene is --scene landscape --frame final" \
+  cmp -s "$SCRATCH/readme/default64.png" "$SCRATCH/readme/final64.png"
+run render --scene basic --size 64x64 --out "$SCRATCH/readme/basic64.png"
+check "the basic scene stays a named one, and differs from the default" \
+  files_differ "$SCRATCH/readme/basic64.png" "$SCRATCH/readme/default64.png"
 
 # ---- render a model: stage, every AOV, PNG and EXR, stats -------------------------------------
 mkdir -p "$SCRATCH/model"
@@ -46,8 +54,8 @@ run render --model "$MODELS/hierarchy.gltf" --stage --size 96x64 --aov all \
   --out "$SCRATCH/model/quad.png" --out "$SCRATCH/model/quad.exr" --stats
 expect_status 0 "render --model --stage --aov all"
 check "--stats goes to stderr, stdout stays empty" test -z "$out"
-for text in "pass" "triangles" "clipped" "culled" "rasterized" "fragments" "depth-rej" "written" \
-            "shadow map" "colour" "total" "time: load"; do
+for text in "pass" "triangles" "dropped" "clipped" "culled" "rasterized" "spp" "shaded px" "depth-rej" "written" \
+            "shadow map" "colour" "total" "env prefilter" "time: load"; do
   expect_stderr_has "$text" "--stats"
 done
 # A built-in scene reports its passes one by one too.
