@@ -1,4 +1,4 @@
-// A scope in which draws take the reference lane instantiation (one fragment per call) or the
+// A scope in which draws take the reference lane instantiation (one 2×2 quad per call) or the
 // wide one: sets set_reference_lanes (pipeline/fragment_stage.h) for the lifetime of the object
 // and restores the value it had before. The flag is read when a draw is recorded.
 #pragma once

@@ -29,9 +29,9 @@
 //     static constexpr bool multisample = true;   // it may draw into multisample framebuffers
 //         // (default false: such a draw throws std::logic_error)
 //
-// Lane-generic shaders (the SIMD fragment paths, docs/performance.md; the two forms above stay
-// supported unchanged, so shaders written before keep working through the one-fragment path):
-//     template <class L>  // L = float: one fragment, the readable reference; L = rk::Pack: 8 lanes
+// Lane-generic shaders, the form every draw runs (docs/shaders.md; the two forms above are run
+// through adapters onto it, pipeline/shader_adapters.h):
+//     template <class L>  // L = rk::Quad: one 2×2 quad, the readable reference; L = rk::Pack: 8 lanes
 //     void operator()(const Lanes<V, L>& in, LaneOut<L>& out) const;
 // Their varyings are a class template instantiated on float,
 //     template <class L> struct ColorVaryingsOf { Vec3<L> color; };
@@ -40,11 +40,11 @@
 // Lanes<V, L> also has frag_coord as Vec4<L> and front_facing; LaneOut<L> has color0, color1,
 // extra_color[i] as Vec4<L>, depth as L and discard(Mask<L>). Porting a per-fragment shader is
 // mechanical: float → L, glm::vec3 → Vec3<L> (dot, normalize, max, min, mix, clamp and the
-// samplers exist for both; for L = float they are glm's own), a branch on a per-fragment value
+// samplers exist for both, raster/lane_vector.h, raster/lane_texture.h), a branch on a per-fragment value
 // → select(mask, a, b). Both instantiations do the same IEEE operations in the same order (no
-// contraction), so they agree bit for bit (tests/test_lane_paths.cpp). The wide one runs the
-// shader on all eight lanes of two block rows, also on lanes that are not covered (their results
-// are dropped), so a lane shader must not have side effects.
+// contraction), so they agree bit for bit (tests/test_lane_paths.cpp). Both run the shader on
+// whole quads, also on lanes that are not covered (helpers: their results are dropped, and they
+// make dFdx/dFdy exist), so a lane shader must not have side effects.
 #pragma once
 
 #include "raster/clip.h"

@@ -20,7 +20,7 @@ struct DepthState {
     bool write = true;               // glDepthMask
 };
 
-// One comparison for one fragment (L = float, the reference) and for eight lanes at once
+// One comparison for one fragment (L = float), for a 2×2 quad (L = Quad) and for eight lanes at once
 // (L = Pack, raster/pack.h: each operator is the float comparison per lane, NaN included).
 template <class L>
 [[gnu::always_inline]] inline Mask<L> depth_compare(CompareFunc f, L incoming, L stored) {

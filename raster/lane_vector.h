@@ -1,9 +1,9 @@
 // Vectors of lanes: Vec2<L>, Vec3<L>, Vec4<L> for the lane-generic shaders and samplers.
 //
-// For L = float they *are* glm::vec2/vec3/vec4, so the reference instantiation of a ported
-// shader runs exactly the glm code it was written in. For L = Pack they are small structs with
+// For L = float they *are* glm::vec2/vec3/vec4 (scalar helper code written once over L). For the
+// lane types (Quad, the reference, and Pack) they are small structs with
 // the same operations in the same order as glm 0.9.9 evaluates them (its scalar code path, no
-// intrinsics), so the two instantiations agree bit for bit:
+// intrinsics), so lane code and glm code agree bit for bit:
 //   dot(a, b)      = (a.x·b.x + a.y·b.y) + a.z·b.z           (glm: tmp = a·b; tmp.x + tmp.y + tmp.z)
 //   length(a)      = sqrt(dot(a, a))
 //   normalize(a)   = a · (1 / sqrt(dot(a, a)))               (glm: v · inversesqrt(dot(v, v)))

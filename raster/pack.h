@@ -13,8 +13,8 @@
 //   floor(a)                                  std::floor
 // Denormals are not flushed (the project never sets FTZ/DAZ), so they survive as in float.
 //
-// The lane-generic code is written once for L = float (one fragment: the readable reference)
-// and L = Pack; the functions below exist for both, with Mask<float> = bool.
+// The lane-generic code is written once for a lane type L: Quad (raster/scalar_lanes.h, one 2×2
+// quad: the readable reference) and Pack; scalar helper code also uses L = float (Mask<float> = bool).
 #pragma once
 
 #include <algorithm>
