@@ -1,16 +1,17 @@
-# scenes/: built-in scenes, and model input (scenes/model_input/: glTF and OBJ to rk::Model).
+# scenes/: built-in scenes; scenes/model/: the model subsystem (scenes/model/input/: glTF and OBJ to rk::Model).
 file(GLOB SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/model_input/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/model/input/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/landscape/*.cpp)
 add_library(rasterkit_scenes STATIC ${SCENES_SOURCES})
 add_subdirectory(image_files)
 target_link_libraries(rasterkit_scenes PUBLIC rasterkit_pipeline glm::glm PRIVATE rasterkit_image_files)
 
-# Model input: tinygltf parses a glTF file once (header-only: scenes/model_input/gltf_parse.cpp
+# Model input: tinygltf parses a glTF file once (header-only: scenes/model/input/gltf_parse.cpp
 # compiles its implementation with the switches below; the TinyGLTF package's prebuilt library is
 # not linked, so that only this configuration exists; its JSON is nlohmann::json). Our code checks
-# and converts the result (scenes/model_input/gltf_*.cpp). OBJ is read by tinyobjloader, whose
-# implementation is compiled from its header likewise (scenes/model_input/obj_parse.cpp): its
+# and converts the result (scenes/model/input/gltf_*.cpp). OBJ is read by tinyobjloader, whose
+# implementation is compiled from its header likewise (scenes/model/input/obj_parse.cpp): its
 # shared library is not linked, so a run that reads no OBJ does not load it.
 find_package(TinyGLTF CONFIG REQUIRED)  # for its header: TinyGLTF::TinyGLTF is not linked
 get_target_property(TINYGLTF_INCLUDE_DIR TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
@@ -23,6 +24,6 @@ target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json)
 # Sanitizer and fuzz builds leave tinyobjloader's own code uninstrumented, as its prebuilt
 # library was: the checks under test are ours (obj_loader.cpp, instrumented as everything else).
 if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model_input/obj_parse.cpp PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model/input/obj_parse.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize=all)
 endif()

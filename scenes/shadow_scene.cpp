@@ -63,7 +63,7 @@ namespace {
 // ---- Shaders of the camera pass -----------------------------------------------------------------
 
 // Every object receives shadows: the camera pass draws them all with these (the model files'
-// surfaces have their own shaders, scenes/model_shaders.h).
+// surfaces have their own shaders, scenes/model/model_shaders.h).
 // World position, normal and shadow-map coordinate (pipeline/world_position_shader.h).
 using ReceiverVaryings = ShadowReceiverVaryings;
 using ReceiverVertexShader = ShadowReceiverVertexShader<MeshVertex>;

@@ -9,8 +9,8 @@
 #include "tools/bench/textured_terrain_workload.h"
 #include "tools/bench/workload_shaders.h"
 #include "pipeline/render_pass.h"
-#include "scenes/model.h"
-#include "scenes/model_scene.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_scene.h"
 #include "scenes/scene.h"
 
 #include <doctest/doctest.h>

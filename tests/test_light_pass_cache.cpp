@@ -3,7 +3,7 @@
 //   - a model turntable reuses its shadow map from the second frame on, says so in its pass
 //     report, and every frame is bit-identical to the same frame rendered without reuse.
 #include "pipeline/techniques/light_pass_cache.h"
-#include "scenes/model_renderer.h"
+#include "scenes/model/model_renderer.h"
 
 #include <doctest/doctest.h>
 

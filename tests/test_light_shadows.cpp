@@ -1,12 +1,12 @@
-// Shadows of KHR_lights_punctual point and spot lights on the stage (scenes/model_renderer.*,
+// Shadows of KHR_lights_punctual point and spot lights on the stage (scenes/model/model_renderer.*,
 // pipeline/techniques/cube_shadow.h): a box floating under a light throws a shadow whose outline
 // is the box's silhouette projected from the light, worked out here by similar triangles; a post
 // beside it throws one that crosses from the cube's −Y face into its +X face. The ground's
-// colour is Lambert's base/π·E (scenes/model_shaders.h, GroundShader), so a lit ground pixel has a
+// colour is Lambert's base/π·E (scenes/model/model_shaders.h, GroundShader), so a lit ground pixel has a
 // value known up to the checker's base (0.44 .. 0.5) and a shadowed one, lit by nothing else, is 0.
 #include "pipeline/techniques/cube_shadow.h"
 #include "pipeline/techniques/shadow_bias.h"
-#include "scenes/model_renderer.h"
+#include "scenes/model/model_renderer.h"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,6 @@
-// --double-sided and --smooth-normals (scenes/model_adjustments.h) on small models built here.
-#include "scenes/model_adjustments.h"
-#include "scenes/model_renderer.h"
+// --double-sided and --smooth-normals (scenes/model/model_adjustments.h) on small models built here.
+#include "scenes/model/model_adjustments.h"
+#include "scenes/model/model_renderer.h"
 
 #include <doctest/doctest.h>
 

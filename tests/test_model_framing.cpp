@@ -1,6 +1,6 @@
-// The automatic camera of a model (scenes/model_framing.h): the projected bounding box, all
+// The automatic camera of a model (scenes/model/model_framing.h): the projected bounding box, all
 // eight corners, fits both fields of view with the margin and touches it in one axis.
-#include "scenes/model_framing.h"
+#include "scenes/model/model_framing.h"
 
 #include <doctest/doctest.h>
 

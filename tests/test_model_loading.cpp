@@ -1,6 +1,6 @@
 // Model loading: the glTF and OBJ loaders of scenes/, on the files of tests/data/models/
 // (well-formed, written by tests/data/make_models.py) and tests/data/bad/ (one defect each).
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <doctest/doctest.h>
 

@@ -1,9 +1,9 @@
-// The model renderer (scenes/model_renderer.*): glTF's material rules as frames show them —
+// The model renderer (scenes/model/model_renderer.*): glTF's material rules as frames show them —
 // texture orientation, alpha modes, culling and mirrored instances, flat normals, the AOVs,
 // the stage's shadow — on small models built here, each with a value worked out by hand.
 #include "raster/color.h"
-#include "scenes/model_renderer.h"
-#include "scenes/model_scene.h"
+#include "scenes/model/model_renderer.h"
+#include "scenes/model/model_scene.h"
 
 #include <doctest/doctest.h>
 

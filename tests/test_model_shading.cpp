@@ -1,4 +1,4 @@
-// The model renderer's lit shading (scenes/model_shaders.h) against values worked out by hand:
+// The model renderer's lit shading (scenes/model/model_shaders.h) against values worked out by hand:
 // the white furnace (a white rough dielectric under a uniform environment reflects what it
 // receives), F0 at normal incidence, KHR_lights_punctual's falloff and cone, emissive with
 // KHR_materials_emissive_strength, KHR_texture_transform, TEXCOORD_1, a NEAREST sampler, a
@@ -6,9 +6,9 @@
 #include "pipeline/techniques/pbr/brdf.h"
 #include "pipeline/techniques/pbr/environment.h"
 #include "scenes/image_files/image_output.h"
-#include "scenes/model_environment.h"
-#include "scenes/model_renderer.h"
-#include "scenes/tangent_frames.h"
+#include "scenes/model/model_environment.h"
+#include "scenes/model/model_renderer.h"
+#include "scenes/model/tangent_frames.h"
 
 #include <doctest/doctest.h>
 

@@ -1,11 +1,11 @@
 // OBJ files shaped like third-party ones (tests/data/third_party/, written by
 // tests/data/make_third_party.py): MTL mapped the way established importers map it
-// (scenes/model_input/obj_materials.h), and keyhole faces triangulated into the area they enclose
-// (scenes/model_input/polygon_triangulation.h).
+// (scenes/model/input/obj_materials.h), and keyhole faces triangulated into the area they enclose
+// (scenes/model/input/polygon_triangulation.h).
 #include "pipeline/techniques/pbr/environment.h"
-#include "scenes/model.h"
-#include "scenes/model_input/polygon_triangulation.h"
-#include "scenes/model_renderer.h"
+#include "scenes/model/model.h"
+#include "scenes/model/input/polygon_triangulation.h"
+#include "scenes/model/model_renderer.h"
 
 #include <doctest/doctest.h>
 

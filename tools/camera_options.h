@@ -7,8 +7,8 @@
 #pragma once
 
 #include "pipeline/camera.h"
-#include "scenes/model.h"
-#include "scenes/model_framing.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_framing.h"
 
 #include <CLI/CLI.hpp>
 

@@ -5,7 +5,7 @@
 #include "tools/flag_suggestion.h"
 #include "tools/rasterkit_main.h"
 
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,9 +1,9 @@
 #include "tools/frame_source.h"
 
-#include "scenes/model.h"
-#include "scenes/model_adjustments.h"
-#include "scenes/model_environment.h"
-#include "scenes/model_scene.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_adjustments.h"
+#include "scenes/model/model_environment.h"
+#include "scenes/model/model_scene.h"
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
 #include "tools/frame_output.h"

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "pipeline/techniques/pbr/environment.h"
-#include "scenes/model_environment.h"
+#include "scenes/model/model_environment.h"
 #include "scenes/scene.h"
 #include "tools/commands.h"
 

@@ -1,6 +1,6 @@
 // rasterkit info FILE: what a model contains — meshes, triangles, materials, textures, cameras,
 // lights, bounds, the loader's warnings — and what of it rasterkit uses when rendering it.
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 #include "tools/commands.h"
 
 #include <glm/gtc/constants.hpp>

@@ -1,9 +1,9 @@
 // rasterkit render: one frame or a sequence, of a built-in scene or a model file.
 #include "scenes/image_files/image_output.h"
 #include "scenes/image_files/oiio_module.h"
-#include "scenes/model.h"
-#include "scenes/model_environment.h"
-#include "scenes/model_scene.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_environment.h"
+#include "scenes/model/model_scene.h"
 #include "raster/sample_pattern.h"
 #include "scenes/scene.h"
 #include "tools/cli_errors.h"

@@ -9,7 +9,7 @@ packages=(
   libjpeg62-turbo-dev           # JPEG textures (libjpeg-turbo, linked statically: scenes/image_files/jpeg_codec.h)
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
-  libglu1-mesa-dev              # the GLU tessellator for concave OBJ faces (loaded on first use: scenes/model_input/polygon_triangulation.h)
+  libglu1-mesa-dev              # the GLU tessellator for concave OBJ faces (loaded on first use: scenes/model/input/polygon_triangulation.h)
   clang-14 libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of the fuzz targets (tests/fuzz)
   hyperfine                     # start-up and write timings (docs/robustness.md)
   parallel                      # tools/render-farm.sh (GNU parallel), and its test

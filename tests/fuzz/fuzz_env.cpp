@@ -3,7 +3,7 @@
 // looks). The input is read as an EXR when it starts with OpenEXR's magic number, else as a
 // Radiance HDR. Either it decodes to an image of the declared size with finite, non-negative
 // radiance, or it fails with a one-line std::runtime_error.
-#include "scenes/model_environment.h"
+#include "scenes/model/model_environment.h"
 
 #include <cmath>
 #include <cstdint>

@@ -2,7 +2,7 @@
 // else), through the public entry point that load_model calls, then the finishing checks. A
 // ModelError is the expected answer to a bad file; any other exception, a crash or a sanitizer
 // report is a bug. External URIs resolve against a folder that does not exist.
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <cstdint>
 #include <cstring>

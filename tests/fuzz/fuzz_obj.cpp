@@ -1,7 +1,7 @@
 // Fuzz target: the OBJ loader with its MTL file. The input is "<obj>\0<mtl>": the part after the
 // first NUL byte is written as fuzz.mtl beside the OBJ (which names it with `mtllib fuzz.mtl` in
 // the seeds), so that material parsing and texture lookup are reached too.
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <cstdint>
 #include <cstdio>

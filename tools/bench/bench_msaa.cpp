@@ -1,5 +1,5 @@
 // The MSAA group of `rasterkit bench`: one model frame at 1920×1080 rendered by the model renderer
-// (scenes/model_renderer.h) at 1 and at 4 samples per pixel, so the cost of multisampling is
+// (scenes/model/model_renderer.h) at 1 and at 4 samples per pixel, so the cost of multisampling is
 // measured on the frame it is meant for. The model is made here, not read: 64 UV spheres of
 // 64×32 segments (262 144 triangles) in an 8×8 grid, with many silhouette edges. Its check: the
 // 4-sample frame's mean colour lies within 1 % of the 1-sample frame's (anti-aliasing moves edge
@@ -7,9 +7,9 @@
 #include "tools/bench/bench_msaa.h"
 
 #include "scenes/meshes.h"
-#include "scenes/model.h"
-#include "scenes/model_framing.h"
-#include "scenes/model_renderer.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_framing.h"
+#include "scenes/model/model_renderer.h"
 
 #include <cmath>
 #include <memory>

@@ -1,4 +1,4 @@
-#include "scenes/model_renderer.h"
+#include "scenes/model/model_renderer.h"
 
 #include "pipeline/render_pass.h"
 #include "pipeline/techniques/cube_shadow.h"
@@ -7,7 +7,7 @@
 #include "raster/color.h"
 #include "raster/framebuffer.h"
 #include "raster/multisample_resolve.h"
-#include "scenes/tangent_frames.h"
+#include "scenes/model/tangent_frames.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -54,7 +54,7 @@ glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c
 
 // Indexed as in the file when it has normals; otherwise every triangle gets its own three
 // vertices with the face normal (glTF 2.0 §3.7.2.1: "flat normals"). Tangents are the file's,
-// else generated (scenes/tangent_frames.h) from the texture coordinates the material's normal
+// else generated (scenes/model/tangent_frames.h) from the texture coordinates the material's normal
 // texture reads (`normal_texcoord`, -1 = it has none: tangents stay +X, unused).
 PreparedMesh prepare_mesh(const Mesh& mesh, int normal_texcoord) {
     PreparedMesh out;

@@ -13,9 +13,9 @@
 // OBJ is right-handed and y-up like glTF, with counter-clockwise front faces, so positions and
 // winding are kept. Its texture coordinates start at the bottom-left of the image, glTF's (and
 // rk::Mesh's) at the top-left: v becomes 1 - v.
-#include "scenes/model.h"
-#include "scenes/model_input/obj_materials.h"
-#include "scenes/model_input/polygon_triangulation.h"
+#include "scenes/model/model.h"
+#include "scenes/model/input/obj_materials.h"
+#include "scenes/model/input/polygon_triangulation.h"
 
 #include <tiny_obj_loader.h>
 

@@ -1,13 +1,13 @@
 // A loaded model file as one more Scene: the command line renders it through the same interface
 // as the built-in scenes, with the same per-pass statistics. Its one frame is the model; its one
 // camera is the view it was given (framed automatically, a glTF camera, or look-at flags), which
-// orbits the pivot with time (scenes/model_framing.h). A request's custom look-at camera
+// orbits the pivot with time (scenes/model/model_framing.h). A request's custom look-at camera
 // replaces that view.
 #pragma once
 
-#include "scenes/model.h"
-#include "scenes/model_framing.h"
-#include "scenes/model_renderer.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_framing.h"
+#include "scenes/model/model_renderer.h"
 #include "scenes/scene.h"
 
 #include <glm/glm.hpp>

@@ -1,4 +1,4 @@
-#include "scenes/model_framing.h"
+#include "scenes/model/model_framing.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

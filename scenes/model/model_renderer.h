@@ -1,5 +1,5 @@
-// A model file as a renderable scene: turns an rk::Model (scenes/model.h) into passes and draw
-// calls, once per frame, from any ModelView (scenes/model_framing.h). Used by `rasterkit
+// A model file as a renderable scene: turns an rk::Model (scenes/model/model.h) into passes and draw
+// calls, once per frame, from any ModelView (scenes/model/model_framing.h). Used by `rasterkit
 // render --model` and by the tests, so both render exactly the same thing.
 //
 // Per frame:
@@ -11,14 +11,14 @@
 //                 the colour pass's opaque draws
 //
 // Materials follow glTF 2.0 §3.9 and are shaded with Appendix B's BRDF under the file's
-// KHR_lights_punctual lights and the environment's image light (scenes/model_shaders.h,
+// KHR_lights_punctual lights and the environment's image light (scenes/model/model_shaders.h,
 // docs/model-rendering.md): base = baseColorFactor × baseColorTexture (sRGB decoded, filtered
 // from mipmaps as the file's sampler says) × COLOR_0; alphaMode OPAQUE ignores alpha, MASK discards below
 // alphaCutoff, BLEND blends with straight alpha premultiplied in the shader (after decoding:
 // premultiplying sRGB bytes would be wrong); doubleSided turns culling off, otherwise back
 // faces are culled and mirrored instances (negative determinant) flip the front face to CW.
 // Meshes without normals get flat normals (each triangle its own three vertices); meshes whose
-// material has a normal texture and no TANGENT get generated tangents (scenes/tangent_frames.h).
+// material has a normal texture and no TANGENT get generated tangents (scenes/model/tangent_frames.h).
 #pragma once
 
 #include "pipeline/stats.h"
@@ -26,9 +26,9 @@
 #include "pipeline/techniques/pbr/environment.h"
 #include "pipeline/techniques/pbr/punctual_light.h"
 #include "raster/texture.h"
-#include "scenes/model.h"
-#include "scenes/model_framing.h"
-#include "scenes/model_shaders.h"
+#include "scenes/model/model.h"
+#include "scenes/model/model_framing.h"
+#include "scenes/model/model_shaders.h"
 #include "scenes/scene.h"
 
 #include <glm/glm.hpp>

@@ -4,7 +4,7 @@
 // back faces of one-sided materials (§3.9.5), so both are off unless asked for.
 #pragma once
 
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 namespace rk {
 

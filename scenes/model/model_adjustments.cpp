@@ -1,4 +1,4 @@
-#include "scenes/model_adjustments.h"
+#include "scenes/model/model_adjustments.h"
 
 #include <algorithm>
 #include <cmath>

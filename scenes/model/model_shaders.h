@@ -1,4 +1,4 @@
-// The shaders a model file is drawn with (scenes/model_renderer.*): glTF 2.0's metallic-roughness
+// The shaders a model file is drawn with (scenes/model/model_renderer.*): glTF 2.0's metallic-roughness
 // material (§3.9.2, the BRDF of Appendix B in pipeline/techniques/pbr/brdf.h) lit by the file's
 // KHR_lights_punctual lights, on the stage with their shadow maps, and an environment (image-based
 // lighting, pipeline/techniques/pbr/environment.h) — written either as the shaded colour or as
@@ -35,7 +35,7 @@
 #include "raster/color.h"
 #include "raster/shadow_sampler.h"
 #include "raster/texture.h"
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -119,7 +119,7 @@ struct SurfaceMaterial {
     }
 };
 
-// The shadow map(s) of one light that casts shadows on the stage (scenes/model_renderer.h says
+// The shadow map(s) of one light that casts shadows on the stage (scenes/model/model_renderer.h says
 // which do): one orthographic map for a directional light, one perspective map for a spot light,
 // six perspective faces for a point light (pipeline/techniques/cube_shadow.h).
 struct LightShadow {

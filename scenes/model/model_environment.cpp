@@ -1,8 +1,8 @@
-#include "scenes/model_environment.h"
+#include "scenes/model/model_environment.h"
 
 #include "scenes/image_files/declared_size.h"
 #include "scenes/image_files/input_file.h"
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <optional>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 // for the conversion to decode (it decodes only the images it uses), and a net that turns
 // tinygltf's multi-line messages and its exceptions into one line each.
 #define TINYGLTF_IMPLEMENTATION  // once, here; TINYGLTF_NO_STB_IMAGE(_WRITE) come from scenes/CMakeLists.txt
-#include "scenes/model_input/gltf_document.h"
+#include "scenes/model/input/gltf_document.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // The parsed and checked glTF file as an rk::Model: base colour materials and their textures
 // (glTF 2.0 §3.8, §3.9), triangle primitives (§3.7.2), and the node hierarchy walked from the
 // scene's roots (§3.5), which places the instances, cameras (§3.10) and KHR_lights_punctual lights.
-#include "scenes/model_input/gltf_document.h"
+#include "scenes/model/input/gltf_document.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "pipeline/camera.h"
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <glm/glm.hpp>
 

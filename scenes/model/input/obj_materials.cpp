@@ -1,5 +1,5 @@
 // MTL → Material (see obj_materials.h for the mapping and where it comes from).
-#include "scenes/model_input/obj_materials.h"
+#include "scenes/model/input/obj_materials.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // load_model: the file checks every format shares, dispatch on the extension, and the
 // finishing steps (bounds, the no-triangles check). Images are decoded by scenes/image_files.
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include "scenes/image_files/input_file.h"
 #include "scenes/image_files/texture_decoding.h"

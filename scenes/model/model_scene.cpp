@@ -1,4 +1,4 @@
-#include "scenes/model_scene.h"
+#include "scenes/model/model_scene.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -13,7 +13,7 @@
 //        which is not used (a warning says so).
 #pragma once
 
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <tiny_obj_loader.h>
 

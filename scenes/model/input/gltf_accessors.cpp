@@ -1,6 +1,6 @@
 // Accessors: typed views of buffer bytes (glTF 2.0 §3.6.2). Every range is checked against its
 // buffer view before a byte is read, with arithmetic that no count or stride can overflow.
-#include "scenes/model_input/gltf_document.h"
+#include "scenes/model/input/gltf_document.h"
 
 #include <algorithm>
 #include <cmath>

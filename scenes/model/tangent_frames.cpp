@@ -1,4 +1,4 @@
-#include "scenes/tangent_frames.h"
+#include "scenes/model/tangent_frames.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // points into the array it names (§3.3), nor most ranges. After this check the conversion reads
 // the tinygltf::Model without further tests. What tinygltf does with a member of the wrong JSON
 // type that glTF marks optional is to ignore it (the default applies); docs/command-line.md says so.
-#include "scenes/model_input/gltf_document.h"
+#include "scenes/model/input/gltf_document.h"
 
 #include <cmath>
 #include <cstdio>

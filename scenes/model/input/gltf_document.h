@@ -12,7 +12,7 @@
 // one line in Model::warnings.
 #pragma once
 
-#include "scenes/model.h"
+#include "scenes/model/model.h"
 
 #include <tiny_gltf.h>
 

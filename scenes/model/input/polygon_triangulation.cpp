@@ -1,6 +1,6 @@
 // Polygon faces into triangles (see polygon_triangulation.h): a fan for convex faces, the GLU
 // tessellator (loaded on first use) for the rest.
-#include "scenes/model_input/polygon_triangulation.h"
+#include "scenes/model/input/polygon_triangulation.h"
 
 #include <GL/glu.h>
 #include <dlfcn.h>
