@@ -2,7 +2,7 @@
 //
 // Rows are stored bottom row first, as OpenGL stores them (window y = 0 is the lowest row;
 // texture t = 0 is the first row). Image files are written top row first, so the flip happens
-// once, at output (scenes/image_files/image_output.*). Because colour attachments are plain images, a
+// once, at output (tools/output/image_output.*). Because colour attachments are plain images, a
 // pass can render into an image that a later pass samples as a texture.
 #pragma once
 

@@ -19,7 +19,7 @@ foreach(src ${TEST_SOURCES})
   # OpenImageIO directly: the tests read back the EXRs the module writes. The command line's
   # library (tools/) only where a test calls it (below), so a tree that builds a few tests
   # alone (the TSan one) does not compile it.
-  target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_image_files rasterkit_oracle doctest::doctest
+  target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_image_files rasterkit_output rasterkit_oracle doctest::doctest
                         OpenImageIO::OpenImageIO)
   target_include_directories(${name} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   add_dependencies(${name} rasterkit_oiio)

@@ -3,10 +3,12 @@
 // read-only files); texture decoding; sizes are bounded.
 #include "raster/framebuffer.h"
 #include "scenes/image_files/declared_size.h"
-#include "scenes/image_files/image_output.h"
+#include "scenes/image_files/file_extension.h"
+#include "tools/output/image_output.h"
+#include "scenes/image_files/float_image_reading.h"
 #include "scenes/image_files/png_codec.h"
 #include "scenes/image_files/texture_decoding.h"
-#include "scenes/image_files/whole_files.h"
+#include "tools/output/whole_files.h"
 
 #include <doctest/doctest.h>
 #include <OpenImageIO/imageio.h>
@@ -77,8 +79,8 @@ Image2D<glm::vec4> gradient(int w, int h) {
 
 TEST_CASE("PNG: sRGB-encoded (checked against the formula in double), top row first") {
     Image2D<glm::vec4> img(3, 2, glm::vec4(0));
-    img.at(0, 0) = glm::vec4(1, 0, 0, 1);                 // bottom-left in GL order
-    img.at(2, 1) = glm::vec4(0.5f, 0.002f, 0.2f, 1);      // top-right; 0.002 is on the linear segment
+    img.at(0, 0) = glm::vec4(1, 0, 0, 1);             // bottom-left in GL order
+    img.at(2, 1) = glm::vec4(0.5f, 0.002f, 0.2f, 1);  // top-right; 0.002 is on the linear segment
     const fs::path p = fresh_dir("order") / "order.png";
     write_png(p.string(), img);
     OIIO::ImageSpec spec;
@@ -87,10 +89,12 @@ TEST_CASE("PNG: sRGB-encoded (checked against the formula in double), top row fi
     CHECK(spec.height == 2);
     CHECK(spec.nchannels == 3);
     // File row 0 is the top row: pixel (2, 0) of the file is GL's (2, 1).
-    const auto at = [&](int x, int y, int c) { return int(std::lround(px[std::size_t((y * 3 + x) * 3 + c)] * 255.0f)); };
-    CHECK(at(2, 0, 0) == srgb8_reference(0.5));  // 188
+    const auto at = [&](int x, int y, int c) {
+        return int(std::lround(px[std::size_t((y * 3 + x) * 3 + c)] * 255.0f));
+    };
+    CHECK(at(2, 0, 0) == srgb8_reference(0.5));    // 188
     CHECK(at(2, 0, 1) == srgb8_reference(0.002));  // 7
-    CHECK(at(2, 0, 2) == srgb8_reference(0.2));  // 124
+    CHECK(at(2, 0, 2) == srgb8_reference(0.2));    // 124
     CHECK(at(0, 1, 0) == 255);
     CHECK(at(0, 0, 0) == 0);
 }
@@ -208,7 +212,8 @@ TEST_CASE("JPEG: decoded by libjpeg-turbo exactly as OpenImageIO decodes it; tru
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
                 for (int k = 0; k < c.channels; ++k)
-                    px[(std::size_t(y) * w + x) * c.channels + k] = std::uint8_t((x * 7 + y * 11 + k * 50 + x * y) % 256);
+                    px[(std::size_t(y) * w + x) * c.channels + k] =
+                        std::uint8_t((x * 7 + y * 11 + k * 50 + x * y) % 256);
         const fs::path p = dir / c.name;
         {
             auto out = OIIO::ImageOutput::create(p.string());
@@ -279,7 +284,8 @@ TEST_CASE("a header declaring more pixels than its file can hold is refused befo
         DecodedImage d;
         std::string error;
         CHECK_FALSE(decode_image_rgba8(bytes, d, error));
-        CHECK(error == "cannot decode the image: Corrupt PNG (a chunk declares 1912605973 bytes, more than the file holds)");
+        CHECK(error ==
+              "cannot decode the image: Corrupt PNG (a chunk declares 1912605973 bytes, more than the file holds)");
     }
     // The bounds are the formats' best compression, so real files pass with room: a flat grey
     // 2048² PNG (stb's encoder, level 5, filter Sub) and the corpus's small images decode.
@@ -292,7 +298,8 @@ TEST_CASE("a header declaring more pixels than its file can hold is refused befo
     std::string error;
     CHECK(decode_image_rgba8(flat, d, error));
     CHECK(d.width == 2048);
-    for (const char* name : {"check.bmp", "check.gif", "checker.png", "grad.jpg", "gray.png", "rgb16.png", "rgba.png"}) {
+    for (const char* name :
+         {"check.bmp", "check.gif", "checker.png", "grad.jpg", "gray.png", "rgb16.png", "rgba.png"}) {
         CAPTURE(name);
         CHECK(decode_image_rgba8(read(name), d, error));
     }
@@ -339,8 +346,8 @@ TEST_CASE("without the OpenImageIO module EXR is a one-line error naming the fil
     // child, so the check runs in a child process with the variable pointing nowhere.
     const fs::path dir = fresh_dir("no_module");
     const std::string exe = fs::read_symlink("/proc/self/exe").string();
-    const std::string cmd = "RASTERKIT_OIIO_MODULE=/nonexistent/rk.so '" + exe +
-                            "' -tc='*module*child*' > '" + (dir / "log").string() + "' 2>&1";
+    const std::string cmd = "RASTERKIT_OIIO_MODULE=/nonexistent/rk.so '" + exe + "' -tc='*module*child*' > '" +
+                            (dir / "log").string() + "' 2>&1";
     if (std::getenv("RK_TEST_CHILD") == nullptr) {
         CHECK(std::system(("RK_TEST_CHILD=1 " + cmd).c_str()) == 0);
         CHECK(read_text(dir / "log").find("SUCCESS") != std::string::npos);
@@ -364,8 +371,8 @@ TEST_CASE("a failed write throws, names the user's path, and leaves nothing behi
     CHECK_THROWS_WITH_AS(write_png((dir / "no-such-folder" / "x.png").string(), img),
                          doctest::Contains("no-such-folder/x.png: cannot write: folder"), std::runtime_error);
     fs::create_directories(dir / "a-folder.png");
-    CHECK_THROWS_WITH_AS(write_png((dir / "a-folder.png").string(), img), doctest::Contains("a-folder.png: cannot write: it is a folder"),
-                         std::runtime_error);
+    CHECK_THROWS_WITH_AS(write_png((dir / "a-folder.png").string(), img),
+                         doctest::Contains("a-folder.png: cannot write: it is a folder"), std::runtime_error);
     CHECK(listing(dir) == std::vector<std::string>{"a-folder.png"});
 }
 
@@ -394,8 +401,8 @@ TEST_CASE("an injected failing disk: the error names the path and the errno text
     }
     // A write(2) that stores nothing is a full disk too, not an endless loop.
     set_write_function_for_testing([](int, const void*, std::size_t) -> long { return 0; });
-    CHECK_THROWS_WITH_AS(write_whole_file((dir / "g.png").string(), bytes), doctest::Contains("No space left on device"),
-                         std::runtime_error);
+    CHECK_THROWS_WITH_AS(write_whole_file((dir / "g.png").string(), bytes),
+                         doctest::Contains("No space left on device"), std::runtime_error);
     set_write_function_for_testing(nullptr);
     CHECK(listing(dir).empty());
 }
@@ -447,7 +454,8 @@ TEST_CASE("a read-only file is refused (even for root), and the mode of a replac
     write_whole_file((dir / "rw.png").string(), {1});
     fs::permissions(dir / "rw.png", fs::perms::owner_read | fs::perms::owner_write);
     write_whole_file((dir / "rw.png").string(), {1, 2});
-    CHECK((fs::status(dir / "rw.png").permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write));
+    CHECK((fs::status(dir / "rw.png").permissions() & fs::perms::all) ==
+          (fs::perms::owner_read | fs::perms::owner_write));
 }
 
 TEST_CASE("image sizes are bounded by 16384 with a clear error") {
@@ -470,9 +478,9 @@ TEST_CASE("declared size: the HDR and EXR bounds hold for the best-compressed re
         ExrOptions options;
         options.compression = compression;
         const std::vector<std::uint8_t> exr = encode_exr("flat.exr", &flat, {}, true, options);
-        MESSAGE("a flat 2048x1024 half EXR (" << std::string(compression) << ") takes " << exr.size() << " bytes: "
-                                               << 2048.0 * 1024.0 / double(exr.size())
-                                               << " pixels per byte (the bound allows 33024)");
+        MESSAGE("a flat 2048x1024 half EXR (" << std::string(compression) << ") takes " << exr.size()
+                                              << " bytes: " << 2048.0 * 1024.0 / double(exr.size())
+                                              << " pixels per byte (the bound allows 33024)");
         CHECK(2048u * 1024u <= max_encodable_pixels(EncodedFormat::exr, exr.size()));
         ImageHeader header;
         std::string error;
@@ -497,6 +505,12 @@ TEST_CASE("EXR header: an attribute larger than the file is refused before OpenE
     CHECK(error == "its header attribute 'Exif:Imompression' declares 1677983744 bytes, more than the file holds");
     Image2D<glm::vec4> image;
     CHECK_FALSE(read_float_image("bomb.exr", bomb, image, error));
+    CHECK(error == "its header attribute 'Exif:Imompression' declares 1677983744 bytes, more than the file holds");
+    // The same file as a model's texture (a map_Kd or a glTF image file) is refused the same way.
+    const std::string texture = std::string(RASTERKIT_BINARY_DIR) + "/tests/bomb_texture.exr";
+    std::ofstream(texture, std::ios::binary).write(reinterpret_cast<const char*>(bomb.data()), std::streamsize(bomb.size()));
+    DecodedImage decoded;
+    CHECK_FALSE(read_image_file_rgba8(texture, decoded, error));
     CHECK(error == "its header attribute 'Exif:Imompression' declares 1677983744 bytes, more than the file holds");
     // A whole file's header passes, and one cut inside its header is "truncated".
     const Image2D<glm::vec4> flat(16, 8, glm::vec4(0.25f));

@@ -5,7 +5,7 @@
 // normal texture with generated tangents.
 #include "pipeline/techniques/pbr/brdf.h"
 #include "pipeline/techniques/pbr/environment.h"
-#include "scenes/image_files/image_output.h"
+#include "tools/output/image_output.h"
 #include "scenes/model/model_environment.h"
 #include "scenes/model/model_renderer.h"
 #include "scenes/model/tangent_frames.h"

@@ -1,6 +1,7 @@
 # tools/: the rasterkit command line. Everything but main() is a library, so that the tests and
 # the argument-parser fuzz target (tests/fuzz) use the same code the executable runs.
 add_subdirectory(bench)
+add_subdirectory(output)
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rasterkit_cli STATIC ${TOOL_SOURCES} ${BENCH_COMMAND_SOURCES})
@@ -12,7 +13,7 @@ list(TRANSFORM CLI11_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(TRANSFORM CLI11_SOURCES APPEND .cpp)
 set_source_files_properties(${CLI11_SOURCES} PROPERTIES UNITY_GROUP cli11)
 set_target_properties(rasterkit_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files rasterkit_bench CLI11::CLI11)
+target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files rasterkit_output rasterkit_bench CLI11::CLI11)
 
 add_executable(rasterkit main.cpp)
 target_link_libraries(rasterkit PRIVATE rasterkit_cli)

@@ -1,6 +1,6 @@
 #include "tools/command_line.h"
 
-#include "scenes/image_files/whole_files.h"
+#include "tools/output/whole_files.h"
 #include "tools/cli_errors.h"
 #include "tools/flag_suggestion.h"
 #include "tools/rasterkit_main.h"

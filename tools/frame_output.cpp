@@ -1,8 +1,9 @@
 #include "tools/frame_output.h"
 
 #include "raster/color.h"
-#include "scenes/image_files/image_output.h"
-#include "scenes/image_files/whole_files.h"
+#include "scenes/image_files/file_extension.h"
+#include "tools/output/image_output.h"
+#include "tools/output/whole_files.h"
 #include "tools/cli_errors.h"
 
 #include <algorithm>

@@ -5,12 +5,12 @@
 //
 // Nothing half-written: every file of a frame is encoded in memory, written to a temporary in its
 // destination folder with every write checked, and only when all of them succeeded are they
-// renamed into place, once (scenes/image_files/whole_files.h). A failure removes the
+// renamed into place, once (tools/output/whole_files.h). A failure removes the
 // temporaries, so a failed frame leaves no file at all.
 #pragma once
 
 #include "pipeline/techniques/pbr/tone_mapping.h"
-#include "scenes/image_files/image_output.h"
+#include "tools/output/image_output.h"
 #include "scenes/scene.h"
 
 #include <optional>

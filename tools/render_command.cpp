@@ -1,5 +1,6 @@
 // rasterkit render: one frame or a sequence, of a built-in scene or a model file.
-#include "scenes/image_files/image_output.h"
+#include "tools/output/image_output.h"
+#include "scenes/image_files/file_extension.h"
 #include "scenes/image_files/oiio_module.h"
 #include "scenes/model/model.h"
 #include "scenes/model/model_environment.h"

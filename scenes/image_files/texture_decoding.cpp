@@ -1,5 +1,6 @@
 #include "scenes/image_files/texture_decoding.h"
 
+#include "scenes/image_files/float_image_reading.h"
 #include "scenes/image_files/input_file.h"
 #include "scenes/image_files/jpeg_codec.h"
 #include "scenes/image_files/oiio_module.h"
@@ -26,6 +27,12 @@ unsigned char* allocate_rgba8(void* context, int width, int height) {
 
 bool decode_with_module(std::span<const std::uint8_t> encoded, const std::string& name, DecodedImage& out,
                         std::string& error) {
+    // An EXR texture gets the header walk an environment gets (float_image_reading.h) before
+    // OpenEXR allocates what its header declares.
+    if (const std::optional<std::string> problem = exr_header_problem(encoded)) {
+        error = *problem;
+        return false;
+    }
     try {
         const RkOiioModule& oiio = oiio_module(name, "decoding this image");
         RkPixelSink sink{&out, allocate_rgba8};

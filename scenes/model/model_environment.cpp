@@ -1,6 +1,7 @@
 #include "scenes/model/model_environment.h"
 
 #include "scenes/image_files/declared_size.h"
+#include "scenes/image_files/file_extension.h"
 #include "scenes/image_files/input_file.h"
 #include "scenes/model/model.h"
 

@@ -6,7 +6,7 @@
 
 #include "pipeline/techniques/pbr/environment.h"
 #include "raster/image.h"
-#include "scenes/image_files/image_output.h"
+#include "scenes/image_files/float_image_reading.h"
 
 #include <glm/glm.hpp>
 

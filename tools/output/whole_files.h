@@ -48,7 +48,7 @@ private:
         std::string path;         // as the user gave it (for messages)
         std::string destination;  // after following symbolic links
         std::string temporary;
-        int slot;                 // in the interrupt registry, or -1
+        int slot;  // in the interrupt registry, or -1
     };
     std::vector<Staged> files_;
 };

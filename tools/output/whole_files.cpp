@@ -1,4 +1,4 @@
-#include "scenes/image_files/whole_files.h"
+#include "tools/output/whole_files.h"
 
 #include <atomic>
 #include <cerrno>
@@ -156,8 +156,9 @@ std::string checked_destination(const std::string& path) {
     if (status.type() != fs::file_type::not_found) {
         if (status.type() != fs::file_type::regular) throw cannot_write(path, "it is not a regular file");
         // access() grants root everything; a file without any write bit was protected on purpose.
-        const bool no_write_bit = (status.permissions() & (fs::perms::owner_write | fs::perms::group_write |
-                                                           fs::perms::others_write)) == fs::perms::none;
+        const bool no_write_bit =
+            (status.permissions() & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) ==
+            fs::perms::none;
         if (no_write_bit || ::access(p.c_str(), W_OK) != 0)
             throw cannot_write(path, "the file is read-only (no write permission)");
     }

@@ -52,26 +52,9 @@ std::vector<std::uint8_t> encode_exr(const std::string& path, const Image2D<glm:
 // through the OpenImageIO module. Throws std::runtime_error naming `path`.
 std::vector<std::uint8_t> encode_plain_image(const std::string& path, const Image2D<glm::vec4>& color);
 
-// A float image file (an environment: .hdr, .exr, anything OpenImageIO reads) decoded through
-// the module into linear RGBA, rows bottom first. False with a one-line reason (also for
-// values that are not finite).
-bool read_float_image(const std::string& path, std::span<const std::uint8_t> encoded, Image2D<glm::vec4>& out,
-                      std::string& error);
-
-// What such a file's header declares, read without decoding its pixels (so that its size can be
-// checked first). False with a one-line reason.
-struct ImageHeader {
-    int width = 0, height = 0, channels = 0;
-};
-bool read_float_image_header(const std::string& path, std::span<const std::uint8_t> encoded, ImageHeader& out,
-                             std::string& error);
-
 void write_png(const std::string& path, const Image2D<glm::vec4>& color);
 void write_png_gray(const std::string& path, const Image2D<float>& channel, float lo = 0.0f, float hi = 1.0f);
 void write_exr(const std::string& path, const Image2D<glm::vec4>* color, std::span<const ExrChannel> extra = {},
                bool half = false);
-
-// True if `path` ends in `ext` (".png", ".exr"; case-insensitive).
-bool has_extension(const std::string& path, const std::string& ext);
 
 }  // namespace rk
