@@ -52,6 +52,18 @@ if(TARGET test_cli_depth_oracle)
   add_dependencies(test_cli_depth_oracle rasterkit)
 endif()
 
+# The figures test runs the real executable (`rasterkit figures`: every figure of docs/figures,
+# about 18 s wall and 4.5 s CPU in Release on 2 busy cores) and compares with docs/figures. Only
+# in the Release tree: the figures were made by a Release build, and the sanitizer trees (another
+# compiler, many times slower) would pay most of a minute for a check of the docs, not of memory.
+if(TARGET test_figures)
+  if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)
+    set_tests_properties(test_figures PROPERTIES DISABLED TRUE)
+  endif()
+  target_compile_definitions(test_figures PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
+  add_dependencies(test_figures rasterkit)
+endif()
+
 # The longest tests start first under `ctest -j` (COST: higher starts earlier), so that no long
 # test runs alone at the end. A fresh tree has no timing data of its own (Testing/Temporary/
 # CTestCostData.txt), hence this table. Data: test name, then its COST in seconds, as a CI run

@@ -58,11 +58,12 @@ void run_render(const RenderArgs& args);
 CLI::App* add_scenes_command(CLI::App& app);
 void run_scenes();
 
-// rasterkit figures --out DIR — every named frame of every scene, as DIR/<scene>-<frame>.png.
+// rasterkit figures --out DIR — every figure of the guide (tools/figure_list.h), as DIR/<name>.png.
 struct FiguresArgs {
     std::string out_dir;
-    std::string scene;  // empty = all
-    std::string size = "512x512";
+    std::string scene;         // empty = all, the model figures too
+    std::string size;          // empty = every figure at its own size; else the named frames only, at this size
+    std::string source = ".";  // the repository: model files and the course's images
     int threads = 0;
 };
 CLI::App* add_figures_command(CLI::App& app, FiguresArgs& args);
