@@ -38,6 +38,7 @@ foreach(script ${CLI_TESTS})
 endforeach()
 
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
+target_link_libraries(test_image_similarity PRIVATE rasterkit_cli)
 
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
 # the benchmark's scene frames and their check.

@@ -6,7 +6,7 @@ list(REMOVE_ITEM TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rasterkit_cli STATIC ${TOOL_SOURCES} ${BENCH_COMMAND_SOURCES})
 # The files that use CLI11 (header-only: each file that includes it compiles most of it again)
 # are compiled as one unit.
-set(CLI11_SOURCES bench/bench_command bench/bench_model camera_options command_line figures_command flag_suggestion frame_source
+set(CLI11_SOURCES bench/bench_command bench/bench_model camera_options command_line compare_command figures_command flag_suggestion frame_source
     info_command matrices_command render_command scenes_command)
 list(TRANSFORM CLI11_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(TRANSFORM CLI11_SOURCES APPEND .cpp)

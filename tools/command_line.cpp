@@ -68,12 +68,13 @@ CommandLine::CommandLine() {
     info = add_info_command(app, info_args);
     bench = add_bench_command(app, bench_args);
     matrices = add_matrices_command(app, matrices_args);
+    compare = add_compare_command(app, compare_args);
 }
 
 std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* const* argv, std::ostream& out,
                                       std::ostream& err) {
     if (argc <= 1) {
-        err << "rasterkit: a command is needed: render, scenes, figures, info, matrices or bench (see rasterkit --help)\n";
+        err << "rasterkit: a command is needed: render, scenes, figures, info, matrices, compare or bench (see rasterkit --help)\n";
         return exit_usage_error;
     }
     try {
@@ -106,6 +107,7 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
         if (*cl.info) run_info(cl.info_args);
         if (*cl.bench) run_bench(cl.bench_args);
         if (*cl.matrices) run_matrices(cl.matrices_args);
+        if (*cl.compare) run_compare(cl.compare_args);
         check_standard_output();
         return exit_success;
     } catch (const UsageError& e) {

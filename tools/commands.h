@@ -97,4 +97,11 @@ struct MatricesArgs {
 CLI::App* add_matrices_command(CLI::App& app, MatricesArgs& args);
 void run_matrices(const MatricesArgs& args);
 
+// rasterkit compare A B — the mean difference and the SSIM of two images of one size.
+struct CompareArgs {
+    std::string first, second;
+};
+CLI::App* add_compare_command(CLI::App& app, CompareArgs& args);
+void run_compare(const CompareArgs& args);
+
 }  // namespace rk::cli
