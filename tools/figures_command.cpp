@@ -33,12 +33,16 @@ void make_folder(const std::string& dir) {
         throw std::runtime_error(dir + ": cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
 }
 
-// A folder of its own for the renders a composed figure is made from, removed when done.
+// A folder of its own in the system's temporary folder for the renders a composed figure is made
+// from, removed when done (so the output folder only ever receives whole figures).
 class ScratchFolder {
 public:
-    explicit ScratchFolder(const std::string& inside) {
-        std::string pattern = (fs::path(inside) / ".figures-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error(inside + ": cannot create a temporary folder");
+    ScratchFolder() {
+        std::error_code ec;
+        const fs::path inside = fs::temp_directory_path(ec);
+        std::string pattern = (inside / "rasterkit-figures-XXXXXX").string();
+        if (ec || !::mkdtemp(pattern.data()))
+            throw std::runtime_error(inside.string() + ": cannot create a temporary folder");
         path_ = pattern;
     }
     ~ScratchFolder() {
@@ -59,8 +63,6 @@ void render_model(const ModelRender& r, const FiguresArgs& a, const std::string&
     words.insert(words.end(), r.args.begin(), r.args.end());
     for (const std::string& w : {std::string("--threads"), std::to_string(a.threads), std::string("--out"), path})
         words.push_back(w);
-    if (!fs::is_regular_file(words[3]))
-        throw UsageError(words[3] + ": no such model file (run from the repository, or give --source)");
     std::vector<const char*> argv;
     for (const std::string& w : words) argv.push_back(w.c_str());
     CommandLine cl;
@@ -85,6 +87,16 @@ RenderedFrame render_frame(const Scene& scene, const FrameFigure& f, int threads
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());  // e.g. a --size too small for the frame's panels
     }
+}
+
+// The files a figure reads from the repository (--source).
+std::vector<std::string> inputs_of(const Figure& f, const std::string& source) {
+    std::vector<std::string> files;
+    if (f.kind == Figure::Kind::model) files.push_back(f.model.model);
+    if (f.kind == Figure::Kind::beside_course) files.push_back(f.course_image);
+    for (const CropPanel& c : f.crops) files.push_back(c.render.model);
+    for (std::string& file : files) file = (fs::path(source) / file).string();
+    return files;
 }
 
 // The caption of each half of a figure beside the course's result.
@@ -126,6 +138,12 @@ void run_figures(const FiguresArgs& a) {
         std::erase_if(figures, [](const Figure& f) { return f.kind != Figure::Kind::frame || !f.frame.camera.empty(); });
         for (Figure& f : figures) std::tie(f.frame.width, f.frame.height) = *size;
     }
+    // Every input and output first: a missing file stops the run before any figure is written.
+    for (const Figure& f : figures)
+        for (const std::string& file : inputs_of(f, a.source))
+            if (!fs::is_regular_file(file))
+                throw std::runtime_error(file + ": no such file (figures reads the repository's files: run it from "
+                                         "the repository, or give --source)");
     make_folder(a.out_dir);
     for (const Figure& f : figures) check_output_path((fs::path(a.out_dir) / (f.name + ".png")).string());
 
@@ -142,8 +160,6 @@ void run_figures(const FiguresArgs& a) {
             break;
         case Figure::Kind::beside_course: {
             const std::string course = (fs::path(a.source) / f.course_image).string();
-            if (!fs::is_regular_file(course))
-                throw UsageError(course + ": no such image (run from the repository, or give --source)");
             RenderedFrame left = render_frame(*scene_named.at(f.scene), f.frame, a.threads);
             const Image2D<glm::vec4> halves[] = {std::move(left.color), read_image_linear(course)};
             RenderedFrame both;
@@ -154,7 +170,7 @@ void run_figures(const FiguresArgs& a) {
             break;
         }
         case Figure::Kind::crops: {
-            const ScratchFolder scratch(a.out_dir);
+            const ScratchFolder scratch;
             std::vector<Image2D<glm::vec4>> panels;
             for (const CropPanel& c : f.crops) {
                 const std::string render = scratch.file(std::to_string(panels.size()) + ".png");

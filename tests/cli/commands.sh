@@ -102,7 +102,7 @@ run render --scene basic --eye 2,3,4 --target 0,0.5,0 --fov 30 --size 64x48 --ao
 expect_status 0 "render --scene basic --eye --target"
 expect_file "$SCRATCH/model/eye.depth.png" "render --scene basic --aov all"
 
-# ---- figures: one PNG per named frame ----------------------------------------------------------
+# ---- figures: with --size, one PNG per named frame ---------------------------------------------
 # (The fireplace's panel frames need at least 72x24 pixels.)
 run figures --out "$SCRATCH/figures" --size 80x48
 expect_status 0 "figures"
@@ -114,5 +114,9 @@ check "figures writes one PNG per frame of 'rasterkit scenes' ($made of $frame_c
 run figures --out "$SCRATCH/figures-basic" --scene basic --size 16x16
 expect_status 0 "figures --scene basic"
 check "figures --scene basic writes only basic-default.png" test "$(ls "$SCRATCH/figures-basic")" = basic-default.png
+# All figures read the repository's model files and the course's images (--source): without
+# them the run stops before writing any figure.
+expect_error 1 "no such file" "figures --source without the repository's files" \
+  figures --out "$SCRATCH/out" --source "$SCRATCH/nowhere"
 
 finish
