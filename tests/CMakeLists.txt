@@ -38,6 +38,7 @@ foreach(script ${CLI_TESTS})
 endforeach()
 
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
+target_link_libraries(test_image_similarity PRIVATE rasterkit_cli)
 
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
 # the benchmark's scene frames and their check.
@@ -50,6 +51,18 @@ endforeach()
 if(TARGET test_cli_depth_oracle)
   target_compile_definitions(test_cli_depth_oracle PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
   add_dependencies(test_cli_depth_oracle rasterkit)
+endif()
+
+# The figures test runs the real executable (`rasterkit figures`: every figure of docs/figures,
+# about 18 s wall and 4.5 s CPU in Release on 2 busy cores) and compares with docs/figures. Only
+# in the Release tree: the figures were made by a Release build, and the sanitizer trees (another
+# compiler, many times slower) would pay most of a minute for a check of the docs, not of memory.
+if(TARGET test_figures)
+  if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)
+    set_tests_properties(test_figures PROPERTIES DISABLED TRUE)
+  endif()
+  target_compile_definitions(test_figures PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
+  add_dependencies(test_figures rasterkit)
 endif()
 
 # The longest tests start first under `ctest -j` (COST: higher starts earlier), so that no long
