@@ -27,3 +27,17 @@ if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/model/input/obj_parse.cpp PROPERTIES COMPILE_OPTIONS
                               -fno-sanitize=all)
 endif()
+
+# Compressed glTF geometry (KHR_draco_mesh_compression, EXT_meshopt_compression) is decoded by
+# Draco and meshoptimizer in a module of their own, rasterkit_mesh_codecs.so
+# (scenes/model/input/mesh_codecs.h), opened with dlopen on the first compressed file: neither
+# library is linked into the executable.
+find_package(draco CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
+add_library(rasterkit_mesh_codecs MODULE model/input/codecs/mesh_codecs_plugin.cpp)
+target_link_libraries(rasterkit_mesh_codecs PRIVATE draco::draco meshoptimizer::meshoptimizer)
+target_include_directories(rasterkit_mesh_codecs PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(rasterkit_mesh_codecs PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                      CXX_VISIBILITY_PRESET hidden)
+add_dependencies(rasterkit_scenes rasterkit_mesh_codecs)
+install(TARGETS rasterkit_mesh_codecs LIBRARY DESTINATION lib/rasterkit)

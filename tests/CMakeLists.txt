@@ -22,7 +22,7 @@ foreach(src ${TEST_SOURCES})
   target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_image_files rasterkit_oracle doctest::doctest
                         OpenImageIO::OpenImageIO)
   target_include_directories(${name} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-  add_dependencies(${name} rasterkit_oiio)
+  add_dependencies(${name} rasterkit_oiio rasterkit_mesh_codecs)
   target_compile_definitions(${name} PRIVATE
     RASTERKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RASTERKIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})

@@ -176,8 +176,10 @@ TEST_CASE("glTF materials: factors, alpha modes, texture and KHR_materials_volum
 
 TEST_CASE("glTF with a data: URI buffer: strip and fan winding, index and colour conversion") {
     const rk::Model model = rk::load_model(models_dir + "primitives.gltf");
-    REQUIRE(model.meshes.size() == 4);  // the LINES primitive is skipped
-    CHECK(has_warning(model, "mode LINES is skipped"));
+    REQUIRE(model.meshes.size() == 4);  // the LINES primitive is a line mesh
+    REQUIRE(model.line_meshes.size() == 1);
+    CHECK_FALSE(model.line_meshes[0].points);
+    CHECK(model.line_meshes[0].indices.size() % 2 == 0);
     CHECK(model.triangle_count() == 3 + 3 + 1 + 1);
 
     SUBCASE("TRIANGLE_STRIP: p_i = {v_i, v_i+(1+i%2), v_i+(2-i%2)}, u16 normalized VEC3 colour") {
@@ -482,7 +484,7 @@ TEST_CASE("every malformed input is a one-line ModelError naming the file and th
         {"wrong_types.gltf", "contains no triangles"},
         {"wrong_field_type.gltf", "tinygltf: 'count' property is not a positive integer"},
         {"version_1.gltf", "glTF 1.0 is not supported (glTF 2.0 needed)"},
-        {"required_extension.gltf", "requires the extension KHR_draco_mesh_compression"},
+        {"required_extension.gltf", "requires the extension KHR_texture_basisu (Basis Universal (KTX2) textures)"},
         {"bad_reference.gltf", "refers to accessor 9"},
         {"index_out_of_range.gltf", "index out of range"},
         {"accessor_past_end.gltf", "reads past the end of buffer view 0"},

@@ -26,5 +26,5 @@ if(NOT RASTERKIT_SANITIZE AND NOT RASTERKIT_FUZZ)
   target_link_options(rasterkit PRIVATE -static-libstdc++ -static-libgcc LINKER:-O1,--as-needed,-z,now,--hash-style=gnu)
 endif()
 # EXR files need the OpenImageIO module beside the executable (scenes/image_files/oiio_module.h).
-add_dependencies(rasterkit rasterkit_oiio)
+add_dependencies(rasterkit rasterkit_oiio rasterkit_mesh_codecs)
 install(TARGETS rasterkit RUNTIME DESTINATION bin)

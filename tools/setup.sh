@@ -10,6 +10,8 @@ packages=(
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libglu1-mesa-dev              # the GLU tessellator for concave OBJ faces (loaded on first use: scenes/model/input/polygon_triangulation.h)
+  libdraco-dev libmeshoptimizer-dev  # compressed glTF meshes (the module rasterkit_mesh_codecs.so: scenes/model/input/mesh_codecs.h)
+  draco gltfpack                # draco_encoder and gltfpack: tests/data/make_compressed.py writes the compressed test files
   clang-14 libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of the fuzz targets (tests/fuzz)
   hyperfine                     # start-up and write timings (docs/robustness.md)
   parallel                      # tools/render-farm.sh (GNU parallel), and its test

@@ -2,7 +2,7 @@
 # (textures) and the command line (frames), depending only on raster/. OpenImageIO lives in a
 # module of its own (rasterkit_oiio.so, oiio_module.h), loaded on first use, never linked.
 add_library(rasterkit_image_files STATIC image_output.cpp input_file.cpp jpeg_codec.cpp png_codec.cpp
-            texture_decoding.cpp whole_files.cpp oiio_module.cpp)
+            texture_decoding.cpp whole_files.cpp oiio_module.cpp project_module.cpp)
 target_link_libraries(rasterkit_image_files PUBLIC rasterkit_raster glm::glm PRIVATE ${CMAKE_DL_LIBS} ${JPEG_STATIC_LIBRARY})
 target_include_directories(rasterkit_image_files SYSTEM PRIVATE ${STB_INCLUDE_DIR} ${JPEG_INCLUDE_DIR})
 

@@ -70,14 +70,17 @@ Mesh mesh_from(const TriangleMesh& triangles, std::string name, int material) {
     return m;
 }
 
-void Model::update_bounds() {
-    constexpr float inf = std::numeric_limits<float>::infinity();
-    glm::vec3 lo(inf), hi(-inf);
+namespace {
+
+// Grows [lo, hi] by the world positions of the vertices that the instances' primitives use (glTF
+// accessors may carry vertices no index refers to).
+template <class MeshType>
+void grow_bounds(const std::vector<MeshInstance>& instances, const std::vector<MeshType>& meshes, glm::vec3& lo,
+                 glm::vec3& hi) {
     std::vector<bool> used;
     for (const MeshInstance& instance : instances) {
         if (instance.mesh < 0 || std::size_t(instance.mesh) >= meshes.size()) continue;
-        const Mesh& mesh = meshes[std::size_t(instance.mesh)];
-        // Only vertices a triangle uses: glTF accessors may carry vertices no index refers to.
+        const MeshType& mesh = meshes[std::size_t(instance.mesh)];
         used.assign(mesh.positions.size(), false);
         for (std::uint32_t index : mesh.indices)
             if (index < used.size()) used[index] = true;
@@ -88,6 +91,15 @@ void Model::update_bounds() {
             hi = glm::max(hi, p);
         }
     }
+}
+
+}  // namespace
+
+void Model::update_bounds() {
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    glm::vec3 lo(inf), hi(-inf);
+    grow_bounds(instances, meshes, lo, hi);
+    grow_bounds(line_instances, line_meshes, lo, hi);
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);  // nothing drawn
     bounds_min = lo;
     bounds_max = hi;
@@ -146,7 +158,10 @@ void warn_missing_texcoords(Model& model) {
 }  // namespace
 
 void finish_model(Model& model) {
-    if (model.triangle_count() == 0) {
+    bool draws_lines = false;
+    for (const MeshInstance& instance : model.line_instances)
+        draws_lines = draws_lines || !model.line_meshes[std::size_t(instance.mesh)].indices.empty();
+    if (model.triangle_count() == 0 && !draws_lines) {
         std::string why;
         if (model.meshes.empty())
             why = "no mesh has a triangle primitive";

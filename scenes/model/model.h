@@ -22,6 +22,7 @@
 #include "scenes/meshes.h"
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -118,6 +119,17 @@ struct Mesh {
 // indices, no texture coordinates; `material` as Mesh::material.
 Mesh mesh_from(const TriangleMesh& triangles, std::string name, int material = -1);
 
+// A glTF primitive of mode POINTS, LINES, LINE_LOOP or LINE_STRIP (glTF 2.0 §3.7.2.1), drawn
+// unlit in its base colour by GL's point and line rules (scenes/model/model_lines.h).
+struct LineMesh {
+    std::string name;
+    bool points = false;                 // POINTS: one index per point; else two per segment
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec4> colors;       // COLOR_0, linear RGBA; empty = none
+    std::vector<std::uint32_t> indices;  // every index < positions.size()
+    int material = -1;                   // index into Model::materials, -1 = default material
+};
+
 struct MeshInstance {
     int mesh = -1;          // index into Model::meshes
     glm::mat4 world{1.0f};  // object → world, composed down the node hierarchy
@@ -157,14 +169,55 @@ struct ModelLight {
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // world-space unit vector along the node's -Z
 };
 
+// A node of the file's hierarchy (glTF 2.0 §3.5), kept for animation (scenes/model/model_animation.h):
+// its local transform is `matrix` when has_matrix, else T·R·S.
+struct ModelNode {
+    std::string name;
+    bool has_matrix = false;
+    glm::mat4 matrix{1.0f};
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // unit, glm's (w, x, y, z)
+    glm::vec3 scale{1.0f};
+    std::vector<int> children;
+    std::vector<int> meshes;       // indices into Model::meshes, instanced at this node
+    std::vector<int> line_meshes;  // indices into Model::line_meshes
+};
+
+// One animation channel with its sampler (glTF 2.0 §3.11): the keyframe times (seconds, strictly
+// increasing) and the values, `components` floats per key (3 for translation and scale, 4 for a
+// rotation quaternion x, y, z, w); CUBICSPLINE keys hold in-tangent, value, out-tangent.
+struct AnimationChannel {
+    enum class Path { translation, rotation, scale };
+    enum class Interpolation { linear, step, cubic_spline };
+    int node = -1;
+    Path path = Path::translation;
+    Interpolation interpolation = Interpolation::linear;
+    std::vector<float> times;
+    std::vector<float> values;
+    int components() const { return path == Path::rotation ? 4 : 3; }
+};
+
+struct Animation {
+    std::string name;
+    std::vector<AnimationChannel> channels;
+    float duration = 0.0f;  // the last keyframe time over the channels
+};
+
 struct Model {
     std::string path;
     std::vector<Mesh> meshes;
     std::vector<MeshInstance> instances;
+    std::vector<LineMesh> line_meshes;
+    std::vector<MeshInstance> line_instances;  // `mesh` indexes line_meshes
     std::vector<Material> materials;
     std::vector<TextureImage> textures;
     std::vector<ModelCamera> cameras;
     std::vector<ModelLight> lights;
+    // The node hierarchy and its animations (glTF only; empty for OBJ). The instances above are
+    // the hierarchy at rest, in the order a depth-first walk from `roots` meets the meshes.
+    std::vector<ModelNode> nodes;
+    std::vector<int> roots;
+    std::vector<Animation> animations;
     std::vector<std::string> warnings;  // one line each: what was skipped or ignored, and why
     // World-space bounds over the vertices that the instances draw; set by load_model, or
     // recomputed by update_bounds() after editing.

@@ -1,6 +1,7 @@
 # What a run loads (docs/performance.md, "Start-up"): --help and a PNG render load only the C
 # library and, in builds that keep it shared, the C++ runtime; OpenImageIO comes in through its
-# module (scenes/image_files/oiio_module.h) only when an EXR is written. The dynamic loader says
+# module (scenes/image_files/oiio_module.h) only when an EXR is written, Draco and meshoptimizer
+# through theirs (scenes/model/input/mesh_codecs.h) only for a compressed file. The dynamic loader says
 # what it loads when LD_DEBUG=libs is set (glibc's ld.so(8)): each "calling init: PATH" line is
 # one library it loaded and initialised. Timings are not tested here: they are benchmarks.
 source "$(dirname "$0")/common.bash"
@@ -35,6 +36,20 @@ checks=$((checks + 1))
 grep -q '^rasterkit_oiio\.so$' <<<"$libraries" || fail "an EXR render did not load rasterkit_oiio.so: $libraries"
 checks=$((checks + 1))
 grep -q '^libOpenImageIO\.so' <<<"$libraries" || fail "an EXR render did not load OpenImageIO: $libraries"
+
+# Compressed meshes load the mesh codecs module and Draco only when a file needs them: a plain
+# glTF render loads neither, a Draco file both.
+libraries=$(loaded render --model "$TESTS/data/compressed/sphere.glb" --size 32x32 --out "$SCRATCH/sphere.png")
+expect_file "$SCRATCH/sphere.png" "plain glTF render"
+checks=$((checks + 1))
+! grep -Eq '^(rasterkit_mesh_codecs\.so|libdraco\.so|libmeshoptimizer\.so)' <<<"$libraries" ||
+  fail "a render of an uncompressed glTF loads the mesh codecs: $libraries"
+libraries=$(loaded render --model "$TESTS/data/compressed/sphere_draco.glb" --size 32x32 --out "$SCRATCH/draco.png")
+expect_file "$SCRATCH/draco.png" "Draco render"
+checks=$((checks + 1))
+grep -q '^rasterkit_mesh_codecs\.so$' <<<"$libraries" || fail "a Draco render did not load rasterkit_mesh_codecs.so: $libraries"
+checks=$((checks + 1))
+grep -q '^libdraco\.so' <<<"$libraries" || fail "a Draco render did not load libdraco: $libraries"
 
 # What the executable names itself (what ldd lists before following dependencies).
 needed=$(readelf -d "$RK" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')

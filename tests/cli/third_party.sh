@@ -8,10 +8,22 @@ T=$TESTS/data/third_party
 O=$SCRATCH/out/frame.png
 
 # ---- Errors: what the file is, and what is not supported.
-expect_error 1 "draco.gltf: requires the extension KHR_draco_mesh_compression (Draco-compressed meshes), which rasterkit does not support" \
-  "Draco required" render --model "$T/draco.gltf" --out "$O"
-expect_error 1 "draco_used.gltf: meshes[0].primitives[0] is Draco-compressed (KHR_draco_mesh_compression), which rasterkit does not decode, and has no uncompressed data" \
-  "Draco used without fallback" render --model "$T/draco_used.gltf" --out "$O"
+# Draco files whose extension's buffer view holds no Draco stream (plain floats).
+expect_error 1 "draco.gltf: mesh 0 primitive 0 (KHR_draco_mesh_compression) cannot be decoded: not a Draco stream" \
+  "Draco required, no Draco stream" render --model "$T/draco.gltf" --out "$O"
+expect_error 1 "draco_used.gltf: mesh 0 primitive 0 (KHR_draco_mesh_compression) cannot be decoded: not a Draco stream" \
+  "Draco used, no Draco stream" render --model "$T/draco_used.gltf" --out "$O"
+# Compressed files as draco_encoder and gltfpack write them (tests/data/compressed/), and corrupt ones.
+C=$TESTS/data/compressed
+for f in sphere_draco.glb sphere_draco_q.glb sphere_meshopt.glb sphere_meshopt_q.glb; do
+  run render --model "$C/$f" --size 32x32 --out "$SCRATCH/$f.png"
+  expect_status 0 "render $f"
+  expect_file "$SCRATCH/$f.png" "render $f"
+done
+expect_error 1 "sphere_draco_bad.glb: mesh 'sphere' primitive 0 (KHR_draco_mesh_compression) cannot be decoded: Draco: " \
+  "a truncated Draco stream" render --model "$C/sphere_draco_bad.glb" --out "$O"
+expect_error 1 "sphere_meshopt_bad.glb: buffer view 0 (EXT_meshopt_compression) cannot be decoded: meshoptimizer cannot decode it (malformed or truncated data)" \
+  "a corrupt meshopt buffer view" render --model "$C/sphere_meshopt_bad.glb" --out "$O"
 for f in gltf1.gltf gltf1_versioned.gltf gltf1.glb; do
   expect_error 1 "$f: glTF 1.0 is not supported (glTF 2.0 needed)" "$f" render --model "$T/$f" --out "$O"
 done

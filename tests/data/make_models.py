@@ -167,7 +167,7 @@ def hierarchy():
 def primitives():
     """primitives.gltf, buffer embedded as a data: URI: strip, fan, u8/u16/u32 indices,
     normalized colours and texcoords, an interleaved (byteStride) view, a sparse accessor and
-    a LINES primitive that must be skipped with a warning."""
+    a LINES primitive (a line mesh, not a triangle mesh)."""
     g = Gltf()
     # TRIANGLE_STRIP, not indexed: v0(0,0) v1(1,0) v2(0,1) v3(1,1) v4(0,2)
     strip_pos = g.accessor("VEC3", FLOAT, [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (0, 2, 0)])
@@ -182,7 +182,7 @@ def primitives():
     view = g.view(interleaved, stride=8)
     fan_col = g.accessor("VEC4", UBYTE, [None] * 5, normalized=True, view=view)
     fan_uv = g.accessor("VEC2", UBYTE, [None] * 5, normalized=True, view=view, offset=4)
-    # LINES (skipped) and TRIANGLES with u32 indices and float colours.
+    # LINES and TRIANGLES with u32 indices and float colours.
     mixed_pos = g.accessor("VEC3", FLOAT, [(0, 0, 0), (0, 0, 1), (0, 1, 1)])
     mixed_col = g.accessor("VEC4", FLOAT, [(0.25, 0.5, 0.75, 1.0)] * 3)
     mixed_idx = g.accessor("SCALAR", UINT, [2, 1, 0])
@@ -340,7 +340,7 @@ def bad_files(glb):
     bad("version_1.gltf", g.embedded())
 
     g = base_triangle()
-    g.doc["extensionsUsed"] = g.doc["extensionsRequired"] = ["KHR_draco_mesh_compression"]
+    g.doc["extensionsUsed"] = g.doc["extensionsRequired"] = ["KHR_texture_basisu"]
     bad("required_extension.gltf", g.embedded())
 
     # Index 7 into a three-vertex primitive.
@@ -404,8 +404,9 @@ def bad_files(glb):
     g.doc["scenes"] = [{"nodes": [0, 1]}]
     bad("two_parents.gltf", g.embedded())
 
-    g = base_triangle()
-    g.doc["meshes"][0]["primitives"][0]["mode"] = POINTS
+    g = base_triangle()  # its one primitive has no POSITION, so it draws nothing
+    primitive = g.doc["meshes"][0]["primitives"][0]
+    primitive["attributes"] = {"NORMAL": primitive["attributes"]["POSITION"]}
     bad("no_triangles.gltf", g.embedded())
 
     bad("bad_face_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")

@@ -8,6 +8,7 @@ foreach(t ${FUZZ_TARGETS})
   set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endforeach()
 target_link_libraries(fuzz_gltf PRIVATE rasterkit_scenes)
+add_dependencies(fuzz_gltf rasterkit_mesh_codecs)  # compressed meshes decode through the module
 target_link_libraries(fuzz_obj PRIVATE rasterkit_scenes)
 target_link_libraries(fuzz_image PRIVATE rasterkit_image_files)
 target_link_libraries(fuzz_raster PRIVATE rasterkit_pipeline)

@@ -153,9 +153,10 @@ private:
             fail("asset.minVersion is '" + one_line(m_.asset.minVersion, 20) +
                  "'; rasterkit reads glTF 2.0 (glTF 2.0 §3.2)");
         // glTF 2.0 §3.12: an asset that requires an extension must not be loaded without it.
-        static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_materials_volume",
-                                                        "KHR_materials_emissive_strength", "KHR_materials_unlit",
-                                                        "KHR_texture_transform"};
+        static const std::set<std::string> supported = {
+            "KHR_lights_punctual",          "KHR_materials_volume",    "KHR_materials_emissive_strength",
+            "KHR_materials_unlit",          "KHR_texture_transform",   "KHR_draco_mesh_compression",
+            "EXT_meshopt_compression",      "KHR_mesh_quantization"};
         std::string list;
         for (const std::string& s : supported) list += (list.empty() ? "" : ", ") + s;
         for (const std::string& name : m_.extensionsRequired)
@@ -318,15 +319,28 @@ private:
                 index(primitive.material, prim + ".material", m_.materials.size(), "material");
                 if (primitive.mode < 0 || primitive.mode > 6)
                     fail(prim + ".mode must be in [0, 6], not " + std::to_string(primitive.mode));
-                // A Draco-compressed primitive may keep uncompressed fallback data; without it (its
-                // accessors have no bufferView) there is nothing rasterkit can draw.
-                if (primitive.extensions.count("KHR_draco_mesh_compression"))
-                    for (const auto& [semantic, accessor] : primitive.attributes)
-                        if (m_.accessors[std::size_t(accessor)].bufferView < 0)
-                            fail(prim + " is Draco-compressed (KHR_draco_mesh_compression), which rasterkit does not "
-                                        "decode, and has no uncompressed data (accessor " +
-                                 std::to_string(accessor) + ", its " + one_line(semantic, 40) + ", has no bufferView)");
+                if (const auto draco = primitive.extensions.find("KHR_draco_mesh_compression");
+                    draco != primitive.extensions.end())
+                    check_draco(draco->second, primitive, prim + ".extensions.KHR_draco_mesh_compression");
             }
+        }
+    }
+
+    // KHR_draco_mesh_compression: {"bufferView": i, "attributes": {"POSITION": id, ...}}, each
+    // semantic one of the primitive's attributes (the extension's schema).
+    void check_draco(const tinygltf::Value& draco, const tinygltf::Primitive& primitive, const std::string& where) {
+        if (!draco.IsObject()) fail(where + " must be an object");
+        const tinygltf::Value& view = draco.Get("bufferView");
+        if (!view.IsInt()) fail(where + ".bufferView must be an integer");
+        index(view.Get<int>(), where + ".bufferView", m_.bufferViews.size(), "buffer view", true);
+        const tinygltf::Value& attributes = draco.Get("attributes");
+        if (!attributes.IsObject()) fail(where + ".attributes must be an object");
+        for (const std::string& semantic : attributes.Keys()) {
+            const std::string a_where = where + ".attributes." + one_line(semantic, 40);
+            if (!attributes.Get(semantic).IsInt() || attributes.Get(semantic).Get<int>() < 0)
+                fail(a_where + " must be a non-negative integer (a Draco attribute id)");
+            if (!primitive.attributes.count(semantic))
+                fail(a_where + " names an attribute that the primitive does not have");
         }
     }
 

@@ -18,6 +18,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -87,6 +89,35 @@ private:
     const tinygltf::Model& model_;
     Diagnostics& diagnostics_;
 };
+
+// ---- compressed geometry (gltf_draco.cpp, gltf_meshopt.cpp; decoded by mesh_codecs.h's module)
+
+// A Draco-compressed primitive decoded: per semantic of the extension's attributes, floats with
+// as many components per vertex as its accessor's type; the triangle list.
+struct DecodedPrimitive {
+    std::map<std::string, std::vector<float>> attributes;
+    std::vector<std::uint32_t> indices;
+    std::size_t vertex_count = 0;
+};
+
+// nullopt for a primitive without KHR_draco_mesh_compression; fails with one line for a stream
+// that Draco cannot decode.
+std::optional<DecodedPrimitive> decode_draco(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                                             const std::string& label, Diagnostics& diagnostics);
+
+// What tinygltf cannot parse of such files, stood in for before the parse and restored after it
+// (gltf_stand_ins.cpp): EXT_meshopt_compression's fallback buffers without a uri (their declared
+// lengths by buffer index), and Draco primitives' index accessors without a bufferView.
+struct StandIns {
+    std::map<std::size_t, std::size_t> fallbacks;
+    std::vector<std::size_t> draco_index_accessors;
+};
+StandIns stand_in_for_tinygltf(std::vector<std::uint8_t>& bytes);
+void restore_stand_ins(tinygltf::Model& model, const StandIns& stand_ins, Diagnostics& diagnostics);
+
+// EXT_meshopt_compression (gltf_meshopt.cpp): every compressed buffer view decoded into its
+// bytes; fails with one line for what it cannot accept or decode.
+void decode_meshopt(tinygltf::Model& model, Diagnostics& diagnostics);
 
 // ---- small helpers shared by the stages (gltf_checks.cpp)
 

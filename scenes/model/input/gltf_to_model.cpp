@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,6 +15,7 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <variant>
 
 namespace rk::detail {
 namespace gltf {
@@ -57,13 +59,22 @@ public:
     }
 
     Model load() {
+        const StandIns stand_ins = stand_in_for_tinygltf(bytes_);
         doc_ = parse(bytes_, binary_, diagnostics_);
         bytes_ = {};
+        restore_stand_ins(doc_, stand_ins, diagnostics_);
+        decode_meshopt(doc_, diagnostics_);
         check_model(doc_, diagnostics_);
+        quantized_ = std::find(doc_.extensionsUsed.begin(), doc_.extensionsUsed.end(), "KHR_mesh_quantization") !=
+                     doc_.extensionsUsed.end();
         convert_materials();
         convert_meshes();
         check_node_hierarchy();
         instantiate_scene();
+        if (!doc_.animations.empty()) {
+            keep_nodes();
+            convert_animations();
+        }
         return std::move(model_);
     }
 
@@ -296,30 +307,58 @@ public:
         return out;
     }
 
+    // Points and segments from the vertex order of glTF 2.0 §3.7.2.1:
+    //   points     p_i = {v_i}
+    //   lines      p_i = {v_2i, v_2i+1}
+    //   line strip p_i = {v_i, v_i+1}
+    //   line loop  p_i = {v_i, v_i+1}, and {v_n-1, v_0}
+    std::vector<std::uint32_t> assemble_lines(int mode, const std::vector<std::uint32_t>& v, const std::string& label) {
+        const std::size_t n = v.size();
+        if (mode == mode_points) return v;
+        if (mode == mode_lines) {
+            if (n % 2 != 0)
+                warn(label + ": " + std::to_string(n) +
+                     " LINES vertices is not a multiple of 2 (glTF 2.0 §3.7.2.1); the last is ignored");
+            return std::vector<std::uint32_t>(v.begin(), v.begin() + std::ptrdiff_t(n - n % 2));
+        }
+        std::vector<std::uint32_t> out;
+        if (n < 2) {
+            warn(label + ": a " + std::string(mode_name(mode)) + " needs at least 2 vertices, it has " +
+                 std::to_string(n) + " (glTF 2.0 §3.7.2.1)");
+            return out;
+        }
+        for (std::size_t i = 0; i + 1 < n; ++i) out.insert(out.end(), {v[i], v[i + 1]});
+        if (mode == mode_line_loop) out.insert(out.end(), {v[n - 1], v[0]});
+        return out;
+    }
+
     void convert_meshes() {
         const std::vector<tinygltf::Mesh>& meshes = doc_.meshes;
         mesh_map_.resize(meshes.size());
+        line_mesh_map_.resize(meshes.size());
         for (std::size_t m = 0; m < meshes.size(); ++m) {
             const tinygltf::Mesh& source = meshes[m];
             for (std::size_t p = 0; p < source.primitives.size(); ++p) {
                 const std::string label = mesh_label(int(m)) + " primitive " + std::to_string(p);
-                if (auto mesh = convert_primitive(source, int(m), p, label)) {
+                auto converted = convert_primitive(source, int(m), p, label);
+                if (Mesh* mesh = std::get_if<Mesh>(&converted)) {
                     mesh_map_[m].push_back(int(model_.meshes.size()));
                     model_.meshes.push_back(std::move(*mesh));
+                } else if (LineMesh* lines = std::get_if<LineMesh>(&converted)) {
+                    line_mesh_map_[m].push_back(int(model_.line_meshes.size()));
+                    model_.line_meshes.push_back(std::move(*lines));
                 }
             }
         }
     }
 
-    std::optional<Mesh> convert_primitive(const tinygltf::Mesh& source, int m, std::size_t p,
-                                          const std::string& label) {
+    // A triangle primitive as a Mesh, a point or line primitive as a LineMesh, or nothing (with a
+    // warning) for one that draws nothing.
+    std::variant<std::monostate, Mesh, LineMesh> convert_primitive(const tinygltf::Mesh& source, int m,
+                                                                   std::size_t p, const std::string& label) {
         const std::vector<tinygltf::Primitive>& primitives = source.primitives;
         const tinygltf::Primitive& primitive = primitives[p];
-        const int mode = primitive.mode;  // tinygltf's default is TRIANGLES, as glTF's
-        if (mode != mode_triangles && mode != mode_triangle_strip && mode != mode_triangle_fan) {
-            warn(label + ": mode " + mode_name(mode) + " is skipped (only triangle modes are drawn)");
-            return std::nullopt;
-        }
+        int mode = primitive.mode;  // tinygltf's default is TRIANGLES, as glTF's
         const auto attribute = [&](const char* semantic) {
             const auto it = primitive.attributes.find(semantic);
             return it != primitive.attributes.end() ? it->second : -1;
@@ -327,7 +366,7 @@ public:
         const int position = attribute("POSITION");
         if (position < 0) {
             warn(label + " has no POSITION attribute and is skipped (glTF 2.0 §3.7.2.1)");
-            return std::nullopt;
+            return {};
         }
         if (!primitive.targets.empty()) warn(label + ": morph targets are ignored; the base shape is drawn");
         const std::string of = " of " + label;
@@ -340,9 +379,42 @@ public:
         // POSITION and NORMAL: VEC3 float; TEXCOORD_0: VEC2, COLOR_0: VEC3/VEC4, float or
         // normalized unsigned byte/short (glTF 2.0 §3.7.2.1).
         AccessorReader accessors(doc_, diagnostics_);
+        // A Draco-compressed attribute's values come from the decoded stream, the others from
+        // their accessors (KHR_draco_mesh_compression keeps the accessors' type and count).
+        const std::optional<DecodedPrimitive> draco = decode_draco(doc_, primitive, label, diagnostics_);
+        const auto values_of = [&](const AccessorView& view, const char* semantic) {
+            if (draco)
+                if (const auto it = draco->attributes.find(semantic); it != draco->attributes.end()) {
+                    if (draco->vertex_count != view.count)
+                        fail(label + ": the Draco stream has " + std::to_string(draco->vertex_count) +
+                             " vertices, but " + view.label + " has count " + std::to_string(view.count));
+                    return it->second;
+                }
+            return accessors.finite_floats(view);
+        };
         const AccessorView position_view = accessors.view(position, "POSITION" + of);
-        accessors.expect_format(position_view, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
-        const std::vector<float> positions = accessors.finite_floats(position_view);
+        // KHR_mesh_quantization widens the component types: POSITION any 8/16-bit integer (normalized
+        // or not), NORMAL and TANGENT normalized signed ones, texture coordinates signed ones too.
+        constexpr int byte = TINYGLTF_COMPONENT_TYPE_BYTE, ubyte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                      short_ = TINYGLTF_COMPONENT_TYPE_SHORT, ushort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                      float_ = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        const auto expect_direction = [&](const AccessorView& view, int type) {
+            if (quantized_)
+                accessors.expect_format(view, {type}, {float_, byte, short_}, true);
+            else
+                accessors.expect_format(view, {type}, {float_}, false);
+        };
+        const auto expect_texcoord = [&](const AccessorView& view) {
+            if (quantized_)
+                accessors.expect_format(view, {TINYGLTF_TYPE_VEC2}, {float_, byte, ubyte, short_, ushort}, false);
+            else
+                accessors.expect_format(view, {TINYGLTF_TYPE_VEC2}, {float_, ubyte, ushort}, true);
+        };
+        if (quantized_)
+            accessors.expect_format(position_view, {TINYGLTF_TYPE_VEC3}, {float_, byte, ubyte, short_, ushort}, false);
+        else
+            accessors.expect_format(position_view, {TINYGLTF_TYPE_VEC3}, {float_}, false);
+        const std::vector<float> positions = values_of(position_view, "POSITION");
         const std::size_t vertex_count = position_view.count;
         mesh.positions.resize(vertex_count);
         std::memcpy(mesh.positions.data(), positions.data(), positions.size() * sizeof(float));
@@ -356,38 +428,33 @@ public:
         };
         if (const int normal = attribute("NORMAL"); normal >= 0) {
             const AccessorView view = accessors.view(normal, "NORMAL" + of);
-            accessors.expect_format(view, {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+            expect_direction(view, TINYGLTF_TYPE_VEC3);
             same_count(view);
-            const std::vector<float> values = accessors.finite_floats(view);
+            const std::vector<float> values = values_of(view, "NORMAL");
             mesh.normals.resize(vertex_count);
             std::memcpy(mesh.normals.data(), values.data(), values.size() * sizeof(float));
         }
         if (const int texcoord = attribute("TEXCOORD_0"); texcoord >= 0) {
             const AccessorView view = accessors.view(texcoord, "TEXCOORD_0" + of);
-            accessors.expect_format(view, {TINYGLTF_TYPE_VEC2},
-                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                                    true);
+            expect_texcoord(view);
             same_count(view);
-            const std::vector<float> values = accessors.finite_floats(view);
+            const std::vector<float> values = values_of(view, "TEXCOORD_0");
             mesh.texcoords.resize(vertex_count);
             std::memcpy(mesh.texcoords.data(), values.data(), values.size() * sizeof(float));
         }
         if (const int texcoord = attribute("TEXCOORD_1"); texcoord >= 0) {
             const AccessorView view = accessors.view(texcoord, "TEXCOORD_1" + of);
-            accessors.expect_format(view, {TINYGLTF_TYPE_VEC2},
-                                    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, true);
+            expect_texcoord(view);
             same_count(view);
-            const std::vector<float> values = accessors.finite_floats(view);
+            const std::vector<float> values = values_of(view, "TEXCOORD_1");
             mesh.texcoords1.resize(vertex_count);
             std::memcpy(mesh.texcoords1.data(), values.data(), values.size() * sizeof(float));
         }
         if (const int tangent = attribute("TANGENT"); tangent >= 0) {
             const AccessorView view = accessors.view(tangent, "TANGENT" + of);
-            accessors.expect_format(view, {TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+            expect_direction(view, TINYGLTF_TYPE_VEC4);
             same_count(view);
-            const std::vector<float> values = accessors.finite_floats(view);
+            const std::vector<float> values = values_of(view, "TANGENT");
             mesh.tangents.resize(vertex_count);
             std::memcpy(mesh.tangents.data(), values.data(), values.size() * sizeof(float));
         }
@@ -398,7 +465,7 @@ public:
                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
                                     true);
             same_count(view);
-            const std::vector<float> values = accessors.finite_floats(view);
+            const std::vector<float> values = values_of(view, "COLOR_0");
             mesh.colors.resize(vertex_count);
             const std::size_t n = std::size_t(view.components);
             for (std::size_t i = 0; i < vertex_count; ++i)
@@ -407,16 +474,28 @@ public:
         }
 
         std::vector<std::uint32_t> vertices;
-        if (primitive.indices >= 0) {
+        if (draco) {
+            vertices = draco->indices;  // a triangle list whatever the mode (the extension's spec)
+            mode = mode_triangles;
+        } else if (primitive.indices >= 0) {
             vertices = accessors.indices(primitive.indices, "indices" + of, vertex_count);
         } else {
             vertices.resize(vertex_count);
             for (std::size_t i = 0; i < vertex_count; ++i) vertices[i] = std::uint32_t(i);
         }
+        if (mode <= mode_line_strip) {
+            LineMesh lines{mesh.name,           mode == mode_points, std::move(mesh.positions),
+                           std::move(mesh.colors), assemble_lines(mode, vertices, label), mesh.material};
+            if (lines.indices.empty()) {
+                warn(label + " has no " + (lines.points ? "points" : "line segments") + " and is skipped");
+                return {};
+            }
+            return lines;
+        }
         mesh.indices = assemble_triangles(mode, vertices, label);
         if (mesh.indices.empty()) {
             warn(label + " has no triangles and is skipped");
-            return std::nullopt;
+            return {};
         }
         return mesh;
     }
@@ -531,6 +610,7 @@ public:
             return;
         }
 
+        model_.roots = roots;
         // Depth-first with an explicit stack: world = parent world * local (glTF 2.0 §3.5.3).
         struct Pending {
             int node;
@@ -558,10 +638,113 @@ public:
         if (node_json.mesh >= 0) {
             if (node_json.skin >= 0) warn(node_label(n) + ": skinning is ignored; the mesh is drawn in its bind pose");
             for (int mesh : mesh_map_[std::size_t(node_json.mesh)]) model_.instances.push_back({mesh, world});
+            for (int mesh : line_mesh_map_[std::size_t(node_json.mesh)])
+                model_.line_instances.push_back({mesh, world});
         }
         if (node_json.camera >= 0) add_camera(n, world);
         if (const auto ext = node_json.extensions.find("KHR_lights_punctual"); ext != node_json.extensions.end())
             add_light(ext->second.Get("light").Get<int>(), n, world);
+    }
+
+    // ---- animation (glTF 2.0 §3.11): the hierarchy kept for posing, the channels as sampled curves
+
+    void keep_nodes() {
+        model_.nodes.resize(doc_.nodes.size());
+        for (std::size_t n = 0; n < doc_.nodes.size(); ++n) {
+            const tinygltf::Node& source = doc_.nodes[n];
+            ModelNode& out = model_.nodes[n];
+            out.name = source.name;
+            out.children = source.children;
+            if (source.mesh >= 0) {
+                out.meshes = mesh_map_[std::size_t(source.mesh)];
+                out.line_meshes = line_mesh_map_[std::size_t(source.mesh)];
+            }
+            out.has_matrix = source.matrix.size() == 16;
+            if (out.has_matrix) out.matrix = glm::mat4(local_transform(int(n)));
+            if (source.translation.size() == 3)
+                out.translation = glm::vec3(source.translation[0], source.translation[1], source.translation[2]);
+            if (source.rotation.size() == 4)
+                out.rotation = glm::normalize(
+                    glm::quat(float(source.rotation[3]), float(source.rotation[0]), float(source.rotation[1]),
+                              float(source.rotation[2])));  // checked non-zero by local_transform
+            if (source.scale.size() == 3) out.scale = glm::vec3(source.scale[0], source.scale[1], source.scale[2]);
+        }
+    }
+
+    void convert_animations() {
+        AccessorReader accessors(doc_, diagnostics_);
+        for (std::size_t a = 0; a < doc_.animations.size(); ++a) {
+            const tinygltf::Animation& source = doc_.animations[a];
+            Animation animation;
+            animation.name = source.name.empty() ? "animation " + std::to_string(a) : source.name;
+            const std::string where = "animation " + std::to_string(a) +
+                                      (source.name.empty() ? "" : " (" + quoted_name(source.name) + ")");
+            for (std::size_t c = 0; c < source.channels.size(); ++c) {
+                const tinygltf::AnimationChannel& channel = source.channels[c];
+                const std::string at = where + " channel " + std::to_string(c);
+                if (channel.target_node < 0) continue;  // §3.11: a target without node is ignored
+                if (std::size_t(channel.target_node) >= doc_.nodes.size())
+                    fail(at + " targets node " + std::to_string(channel.target_node) + ", which does not exist");
+                if (channel.sampler < 0 || std::size_t(channel.sampler) >= source.samplers.size())
+                    fail(at + " uses sampler " + std::to_string(channel.sampler) + ", which does not exist");
+                AnimationChannel out;
+                out.node = channel.target_node;
+                const std::string& path = channel.target_path;
+                if (path == "weights") {
+                    warn(at + ": morph target weights are not animated");
+                    continue;
+                }
+                if (path != "translation" && path != "rotation" && path != "scale")
+                    fail(at + " has target.path '" + one_line(path, 40) +
+                         "'; it must be translation, rotation, scale or weights (glTF 2.0 §5.4)");
+                out.path = path == "translation" ? AnimationChannel::Path::translation
+                           : path == "rotation"  ? AnimationChannel::Path::rotation
+                                                 : AnimationChannel::Path::scale;
+                if (model_.nodes[std::size_t(out.node)].has_matrix)
+                    fail(at + " animates " + node_label(out.node) +
+                         ", which has a matrix (animated nodes must use TRS, glTF 2.0 §3.11)");
+                const tinygltf::AnimationSampler& sampler = source.samplers[std::size_t(channel.sampler)];
+                const std::string& interpolation = sampler.interpolation;
+                out.interpolation = interpolation == "STEP"          ? AnimationChannel::Interpolation::step
+                                    : interpolation == "CUBICSPLINE" ? AnimationChannel::Interpolation::cubic_spline
+                                    : interpolation == "LINEAR" || interpolation.empty()
+                                        ? AnimationChannel::Interpolation::linear
+                                        : (fail(at + " has interpolation '" + one_line(interpolation, 40) +
+                                                "'; it must be LINEAR, STEP or CUBICSPLINE (glTF 2.0 §5.6)"),
+                                           AnimationChannel::Interpolation::linear);
+                for (int index : {sampler.input, sampler.output})
+                    if (index < 0 || std::size_t(index) >= doc_.accessors.size())
+                        fail(at + ": its sampler refers to accessor " + std::to_string(index) +
+                             ", which does not exist");
+                const AccessorView input = accessors.view(sampler.input, "input of " + at);
+                accessors.expect_format(input, {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+                out.times = accessors.finite_floats(input);
+                for (std::size_t k = 0; k < out.times.size(); ++k)
+                    if (out.times[k] < 0.0f || (k > 0 && !(out.times[k] > out.times[k - 1])))
+                        fail(input.label + " element " + std::to_string(k) + " is " + number_text(out.times[k]) +
+                             "; keyframe times must be non-negative and strictly increasing (glTF 2.0 §3.11)");
+                const AccessorView output = accessors.view(sampler.output, "output of " + at);
+                const bool rotation = out.path == AnimationChannel::Path::rotation;
+                accessors.expect_format(output, {rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3},
+                                        rotation ? std::initializer_list<int>{TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                                              TINYGLTF_COMPONENT_TYPE_BYTE,
+                                                                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                                                              TINYGLTF_COMPONENT_TYPE_SHORT,
+                                                                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}
+                                                 : std::initializer_list<int>{TINYGLTF_COMPONENT_TYPE_FLOAT},
+                                        true);
+                const std::size_t per_key =
+                    out.interpolation == AnimationChannel::Interpolation::cubic_spline ? 3 : 1;
+                if (output.count != out.times.size() * per_key)
+                    fail(output.label + " has " + std::to_string(output.count) + " elements; " +
+                         std::to_string(out.times.size()) + " keyframes of " + interpolation + " need " +
+                         std::to_string(out.times.size() * per_key) + " (glTF 2.0 §3.11)");
+                out.values = accessors.finite_floats(output);
+                animation.duration = std::max(animation.duration, out.times.back());
+                animation.channels.push_back(std::move(out));
+            }
+            model_.animations.push_back(std::move(animation));
+        }
     }
 
     void add_camera(int n, const glm::mat4& world) {
@@ -622,6 +805,8 @@ public:
     Diagnostics diagnostics_;
     tinygltf::Model doc_;
     std::vector<std::vector<int>> mesh_map_;  // glTF mesh → indices into model_.meshes
+    bool quantized_ = false;  // the file uses KHR_mesh_quantization
+    std::vector<std::vector<int>> line_mesh_map_;  // glTF mesh → indices into model_.line_meshes
     std::map<std::pair<int, bool>, int> texture_map_;  // (glTF texture, sRGB) → index into model_.textures
     std::vector<int> parent_;
 };
