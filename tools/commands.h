@@ -41,6 +41,8 @@ struct RenderArgs {
     std::string up_axis = "y";
     bool double_sided = false;                 // --double-sided
     std::optional<float> smooth_normals;       // --smooth-normals [ANGLE]: the crease angle, degrees
+    bool wireframe = false;                    // --wireframe
+    std::string animation;                     // --animation NAME|INDEX|none; empty = the first
     std::string background;                // empty = the renderer's dark grey
     std::optional<float> turntable_speed;  // degrees per second
     std::optional<int> turntable_frames;   // one revolution in N frames

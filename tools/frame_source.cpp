@@ -2,6 +2,7 @@
 
 #include "scenes/model/model.h"
 #include "scenes/model/model_adjustments.h"
+#include "scenes/model/model_animation.h"
 #include "scenes/model/model_environment.h"
 #include "scenes/model/model_scene.h"
 #include "tools/cli_errors.h"
@@ -81,7 +82,12 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     options.normal_aov = has("normal");
     options.position_aov = has("position");
     options.albedo_aov = has("albedo");
-    auto scene = std::make_unique<ModelScene>(model, options);
+    auto scene = std::make_unique<ModelScene>(model, options, a.wireframe);
+    try {
+        scene->set_animation(find_animation(model, a.animation));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError("--animation " + a.animation + ": " + e.what());
+    }
     source.load_ms = elapsed_since(start) - source.environment_ms;
 
     const BoundingSphere sphere = scene->renderer().bounds();
@@ -98,9 +104,10 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     // Orbit about what the camera looks at: the --target, else the model's centre.
     const glm::vec3 pivot = a.camera.target.empty() ? sphere.centre : parse_vec3("--target", a.camera.target);
     scene->set_view(view, pivot);
-    // The turntable: the default speed unless a camera was given (then none), or as the flags say.
+    // The turntable: the default speed unless a camera was given or an animation plays (then
+    // none), or as the flags say.
     const bool camera_given = gltf_camera >= 0 || !a.camera.eye.empty() || a.camera.any_orbit();
-    float speed = camera_given ? 0.0f : model_orbit_degrees_per_second;
+    float speed = camera_given || scene->animation() >= 0 ? 0.0f : model_orbit_degrees_per_second;
     if (a.turntable_speed) speed = *a.turntable_speed;
     if (a.turntable_frames) speed = float(360.0 * a.fps / *a.turntable_frames);
     glm::vec3 axis(0.0f, 1.0f, 0.0f);

@@ -103,6 +103,25 @@ void print_meshes(const Model& m) {
     for (const MeshInstance& inst : m.instances) mirrored += inst.mirrored();
     line("  triangles  " + std::to_string(m.triangle_count()) + " drawn" +
          (mirrored ? " (" + count(mirrored, "mirrored instance") + ": front faces flipped)" : ""));
+    if (m.line_meshes.empty()) return;
+    line("  lines      " + std::to_string(m.line_meshes.size()) + " point and line primitives");
+    for (std::size_t i = 0; i < m.line_meshes.size() && i < max_listed; ++i) {
+        const LineMesh& lines = m.line_meshes[i];
+        line("    " + std::to_string(i) + " '" + lines.name + "': " +
+             (lines.points ? count(lines.indices.size(), "point") : count(lines.indices.size() / 2, "segment")));
+    }
+    more(m.line_meshes.size());
+}
+
+void print_animations(const Model& m) {
+    if (m.animations.empty()) return;
+    line("  animations " + std::to_string(m.animations.size()) + " (a sequence plays the first; --animation)");
+    for (std::size_t i = 0; i < m.animations.size() && i < max_listed; ++i) {
+        const Animation& a = m.animations[i];
+        line("    " + std::to_string(i) + " '" + a.name + "': " + count(a.channels.size(), "node channel") + ", " +
+             num(a.duration) + " s");
+    }
+    more(m.animations.size());
 }
 
 void print_materials(const Model& m) {
@@ -186,6 +205,7 @@ void run_info(const InfoArgs& a) {
     print_meshes(m);
     print_materials(m);
     print_cameras_and_lights(m);
+    print_animations(m);
     const glm::vec3 size = m.bounds_max - m.bounds_min;
     line("  bounds     " + vec(m.bounds_min) + " .. " + vec(m.bounds_max) + ", size " + vec(size) + ", centre " +
          vec(0.5f * (m.bounds_min + m.bounds_max)));
@@ -198,10 +218,11 @@ void run_info(const InfoArgs& a) {
         "missing), TANGENT (generated when missing), TEXCOORD_0/1 and COLOR_0; glTF metallic-roughness with "
         "base colour, metallic-roughness, normal, occlusion and emissive textures, KHR_texture_transform, "
         "KHR_materials_emissive_strength, KHR_materials_unlit; OPAQUE, MASK and BLEND; double-sided; the "
-        "samplers' wraps and filters; KHR_lights_punctual and an environment's image light; the cameras. Not "
-        "used: " +
+        "samplers' wraps and filters; KHR_lights_punctual and an environment's image light; the cameras; "
+        "points and lines (unlit); KHR_draco_mesh_compression, EXT_meshopt_compression, KHR_mesh_quantization; "
+        "node animations (translation, rotation, scale). Not used: " +
         std::string(uses_volume ? "KHR_materials_volume (checked and listed above); " : "") +
-        "skins, animations, morph targets and accessor min/max (not read, so not checked).");
+        "skins, morph targets, animated cameras and lights, and accessor min/max (not read, so not checked).");
 }
 
 }  // namespace rk::cli

@@ -68,6 +68,8 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
                                  : a.up_axis != "y"      ? "--up-axis"
                                  : a.double_sided        ? "--double-sided"
                                  : a.smooth_normals      ? "--smooth-normals"
+                                 : a.wireframe           ? "--wireframe"
+                                 : !a.animation.empty()  ? "--animation"
                                  : !a.background.empty() ? "--background"
                                  : a.turntable_speed || a.turntable_frames || !a.turntable_axis.empty()
                                      ? "--turntable-*"
@@ -249,6 +251,15 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->expected(0, 1)
         ->default_str("60")
         ->check(CLI::Range(0.0f, 180.0f))
+        ->group("Input");
+    cmd->add_flag("--wireframe", a.wireframe,
+                  "models: draw the triangles' edges as lines instead of filling them (GL's\n"
+                  "polygon mode LINE; culled faces' edges are left out)")
+        ->group("Input");
+    cmd->add_option("--animation", a.animation,
+                    "models: the glTF animation a sequence plays, by name or index, or none\n"
+                    "(default: the file's first; frame time t shows its pose at t, looped)")
+        ->type_name("NAME|INDEX")
         ->group("Input");
     cmd->add_option("--up-axis", a.up_axis, "models: the file's up axis, y (glTF) or z (OBJ/CAD files; turned to +Y)")
         ->type_name("y|z")

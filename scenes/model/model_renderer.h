@@ -84,6 +84,10 @@ public:
     // width, height: 1..max_image_size (Image2D checks). Throws std::invalid_argument otherwise.
     RenderedFrame render(const ModelView& view, int width, int height, const ModelRenderOptions& options) const;
 
+    // The instances' world matrices for the next frames (an animation's pose: model_animation.h),
+    // the same meshes in the same order as the model's instances.
+    void set_instances(std::vector<MeshInstance> instances) { instances_ = std::move(instances); }
+
     const BoundingSphere& bounds() const { return sphere_; }
     // How far from the model's centre the stage's ground reaches (for the far plane).
     float stage_reach() const { return 8.0f * sphere_.radius; }

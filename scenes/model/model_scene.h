@@ -7,10 +7,13 @@
 
 #include "scenes/model/model.h"
 #include "scenes/model/model_framing.h"
+#include "scenes/model/model_lines.h"
 #include "scenes/model/model_renderer.h"
 #include "scenes/scene.h"
 
 #include <glm/glm.hpp>
+
+#include <mutex>
 
 namespace rk {
 
@@ -18,11 +21,16 @@ class ModelScene : public Scene {
 public:
     // Prepares the model's draws once (ModelRenderer). The view starts as the automatic framing
     // for a square image; set_view() replaces it. options.threads is taken from each request.
-    ModelScene(const Model& model, const ModelRenderOptions& options);
+    // With `wireframe`, the triangles are drawn as their edges (scenes/model/model_lines.h).
+    ModelScene(const Model& model, const ModelRenderOptions& options, bool wireframe = false);
 
     void set_view(const ModelView& view, const glm::vec3& pivot);
     // The turntable of a sequence: degrees per second (0 = none) about `axis` (unit) through the pivot.
     void set_turntable(float degrees_per_second, const glm::vec3& axis);
+    // The animation a sequence plays (an index into Model::animations, -1 = none; the default is
+    // the file's first): each frame shows its pose at the frame's time (model_animation.h).
+    void set_animation(int animation) { animation_ = animation; }
+    int animation() const { return animation_; }
     const ModelRenderer& renderer() const { return renderer_; }
 
     std::string name() const override { return "model"; }
@@ -33,7 +41,13 @@ public:
 
 private:
     std::string path_;
-    ModelRenderer renderer_;
+    // Posed per frame when an animation plays: render() is const for the Scene interface, and
+    // one frame at a time sets the pose (the mutex).
+    mutable ModelRenderer renderer_;
+    mutable ModelLines lines_;
+    mutable std::mutex pose_mutex_;
+    Model hierarchy_;  // the model's nodes, roots and animations only
+    int animation_ = -1;
     ModelRenderOptions options_;
     ModelView view_;
     glm::vec3 pivot_{0.0f};

@@ -476,9 +476,12 @@ RenderTarget& GlOracle::Impl::target(int width, int height, ColorFormat format) 
 
 void GlOracle::Impl::validate(const GlDraw& d, size_t index) const {
     const std::string where = "GL oracle: draw " + std::to_string(index) + ": ";
-    if (d.vertices.size() % 3 != 0)
-        throw std::invalid_argument(where + "GL_TRIANGLES needs a multiple of 3 vertices, got " +
-                                    std::to_string(d.vertices.size()));
+    if (d.primitive != GL_TRIANGLES && d.primitive != GL_LINES && d.primitive != GL_POINTS)
+        throw std::invalid_argument(where + "primitive must be GL_TRIANGLES, GL_LINES or GL_POINTS");
+    const std::size_t per = d.primitive == GL_TRIANGLES ? 3 : d.primitive == GL_LINES ? 2 : 1;
+    if (d.vertices.size() % per != 0)
+        throw std::invalid_argument(where + "the primitive needs a multiple of " + std::to_string(per) +
+                                    " vertices, got " + std::to_string(d.vertices.size()));
     if (d.clip_distances < 0 || d.clip_distances > 8)
         throw std::invalid_argument(where + "clip_distances must be in [0, 8], got " + std::to_string(d.clip_distances));
     if (d.scissor && (d.scissor_box[2] < 0 || d.scissor_box[3] < 0))
@@ -676,7 +679,7 @@ void GlOracle::Impl::clear_and_draw(const GlFrameSpec& spec, const std::vector<G
         }
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(d.vertices.size() * sizeof(GlVertex)),
                      d.vertices.data(), GL_STREAM_DRAW);
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(d.vertices.size()));
+        glDrawArrays(static_cast<GLenum>(d.primitive), 0, static_cast<GLsizei>(d.vertices.size()));
         check("draw " + std::to_string(i));
     }
 }

@@ -39,7 +39,8 @@ struct GlTexture;  // below: the texture of sample(), also bindable to a draw (G
 
 // Per-draw state, with GL's defaults. Enum fields hold GL enum values.
 struct GlDraw {
-    std::vector<GlVertex> vertices;    // GL_TRIANGLES, non-indexed
+    std::vector<GlVertex> vertices;    // non-indexed, as `primitive` assembles them
+    unsigned primitive = 0x0004;       // GL_TRIANGLES; GL_POINTS (size 1) and GL_LINES (width 1) too
     int viewport[4] = {0, 0, -1, -1};  // x, y, w, h; w or h < 0 = (0, 0, width, height)
     float depth_range[2] = {0.0f, 1.0f};
     bool depth_test = false;
