@@ -67,6 +67,40 @@ FrameDifference difference(const RenderedFrame& a, const RenderedFrame& b) {
     return d;
 }
 
+RenderedFrame render(const Model& model);
+
+// A decoded file against its uncompressed twin: the same triangles, the same covered pixels, colour
+// and depth within rounding.
+void check_same_surface(const Model& twin, const Model& decoded) {
+    CHECK(triangles(decoded) == triangles(twin));
+    const FrameDifference d = difference(render(twin), render(decoded));
+    CHECK(d.coverage == 0);
+    CHECK(d.color <= COLOR_TOLERANCE);
+    CHECK(d.depth <= DEPTH_TOLERANCE);
+}
+
+// The largest coordinate error of a quantized file's triangles: each decoded triangle against the
+// nearest source triangle (any corner rotation, the same winding).
+float largest_error(const Model& twin, const Model& decoded) {
+    const std::vector<Triangle> a = triangles(twin), b = triangles(decoded);
+    REQUIRE(a.size() == b.size());
+    float worst = 0.0f;
+    for (const Triangle& t : b) {
+        float nearest = INFINITY;
+        for (const Triangle& u : a)
+            for (int r = 0; r < 3; ++r) {
+                float d = 0.0f;
+                for (int c = 0; c < 3; ++c)
+                    for (int k = 0; k < 3; ++k)
+                        d = std::max(d, std::fabs(t[std::size_t(c)][std::size_t(k)] -
+                                                  u[std::size_t((c + r) % 3)][std::size_t(k)]));
+                nearest = std::min(nearest, d);
+            }
+        worst = std::max(worst, nearest);
+    }
+    return worst;
+}
+
 RenderedFrame render(const Model& model) {
     ModelView view;
     view.view = glm::lookAt(glm::vec3(1.5f, 1.2f, 2.5f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
@@ -93,11 +127,7 @@ TEST_CASE("a losslessly Draco-compressed mesh decodes to its twin's triangles an
     REQUIRE(draco.meshes.size() == 1);
     CHECK(draco.meshes[0].normals.size() == draco.meshes[0].positions.size());
     CHECK(draco.meshes[0].texcoords.size() == draco.meshes[0].positions.size());
-    CHECK(triangles(draco) == triangles(twin));
-    const FrameDifference d = difference(render(twin), render(draco));
-    CHECK(d.coverage == 0);
-    CHECK(d.color <= COLOR_TOLERANCE);
-    CHECK(d.depth <= DEPTH_TOLERANCE);
+    check_same_surface(twin, draco);
 }
 
 TEST_CASE("a quantized Draco mesh: every decoded position within half an 11-bit step of the source") {
@@ -105,15 +135,8 @@ TEST_CASE("a quantized Draco mesh: every decoded position within half an 11-bit 
     // a decoded coordinate is off by at most half a step, 2 / (2^11 − 1) / 2.
     const Model twin = load_model(file("sphere.glb"));
     const Model draco = load_model(file("sphere_draco_q.glb"));
-    REQUIRE(draco.triangle_count() == twin.triangle_count());
     const float half_step = 2.0f / 2047.0f / 2.0f;
-    float worst = 0.0f;
-    for (const glm::vec3& p : draco.meshes[0].positions) {
-        float nearest = INFINITY;
-        for (const glm::vec3& q : twin.meshes[0].positions)
-            nearest = std::min(nearest, std::max({std::fabs(p.x - q.x), std::fabs(p.y - q.y), std::fabs(p.z - q.z)}));
-        worst = std::max(worst, nearest);
-    }
+    const float worst = largest_error(twin, draco);
     MESSAGE("largest position error ", worst, " (half step ", half_step, ")");
     CHECK(worst <= half_step + 2.5e-7f);  // plus two float ulps at 1 (2^-23 each) for the dequantization
     CHECK(worst > 0.0f);  // it is quantized: not the lossless file by mistake
@@ -121,12 +144,7 @@ TEST_CASE("a quantized Draco mesh: every decoded position within half an 11-bit 
 
 TEST_CASE("a gltfpack EXT_meshopt_compression file decodes to its twin's triangles and renders the same pixels") {
     const Model twin = load_model(file("sphere.glb"));
-    const Model packed = load_model(file("sphere_meshopt.glb"));
-    CHECK(triangles(packed) == triangles(twin));
-    const FrameDifference d = difference(render(twin), render(packed));
-    CHECK(d.coverage == 0);
-    CHECK(d.color <= COLOR_TOLERANCE);
-    CHECK(d.depth <= DEPTH_TOLERANCE);
+    check_same_surface(twin, load_model(file("sphere_meshopt.glb")));
 }
 
 TEST_CASE("gltfpack's default output: meshopt with KHR_mesh_quantization, positions within half a 14-bit step") {
@@ -134,23 +152,7 @@ TEST_CASE("gltfpack's default output: meshopt with KHR_mesh_quantization, positi
     // them by the node's scale: each coordinate within 2 / (2^14 − 1) / 2 of the source.
     const Model twin = load_model(file("sphere.glb"));
     const Model packed = load_model(file("sphere_meshopt_q.glb"));
-    const std::vector<Triangle> a = triangles(twin), b = triangles(packed);
-    REQUIRE(a.size() == b.size());
-    // Each decoded triangle against the nearest source triangle (any corner rotation, same winding).
-    float worst = 0.0f;
-    for (const Triangle& t : b) {
-        float nearest = INFINITY;
-        for (const Triangle& u : a)
-            for (int r = 0; r < 3; ++r) {
-                float d = 0.0f;
-                for (int c = 0; c < 3; ++c)
-                    for (int k = 0; k < 3; ++k)
-                        d = std::max(d, std::fabs(t[std::size_t(c)][std::size_t(k)] -
-                                                  u[std::size_t((c + r) % 3)][std::size_t(k)]));
-                nearest = std::min(nearest, d);
-            }
-        worst = std::max(worst, nearest);
-    }
+    const float worst = largest_error(twin, packed);
     const float half_step = 2.0f / 16383.0f / 2.0f;
     MESSAGE("largest position error ", worst, " (half step ", half_step, ")");
     CHECK(worst <= half_step + 2.5e-7f);  // plus two float ulps at 1 (2^-23 each) for the dequantization

@@ -125,3 +125,15 @@ TEST_CASE("--animation's choice: by index, by name, none") {
     CHECK_THROWS_WITH_AS(find_animation(model, "walk"),
                          "no animation 'walk' (the file has: 0 'interpolations', or none)", std::invalid_argument);
 }
+
+TEST_CASE("CUBICSPLINE tangents are scaled by the key interval td (glTF 2.0 §3.11)") {
+    // Keys at 0 s and 2 s (td = 2), both values 0; key 0's out-tangent b = (1, 0, 0), key 1's
+    // in-tangent a = (0, 0, 0). At t = 1 s (s = 0.5): p = td·h10(0.5)·b = 2·0.125·1 = 0.25.
+    AnimationChannel channel;
+    channel.path = AnimationChannel::Path::translation;
+    channel.interpolation = AnimationChannel::Interpolation::cubic_spline;
+    channel.times = {0.0f, 2.0f};
+    channel.values = {0, 0, 0, 0, 0, 0, 1, 0, 0,   // key 0: in-tangent, value, out-tangent
+                      0, 0, 0, 0, 0, 0, 0, 0, 0};  // key 1
+    check_vec(sample_channel(channel, 1.0f), {0.25f, 0, 0, 0}, 1e-7f);
+}

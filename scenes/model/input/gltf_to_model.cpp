@@ -660,7 +660,7 @@ public:
                 out.line_meshes = line_mesh_map_[std::size_t(source.mesh)];
             }
             out.has_matrix = source.matrix.size() == 16;
-            if (out.has_matrix) out.matrix = glm::mat4(local_transform(int(n)));
+            if (out.has_matrix) out.matrix = glm::mat4(glm::make_mat4(source.matrix.data()));  // checked by the walk
             if (source.translation.size() == 3)
                 out.translation = glm::vec3(source.translation[0], source.translation[1], source.translation[2]);
             if (source.rotation.size() == 4)
