@@ -15,6 +15,8 @@
 
 namespace rk {
 
+struct DrawTrace;
+
 struct BinnedDraw {
     // Rasterizes and shades `count` triangles (indices into `triangles`, in submission order)
     // inside the pixel rectangle `tile`.
@@ -36,6 +38,10 @@ struct BinnedDraw {
     // Bins in compressed rows: tile t holds tile_triangles[tile_begin[t] .. tile_begin[t+1]).
     std::vector<std::uint32_t> tile_begin;
     RecordArray<std::uint32_t> tile_triangles;
+
+    // Set for a draw recorded while a pixel trace is active (pipeline/pixel_trace.h): its tile
+    // function is the traced instantiation, which records into it. Null for every other draw.
+    std::shared_ptr<DrawTrace> trace;
 };
 
 }  // namespace rk

@@ -19,6 +19,8 @@
 
 #include "pipeline/binned_draw.h"
 #include "pipeline/blend_path.h"
+#include "pipeline/fragment_trace.h"
+#include "pipeline/pixel_trace.h"
 #include "pipeline/shader.h"
 #include "pipeline/shader_adapters.h"
 #include "raster/pack_pixels.h"
@@ -282,11 +284,12 @@ template <BlendPath P, bool Packed, class L>
 
 // One group of lanes of a block through the whole fragment stage: position and depth, early
 // depth test (when the shader allows), interpolation, shading, discard, late depth test, colour.
-// Each step is the one-fragment stage's, per lane.
-template <class V, class FS, BlendPath P, bool Packed, class L>
+// Each step is the one-fragment stage's, per lane. `trace` is the trace policy
+// (pipeline/pixel_trace.h): NoTrace, whose hooks (`tl`) are empty, or FragmentTracer.
+template <class V, class FS, BlendPath P, bool Packed, class L, class Trace = NoTrace>
 [[gnu::always_inline]] inline void shade_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
                                                const Plane* planes, const LaneGroup<L>& grp, unsigned bits,
-                                               PassStats& stats) {
+                                               PassStats& stats, const Trace& trace = {}) {
     constexpr bool depth_only = std::is_same_v<FS, DepthOnly>;
     constexpr bool late_depth = !depth_only && (may_discard<FS>() || writes_depth<FS>());
     Mask<L> live = mask_from_bits<L>(bits);
@@ -296,12 +299,15 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
     const L d = plane_at(t.z, dx, dy);
     L z = clamp_lanes(select(d < L(t.z_min), L(t.z_min), select(d > L(t.z_max), L(t.z_max), d)) + L(t.z_offset),
                       c.zmin, c.zmax);
+    [[maybe_unused]] FragmentLaneTrace<L, Trace> tl(trace, c, t, grp, bits);
+    tl.depth(z);
     if constexpr (!late_depth) {
         if (c.depth_test) {
             const L stored = grp.load(*c.fb.depth, bits);
             const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
             if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
             const unsigned passed = mask_bits(pass);
+            tl.early(z, stored, passed);
             stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
             bits = passed;
             live = pass;
@@ -327,9 +333,12 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         in.frag_coord = Vec4<L>(cx, cy, z, inv_w);
         in.front_facing = t.front_facing;
         in.live = bits;
+        if constexpr (0 < varying_count<V>) tl.inputs(reinterpret_cast<const L*>(&in.v), varying_count<V>, inv_w, t.front_facing);
         LaneOut<L> out;
         out.depth = z;
+        tl.shader_begin();
         fs(in, out);
+        tl.shader_end(out);
         stats.fragments_shaded += static_cast<unsigned>(std::popcount(bits));
         if constexpr (may_discard<FS>()) {
             live = live & !out.discarded;
@@ -343,13 +352,19 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
                 const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
                 if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
                 const unsigned passed = mask_bits(pass);
+                tl.late(z, stored, passed);
                 stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
                 bits = passed;
                 if (!bits) return;
             }
         }
-        if (!c.write_color) return;
+        if (!c.write_color) {
+            tl.no_color();
+            return;
+        }
+        tl.before(c);
         write_color_lanes<P, Packed, L>(c, grp, bits, out);
+        tl.after(c, bits);
         stats.fragments_written += static_cast<unsigned>(std::popcount(bits));
     }
 }
@@ -359,19 +374,19 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
 // not a multiple of 4 takes the reference instantiation, which gives the same result.
 // Flattened: the shader, its samplers and the pixel I/O are inlined into one loop body, so the
 // lanes' values stay in registers.
-template <class V, class FS, BlendPath P, bool Packed, class L>
+template <class V, class FS, BlendPath P, bool Packed, class L, class Trace = NoTrace>
 [[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                              int bx, int by, std::uint16_t mask, PassStats& stats) {
+                              int bx, int by, std::uint16_t mask, PassStats& stats, const Trace& trace = {}) {
     if constexpr (!std::is_same_v<L, Quad>) {
         if (bx + block_size > c.width || by + block_size > c.height) {
-            shade_block_lanes<V, FS, P, false, Quad>(fs, c, t, planes, bx, by, mask, stats);
+            shade_block_lanes<V, FS, P, false, Quad, Trace>(fs, c, t, planes, bx, by, mask, stats, trace);
             return;
         }
     }
     for (int g = 0; g < LaneGroup<L>::count; ++g) {
         const LaneGroup<L> grp{bx, by, g};
         const unsigned bits = grp.bits(mask);
-        if (bits) shade_lanes<V, FS, P, Packed, L>(fs, c, t, planes, grp, bits, stats);
+        if (bits) shade_lanes<V, FS, P, Packed, L, Trace>(fs, c, t, planes, grp, bits, stats, trace);
     }
 }
 
@@ -419,11 +434,14 @@ inline bool reference_lanes() { return reference_lanes_flag().load(); }
 // or DepthOnly): Pack runs, float is the reference.
 inline constexpr std::size_t prefetch_distance = 4;  // triangles ahead
 
-template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack>
+// Trace = FragmentTracer: the traced instantiation (pipeline/pixel_trace.h), for the draw's trace.
+template <class V, class FS, BlendPath P = BlendPath::general, class L = Pack, class Trace = NoTrace>
 void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRect& tile,
                     const std::uint32_t* triangle_ids, std::size_t count, PassStats& stats) {
     // The shader in the lane form: itself, or the adapter of a per-fragment or quad shader.
     const auto& fs = lane_form<V>(*static_cast<const FS*>(draw.fragment_shader.get()));
+    Trace trace{};
+    if constexpr (Trace::enabled) trace = FragmentTracer{draw.trace.get(), draw.triangles.data()};
     using LFS = std::remove_cvref_t<decltype(fs)>;
     const detail::FragmentContext ctx = detail::make_context<FS>(fb, draw.state);
     // Counted on this function's stack and added once at the end, so the counters can live in
@@ -450,7 +468,8 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             rasterize_area(
                 t, tile,
                 [&](int bx, int by, std::uint16_t mask) {
-                    detail::shade_block_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, bx, by, mask, local);
+                    detail::shade_block_lanes<V, LFS, P, packed_out, L, Trace>(fs, ctx, t, planes, bx, by, mask, local,
+                                                                              trace);
                 },
                 [&](int x16, int y16) {
                     // Whole squares pay for float targets (measured on W1, docs/performance.md);
@@ -462,8 +481,8 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
                     }
                     for (int by = y16; by < y16 + 16; by += block_size)
                         for (int bx = x16; bx < x16 + 16; bx += block_size)
-                            detail::shade_block_lanes<V, LFS, P, packed_out, L>(fs, ctx, t, planes, bx, by,
-                                                                               full_block_mask, local);
+                            detail::shade_block_lanes<V, LFS, P, packed_out, L, Trace>(
+                                fs, ctx, t, planes, bx, by, full_block_mask, local, trace);
                 });
         }
     };

@@ -12,6 +12,7 @@
 
 #include "pipeline/binned_draw.h"
 #include "pipeline/binning.h"
+#include "pipeline/pixel_trace.h"
 #include "pipeline/shader.h"
 #include "pipeline/thread_pool.h"
 #include "raster/clip.h"
@@ -118,18 +119,22 @@ struct BatchSink {
 // What became of a triangle (or a clipped piece) at setup.
 enum class Emitted { binned, culled, empty };
 
-template <class V>
+// `trace`: the trace policy (pipeline/pixel_trace.h), NoTrace or GeometryTracer.
+template <class V, class Trace = NoTrace>
 Emitted emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)[3], int provoking,
                       const RenderState& state, const PixelRect& region, BatchSink& sink,
-                      const ParentTriangle* parent = nullptr) {
+                      const ParentTriangle* parent = nullptr, Trace* trace = nullptr) {
     PassStats& stats = sink.batch.stats;
     TriangleSetup setup;
     bool culled = false;
     // A single-sample depth-only draw reads no 1/w (pipeline/depth_only_stage.h): its plane is skipped.
     const bool inv_w_plane = sink.compute_planes || state.raster.samples > 1;
     if (!setup_triangle(w, state.raster, region, setup, &culled, parent ? &parent->geometry : nullptr,
-                        inv_w_plane))
+                        inv_w_plane)) {
+        if constexpr (Trace::enabled)
+            if (culled) trace->culled(w, state);
         return culled ? Emitted::culled : Emitted::empty;
+    }
     const bool from_parent = parent && parent->geometry.solver.valid;
     ++stats.triangles_set_up;
     GeometryBatch& b = sink.batch;
@@ -148,6 +153,7 @@ Emitted emit_triangle(const WindowVertex (&w)[3], const float* const (&varyings)
         planes = b.spill_planes.data() + b.spill_planes.size() - std::size_t(sink.plane_count);
     }
     bin_triangle(setup, local, sink.grid, sink.bins, state.raster.samples > 1);
+    if constexpr (Trace::enabled) trace->binned(local, setup);
     constexpr int n = varying_count<V>;
     if constexpr (n > 0) {
         if (!sink.compute_planes) return Emitted::binned;
@@ -203,10 +209,10 @@ struct ShadedVertices {
 };
 
 // Primitives [first, last) of a draw: assembly, clipping, setup and binning into `sink`.
-template <class V>
+template <class V, class Trace = NoTrace>
 void run_batch(const ShadedVertices<V>& sv, std::span<const std::uint32_t> indices, std::size_t first,
                std::size_t last, const RenderState& state, const ClipConfig& clip, const PixelRect& region,
-               BatchSink& sink) {
+               BatchSink& sink, Trace* trace = nullptr) {
     PassStats& stats = sink.batch.stats;
     const int provoking = state.provoking_first ? 0 : 2;
     const VertexOut<V>* shaded = sv.out;
@@ -222,8 +228,15 @@ void run_batch(const ShadedVertices<V>& sv, std::span<const std::uint32_t> indic
         }
         ++stats.triangles_submitted;
         const std::uint32_t c0 = sv.codes[idx[0]], c1 = sv.codes[idx[1]], c2 = sv.codes[idx[2]];
+        if constexpr (Trace::enabled) {
+            const glm::vec4 p[3] = {shaded[idx[0]].position, shaded[idx[1]].position, shaded[idx[2]].position};
+            const float* const d[3] = {shaded[idx[0]].clip_distance, shaded[idx[1]].clip_distance,
+                                       shaded[idx[2]].clip_distance};
+            trace->begin(static_cast<int>(t), p, d, clip.clip_distance_count, state);
+        }
         if (((c0 | c1 | c2) & outcode_invalid) ||  // NaN/Inf
             (c0 & c1 & c2)) {                      // entirely outside one plane
+            if constexpr (Trace::enabled) trace->rejected(c0, c1, c2);
             ++stats.triangles_dropped;
             continue;
         }
@@ -231,9 +244,12 @@ void run_batch(const ShadedVertices<V>& sv, std::span<const std::uint32_t> indic
             const WindowVertex w[3] = {sv.window[idx[0]], sv.window[idx[1]], sv.window[idx[2]]};
             const float* const var[3] = {floats_of(shaded[idx[0]].varyings), floats_of(shaded[idx[1]].varyings),
                                          floats_of(shaded[idx[2]].varyings)};
-            count_outcome(stats, emit_triangle<V>(w, var, provoking, state, region, sink));
+            const Emitted e = emit_triangle<V, Trace>(w, var, provoking, state, region, sink, nullptr, trace);
+            if constexpr (Trace::enabled) trace->end(e == Emitted::binned, e == Emitted::culled);
+            count_outcome(stats, e);
             continue;
         }
+        if constexpr (Trace::enabled) trace->clipped(c0, c1, c2);
         // Crosses a plane: clip, then draw the polygon as a fan (p0, p_i, p_i+1), which keeps
         // the winding. The clipper already gave every vertex the provoking vertex's flat values.
         ++stats.triangles_clipped;
@@ -253,9 +269,10 @@ void run_batch(const ShadedVertices<V>& sv, std::span<const std::uint32_t> indic
         for (int i = 1; i + 1 < n; ++i) {
             const WindowVertex w[3] = {pw[0], pw[i], pw[i + 1]};
             const float* const var[3] = {poly[0].varyings, poly[i].varyings, poly[i + 1].varyings};
-            const Emitted e = emit_triangle<V>(w, var, provoking, state, region, sink, &parent);
+            const Emitted e = emit_triangle<V, Trace>(w, var, provoking, state, region, sink, &parent, trace);
             if (e == Emitted::binned || (e == Emitted::culled && outcome == Emitted::empty)) outcome = e;
         }
+        if constexpr (Trace::enabled) trace->end(outcome == Emitted::binned, outcome == Emitted::culled);
         count_outcome(stats, outcome);
     }
 }
@@ -274,8 +291,9 @@ inline PixelRect draw_region(const RenderState& state, int fb_width, int fb_heig
 // Runs the geometry stage of one draw on `pool` and fills `out` (records, planes, bins).
 // `planes_needed` = false: the fragment shader reads no varyings (a depth-only pass), so no
 // varying planes are computed. Throws std::out_of_range for an index past the vertices (the
-// first such triangle in submission order).
-template <class Vertex, class VS>
+// first such triangle in submission order). Trace = GeometryTracer: the traced instantiation,
+// recording into out.trace (pipeline/pixel_trace.h).
+template <class Vertex, class VS, class Trace = NoTrace>
 void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::uint32_t> indices, const VS& vs,
                         const RenderState& state, const PixelRect& region, const TileGrid& grid, bool planes_needed,
                         ThreadPool& pool, GeometryScratch& scratch, BinnedDraw& out, PassStats& stats) {
@@ -331,7 +349,14 @@ void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::u
                                b,
                                bins,
                                grid};
-        detail::run_batch<V>(sv, indices, first, last, state, clip, region, sink);
+        if constexpr (Trace::enabled) {
+            GeometryTracer trace;
+            trace.draw = out.trace.get();
+            trace.batch = static_cast<std::uint32_t>(bi);
+            detail::run_batch<V, Trace>(sv, indices, first, last, state, clip, region, sink, &trace);
+        } else {
+            detail::run_batch<V>(sv, indices, first, last, state, clip, region, sink);
+        }
         if (stream) detail::end_streaming();
     });
     const std::span<GeometryBatch> batches(scratch.batches.data(), nb);
@@ -359,6 +384,10 @@ void run_geometry_stage(std::span<const Vertex> vertices, std::span<const std::u
     for (const GeometryBatch& b : batches) {
         stats += b.stats;
         out.triangle_count += b.stats.triangles_set_up;
+    }
+    if constexpr (Trace::enabled) {
+        for (const BatchBins& b : bins) out.trace->batch_layout.push_back({b.first_slot, b.slots, b.spill_first});
+        out.trace->resolve();
     }
     if (out.triangle_count == 0) return;
 

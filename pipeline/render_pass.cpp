@@ -5,6 +5,8 @@
 #include "raster/coverage.h"
 
 #include <algorithm>
+#include <cxxabi.h>
+#include <cstdlib>
 
 namespace rk {
 
@@ -109,17 +111,33 @@ void RenderPass::apply_pending_clear() {
     pending_ = PendingClear{};
 }
 
+void RenderPass::end_trace() {
+    if (trace_pass_ < 0) return;
+    if (PixelTrace* trace = active_pixel_trace().load()) trace->end_pass(trace_pass_, fb_);
+    trace_pass_ = -1;
+}
+
+std::string RenderPass::shader_label(const char* mangled) {
+    int status = 0;
+    char* name = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
+    std::string label = status == 0 && name ? name : mangled;
+    std::free(name);
+    return label;
+}
+
 void RenderPass::release(BinnedDraw& d) {
     d.triangles.clear();  // keeps the capacity for the next frame
     d.planes.clear();
     d.triangle_count = 0;
     d.tile_triangles.clear();
     d.fragment_shader.reset();
+    d.trace.reset();
 }
 
 void RenderPass::finish() {
     if (draws_.empty()) {  // nothing to draw: a pending clear in one pass over each attachment
         apply_pending_clear();
+        end_trace();
         return;
     }
     const auto start = std::chrono::steady_clock::now();
@@ -152,6 +170,7 @@ void RenderPass::finish() {
         worker_stats[std::size_t(worker)].stats += stats;
     });
     pending_ = PendingClear{};
+    end_trace();
     for (const WorkerStats& s : worker_stats) stats_ += s.stats;
     // Back to front: take_spare_draw pops the last, so the next frame's first draw gets this
     // frame's first draw's storage, and each draw's records keep the capacity that draw needs.

@@ -24,6 +24,7 @@
 #include "pipeline/fragment_stage.h"
 #include "pipeline/geometry_stage.h"
 #include "pipeline/multisample_stage.h"
+#include "pipeline/pixel_trace.h"
 #include "pipeline/render_state.h"
 #include "pipeline/shader.h"
 #include "pipeline/stats.h"
@@ -35,7 +36,9 @@
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
+#include <typeinfo>
 #include <vector>
 
 namespace rk {
@@ -69,6 +72,13 @@ public:
     const Framebuffer& framebuffer() const { return fb_; }
 
 private:
+    // draw() while a pixel trace is active and this framebuffer has a target's size
+    // (pipeline/pixel_trace.h): the traced geometry and fragment stages.
+    template <class Vertex, class VS, class FS>
+    void draw_traced(PixelTrace& trace, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
+                     const VS& vs, const FS& fs, const RenderState& state);
+    static std::string shader_label(const char* mangled);
+    void end_trace();  // finish(): the traced pass's pixels after it
     RenderState resolve(const RenderState& state) const;
     void record(std::unique_ptr<BinnedDraw> draw);
     // A draw record with its vectors' storage kept from an earlier frame: a pass that renders
@@ -93,12 +103,17 @@ private:
     std::vector<std::unique_ptr<BinnedDraw>> spare_;
     PendingClear pending_;
     PassStats stats_;
+    int trace_pass_ = -1;  // this pass's number in the active pixel trace until finish(), or −1
+    int trace_draws_ = 0;
 };
 
 template <class Vertex, class VS, class FS>
 void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uint32_t> indices, const VS& vs,
                       const FS& fs, const RenderState& state) {
     using V = typename VS::Varyings;
+    if (fb_.samples == 1)  // one read per draw call: the normal path has no check per fragment
+        if (PixelTrace* trace = active_pixel_trace().load(std::memory_order_relaxed)) [[unlikely]]
+            if (!trace->targets_of(fb_).empty()) return draw_traced(*trace, vertices, indices, vs, fs, state);
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<BinnedDraw> d = take_spare_draw();
     d->state = resolve(state);
@@ -124,6 +139,36 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), grid_,
                        !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     stats_.geometry_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    record(std::move(d));
+}
+
+template <class Vertex, class VS, class FS>
+void RenderPass::draw_traced(PixelTrace& trace, std::span<const Vertex> vertices,
+                             std::span<const std::uint32_t> indices, const VS& vs, const FS& fs,
+                             const RenderState& state) {
+    using V = typename VS::Varyings;
+    std::unique_ptr<BinnedDraw> d = take_spare_draw();
+    d->state = resolve(state);
+    d->varying_count = varying_count<V>;
+    d->fragment_shader = std::make_shared<const FS>(fs);
+    if (trace_pass_ < 0) {
+        trace_pass_ = trace.begin_pass(fb_);
+        trace_draws_ = 0;
+    }
+    auto t = std::make_shared<DrawTrace>();
+    t->trace = &trace;
+    t->pass = trace_pass_;
+    t->draw = trace_draws_++;
+    t->targets = trace.targets_of(fb_);
+    for (int k : t->targets) t->pixels.emplace_back(trace.targets()[std::size_t(k)].x, trace.targets()[std::size_t(k)].y);
+    trace.begin_draw(t->pass, shader_label(typeid(FS).name()), d->state, std::is_same_v<FS, DepthOnly>,
+                     varying_count<V>);
+    d->trace = t;
+    // The reference lanes and the general blend unit: the normal path's bits, one loop for all states.
+    d->rasterize_tile = &rasterize_tile<V, FS, BlendPath::general, Quad, FragmentTracer>;
+    run_geometry_stage<Vertex, VS, GeometryTracer>(vertices, indices, vs, d->state,
+                                                   draw_region(d->state, fb_.width(), fb_.height()), grid_,
+                                                   !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     record(std::move(d));
 }
 

@@ -20,12 +20,16 @@
 
 #include "raster/depth.h"
 #include "raster/image.h"
+#include "raster/lookup_trace.h"
 #include "raster/pack.h"
 #include "raster/texture.h"
 
 #include <glm/glm.hpp>
 
 #include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 namespace rk {
 
@@ -127,6 +131,35 @@ inline L fetch_texel(const Image2D<float>& map, LaneInt<L> i, LaneInt<L> j, floa
 
 }  // namespace detail
 
+// The texels a PCF lookup of kernel size n compares (shadow_pcf's taps), each with its weight, depth
+// and comparison result: what `rasterkit explain` shows of a shadow lookup.
+std::vector<TexelRead> shadow_taps(const Image2D<float>& map, const ShadowSampler& s, glm::vec3 str, int n);
+
+// Reports lane active_lookup_trace()->lane of a reference-lane (Quad) shadow lookup, when this
+// thread traces a fragment (raster/lookup_trace.h); `r` is what the lanes got.
+template <class L>
+void trace_shadow_lookup(const Image2D<float>& map, const ShadowSampler& s, L u, L v, L d_ref, L r, int n) {
+    LookupTrace* trace = active_lookup_trace();
+    if (!trace) return;
+    for (int i = 0; i < lane_width<L>; ++i) {
+        if (!(trace->lanes >> i & 1u)) continue;
+        LookupEvent e;
+        e.lane = i;
+        e.kind = "shadow";
+        e.filter = n <= 1   ? "NEAREST"
+                   : n == 2 ? "LINEAR (2x2 PCF)"
+                            : "PCF " + std::to_string(n) + "x" + std::to_string(n);
+        e.image = &map;
+        e.width = map.width;
+        e.height = map.height;
+        e.st = glm::vec2(lane(u, i), lane(v, i));
+        e.d_ref = lane(d_ref, i);
+        e.texels = shadow_taps(map, s, glm::vec3(e.st, e.d_ref), n);
+        e.result = glm::vec4(lane(r, i), 0.0f, 0.0f, 0.0f);
+        trace->events.push_back(std::move(e));
+    }
+}
+
 // A quad or eight fragments: texture_shadow's arithmetic per lane, the state fixed at compile time.
 template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func, class L>
     requires(!std::is_same_v<L, float>)
@@ -139,7 +172,9 @@ inline L texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, W
     if constexpr (F == Filter::nearest) {
         const I i = detail::wrap_texel<WrapS>(detail::texel_floor(u * w), map.width);
         const I j = detail::wrap_texel<WrapT>(detail::texel_floor(v * h), map.height);
-        return compare(detail::fetch_texel<WrapS, WrapT, L>(map, i, j, s.border_depth));
+        const L r = compare(detail::fetch_texel<WrapS, WrapT, L>(map, i, j, s.border_depth));
+        if constexpr (std::is_same_v<L, Quad>) trace_shadow_lookup(map, s.runtime(), u, v, d_ref, r, 1);
+        return r;
     } else {
         const L x = u * w - L(0.5f), y = v * h - L(0.5f);
         const I iu = detail::texel_floor(x), iv = detail::texel_floor(y);
@@ -175,6 +210,7 @@ inline L texture_shadow(const Image2D<float>& map, const FixedShadowSampler<F, W
         r = r + (alpha * (one - beta)) * compare(t10);
         r = r + ((one - alpha) * beta) * compare(t01);
         r = r + (alpha * beta) * compare(t11);
+        if constexpr (std::is_same_v<L, Quad>) trace_shadow_lookup(map, s.runtime(), u, v, d_ref, r, 2);
         return r;
     }
 }

@@ -38,6 +38,9 @@ foreach(script ${CLI_TESTS})
 endforeach()
 
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
+if(TARGET test_explain)
+  target_link_libraries(test_explain PRIVATE rasterkit_cli)
+endif()
 
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
 # the benchmark's scene frames and their check.

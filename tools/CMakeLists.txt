@@ -7,12 +7,14 @@ add_library(rasterkit_cli STATIC ${TOOL_SOURCES} ${BENCH_COMMAND_SOURCES})
 # The files that use CLI11 (header-only: each file that includes it compiles most of it again)
 # are compiled as one unit.
 set(CLI11_SOURCES bench/bench_command bench/bench_model camera_options command_line figures_command flag_suggestion frame_source
-    info_command matrices_command render_command scenes_command)
+    info_command matrices_command render_command scenes_command explain_command)
 list(TRANSFORM CLI11_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(TRANSFORM CLI11_SOURCES APPEND .cpp)
 set_source_files_properties(${CLI11_SOURCES} PROPERTIES UNITY_GROUP cli11)
 set_target_properties(rasterkit_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files rasterkit_bench CLI11::CLI11)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(rasterkit_cli PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(rasterkit main.cpp)
 target_link_libraries(rasterkit PRIVATE rasterkit_cli)

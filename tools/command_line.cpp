@@ -25,6 +25,7 @@ Examples:
   rasterkit render --model model.glb --stage --size 1280x720 --out model.png
   rasterkit info model.glb
   rasterkit scenes
+  rasterkit explain --scene shadow --frame acne --pixel 256,400
   rasterkit bench --only W1,W4
 Run `rasterkit COMMAND --help` for a command's flags. Exit status: 0 success, 1 input/output
 error, 2 usage error, 128+N stopped by signal N; errors are one line on stderr.
@@ -68,12 +69,13 @@ CommandLine::CommandLine() {
     info = add_info_command(app, info_args);
     bench = add_bench_command(app, bench_args);
     matrices = add_matrices_command(app, matrices_args);
+    explain = add_explain_command(app, explain_args);
 }
 
 std::optional<int> parse_command_line(CommandLine& cl, int argc, const char* const* argv, std::ostream& out,
                                       std::ostream& err) {
     if (argc <= 1) {
-        err << "rasterkit: a command is needed: render, scenes, figures, info, matrices or bench (see rasterkit --help)\n";
+        err << "rasterkit: a command is needed: render, scenes, figures, info, matrices, explain or bench (see rasterkit --help)\n";
         return exit_usage_error;
     }
     try {
@@ -106,6 +108,7 @@ int run_command_line(const CommandLine& cl, std::ostream& err) {
         if (*cl.info) run_info(cl.info_args);
         if (*cl.bench) run_bench(cl.bench_args);
         if (*cl.matrices) run_matrices(cl.matrices_args);
+        if (*cl.explain) run_explain(cl.explain_args);
         check_standard_output();
         return exit_success;
     } catch (const UsageError& e) {

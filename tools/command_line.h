@@ -18,12 +18,14 @@ struct CommandLine {
     InfoArgs info_args;
     BenchArgs bench_args;
     MatricesArgs matrices_args;
+    ExplainArgs explain_args;
     CLI::App* render = nullptr;
     CLI::App* scenes = nullptr;
     CLI::App* figures = nullptr;
     CLI::App* info = nullptr;
     CLI::App* bench = nullptr;
     CLI::App* matrices = nullptr;
+    CLI::App* explain = nullptr;
 
     CommandLine();
     CommandLine(const CommandLine&) = delete;

@@ -87,6 +87,16 @@ struct BenchArgs {
 };
 CLI::App* add_bench_command(CLI::App& app, BenchArgs& args);
 void run_bench(const BenchArgs& args);
+// rasterkit explain --pixel X,Y — one pixel's history through a frame (docs/explain.md).
+struct ExplainArgs {
+    RenderArgs render;  // the frame: --scene/--frame/--camera or --model and the camera flags
+    std::string pixel;  // X,Y in image coordinates, top-left origin
+    bool json = false;
+    std::string crop_out;
+};
+CLI::App* add_explain_command(CLI::App& app, ExplainArgs& args);
+void run_explain(const ExplainArgs& args);
+
 // rasterkit matrices --scene NAME — the matrices a scene's passes use for one camera.
 struct MatricesArgs {
     std::string scene;

@@ -121,9 +121,11 @@ template <class L>
 L shadow_visibility(const Image2D<float>& map, const ShadowSampler& sampler, int pcf_size, const PackVec4<L>& q,
                     L bias) {
     return detail::shadow_visibility_with(q, bias, [&](L s, L t, L d_ref) {
-        return make_lanes<L>([&](int i) {
+        const L r = make_lanes<L>([&](int i) {
             return shadow_pcf(map, sampler, glm::vec3(lane(s, i), lane(t, i), lane(d_ref, i)), pcf_size);
         });
+        if constexpr (std::is_same_v<L, Quad>) trace_shadow_lookup(map, sampler, s, t, d_ref, r, pcf_size);
+        return r;
     });
 }
 template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func, class V4, class L>
