@@ -122,6 +122,8 @@ std::string RenderPass::shader_label(const char* mangled) {
     char* name = abi::__cxa_demangle(mangled, nullptr, nullptr, &status);
     std::string label = status == 0 && name ? name : mangled;
     std::free(name);
+    for (const std::string noise : {"(anonymous namespace)::", "rk::"})
+        for (std::size_t at; (at = label.find(noise)) != std::string::npos;) label.erase(at, noise.size());
     return label;
 }
 

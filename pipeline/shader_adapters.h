@@ -14,9 +14,11 @@
 #include "pipeline/shader.h"
 #include "raster/lane_derivatives.h"
 #include "raster/lane_vector.h"
+#include "raster/lookup_trace.h"
 
 #include <bit>
 #include <cstring>
+#include <type_traits>
 
 namespace rk {
 
@@ -66,7 +68,19 @@ struct FragmentShaderLanes : AdaptedTraits<FS> {
         for (unsigned b = in.live; b; b &= b - 1) {
             const int i = std::countr_zero(b);
             o[i].depth = lane(out.depth, i);
-            (*fs)(varyings_of_lane<V, L>(in.v, i), FragmentIn{lane(in.frag_coord, i), in.front_facing}, o[i]);
+            const V v = varyings_of_lane<V, L>(in.v, i);
+            const FragmentIn frag{lane(in.frag_coord, i), in.front_facing};
+            // The reference lanes of a traced draw: a traced lane runs the shader's recording body,
+            // if it has one (raster/lookup_trace.h). The eight-lane path has no such check.
+            if constexpr (std::is_same_v<L, Quad> && requires { fs->traced(v, frag, o[i]); }) {
+                if (LookupTrace* t = active_lookup_trace(); t && (t->lanes >> i & 1u)) {
+                    t->current = i;
+                    fs->traced(v, frag, o[i]);
+                    t->current = -1;
+                    continue;
+                }
+            }
+            (*fs)(v, frag, o[i]);
         }
         set_lane_outputs(out, o);
     }

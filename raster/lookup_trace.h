@@ -6,6 +6,9 @@
 // the Quad instantiations of the samplers that read other passes' images report the traced lane's
 // lookup to it. The samplers' Pack instantiations, the path every normal frame runs, have no such
 // call: the hook is compiled only into the reference lanes (an `if constexpr` on the lane type).
+// A per-fragment shader (one float fragment at a time) reports its lookups when it has a member
+// `traced(in, frag, out)`, the same body with the recording lookup (shadow_visibility_traced):
+// the Quad adapter calls it for a traced lane (pipeline/shader_adapters.h).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -39,6 +42,7 @@ struct LookupEvent {
 
 struct LookupTrace {
     unsigned lanes = 0;  // bit i: lane i of the quad is a traced fragment
+    int current = -1;    // a per-fragment shader's lane, while the adapter runs its traced call
     std::vector<LookupEvent> events;
 };
 

@@ -96,6 +96,14 @@ struct ReceiverShader {
     float sun_irradiance;
 
     void operator()(const ReceiverVaryings& in, const FragmentIn& frag, FragmentOut& out) const {
+        shade<false>(in, frag, out);
+    }
+    // The same, its shadow lookup reported to `rasterkit explain` (raster/lookup_trace.h).
+    void traced(const ReceiverVaryings& in, const FragmentIn& frag, FragmentOut& out) const {
+        shade<true>(in, frag, out);
+    }
+    template <bool Traced>
+    void shade(const ReceiverVaryings& in, const FragmentIn& frag, FragmentOut& out) const {
         glm::vec3 n = glm::normalize(in.normal);
         if (!frag.front_facing) n = -n;  // seen from inside (e.g. cut by the near plane)
         float n_dot_l, irradiance;
@@ -114,7 +122,8 @@ struct ReceiverShader {
             q = world_to_shadow *
                 glm::vec4(normal_offset_position(bias, in.world, n, shadow_texel_world_size(*map, in.world)), 1.0f);
         const float b = shadow_bias(bias, n_dot_l);
-        const float visibility = shadow_visibility(map->depth, sampler, pcf, q, b);
+        const float visibility = Traced ? shadow_visibility_traced(map->depth, sampler, pcf, q, b)
+                                        : shadow_visibility(map->depth, sampler, pcf, q, b);
         const float lit = albedo * irradiance;
         // The EXR channels (draw buffers 1 and 2), whatever draw buffer 0 shows.
         const glm::vec3 p = dehomogenize(q);

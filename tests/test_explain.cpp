@@ -66,9 +66,9 @@ const FragmentRecord* last_written(const std::vector<FragmentRecord>& fs) {
 // Frames whose colour is made after the passes, not a pass's colour attachment: the fireplace's
 // side-by-side panels (each panel its own small pass) and the visualisations of a depth buffer.
 const std::set<std::string> composited = {
-    "fireplace/panels-alpha", "fireplace/panels-additive", "fireplace/panels-premultiplied",
-    "shadow/depth-map",       "shadow/shadow-mask",        "landscape/reflection-depth",
-    "landscape/reflection-depth-oblique"};
+    "fireplace/panels-alpha",          "fireplace/panels-additive",         "fireplace/panels-weighted-additive",
+    "fireplace/panels-premultiplied-additive", "fireplace/panels-premultiplied-alpha",
+    "landscape/reflection-depth-standard",     "landscape/reflection-depth-oblique"};
 
 }  // namespace
 
@@ -95,15 +95,21 @@ TEST_CASE("explain: for random pixels of every scene and frame, the explained co
                     not_direct.insert(name);
                     continue;
                 }
-                // The history is complete: the last fragment written in the final pass left the colour
-                // the attachment holds after it.
-                if (const FragmentRecord* f = last_written(fragments_of(h, h.final_pass, 0)))
-                    CHECK(same_bits(f->after, h.final_color));
-                if (h.direct) {
-                    ++direct;
-                    CHECK(same_bits(h.final_color, normal.color.at(x, size - 1 - y)));
-                } else {
+                if (!h.direct) {
                     not_direct.insert(name);
+                    continue;
+                }
+                ++direct;
+                CHECK(same_bits(h.final_color, normal.color.at(x, size - 1 - y)));
+                // The history is complete: the last fragment written in that pass left the colour the
+                // attachment holds after it (or, with none, an earlier pass into the same attachment did).
+                if (const FragmentRecord* f = last_written(fragments_of(h, h.final_pass, 0))) {
+                    CHECK(same_bits(f->after, h.final_color));
+                } else {
+                    const FragmentRecord* g = nullptr;
+                    for (const FragmentRecord& e : h.trace->fragments())
+                        if (e.target == 0 && e.pass < h.final_pass && e.color_written) g = &e;
+                    if (g) CHECK(same_bits(g->after, h.final_color));
                 }
             }
         }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -156,13 +157,23 @@ PixelHistory explain_pixel(const std::function<RenderedFrame()>& render, const s
         throw std::runtime_error("the frame is " + std::to_string(h.frame.color.width) + "x" +
                                  std::to_string(h.frame.color.height) + ", not the requested size");
     h.frame_color = h.frame.color.at(x, h.window_y);
+    // The pass the frame's colour comes from: the last whose colour at the pixel is the frame's
+    // (a scene copies its camera pass's attachment into the frame, and may run passes into other
+    // images after it, such as an AOV's). None: the colour is made after the passes; then the
+    // last pass that wrote colour at the pixel is shown.
     for (const PassRecord& p : h.trace->passes())
         for (std::size_t k = 0; k < p.targets.size(); ++k)
-            if (p.targets[k] == 0 && p.finished) {
+            if (p.targets[k] == 0 && p.finished && std::memcmp(&p.final_color[k], &h.frame_color, sizeof h.frame_color) == 0) {
                 h.final_pass = p.index;
                 h.final_color = p.final_color[k];
+                h.direct = true;
             }
-    h.direct = h.final_pass >= 0 && h.final_color == h.frame_color;
+    if (!h.direct)
+        for (const FragmentRecord& f : h.trace->fragments())
+            if (f.target == 0 && f.color_written) {
+                h.final_pass = f.pass;
+                h.final_color = f.after;
+            }
     return h;
 }
 
@@ -178,8 +189,8 @@ std::string history_text(const PixelHistory& h) {
     if (h.direct)
         o << "  = the colour attachment of pass " << h.final_pass << " after it\n";
     else if (h.final_pass >= 0)
-        o << "  made after the passes (a composite or a visualisation): pass " << h.final_pass << " left "
-          << vec(h.final_color) << "\n";
+        o << "  made after the passes (a composite or a visualisation); the last colour written at the pixel: "
+          << vec(h.final_color) << " (pass " << h.final_pass << ")\n";
     else
         o << "  no pass of this size drew at the pixel (single-sample passes only are traced)\n";
     o << "\nThe frame's passes:";

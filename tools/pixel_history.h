@@ -24,10 +24,12 @@ struct PixelHistory {
     RenderedFrame frame;    // the traced render (bit-identical to the normal one)
     std::unique_ptr<PixelTrace> trace;
     glm::vec4 frame_color{0.0f};  // the frame's colour at the pixel
-    int final_pass = -1;          // the last traced pass that holds the pixel (target 0), or −1
-    glm::vec4 final_color{0.0f};  // its colour attachment at the pixel after it
-    // The frame's colour is that pass's colour at the pixel; false: made after the passes
-    // (a composite of panels, a visualisation of depth), or no pass drew at the pixel's size.
+    // The last traced pass whose colour attachment holds the frame's colour at the pixel after it
+    // (direct), else the last that wrote colour there; −1: none.
+    int final_pass = -1;
+    glm::vec4 final_color{0.0f};  // that pass's colour at the pixel
+    // The frame's colour is a pass's colour at the pixel; false: made after the passes (a
+    // composite of panels, a visualisation of depth), or no traced pass drew there.
     bool direct = false;
 };
 

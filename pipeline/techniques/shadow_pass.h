@@ -117,6 +117,21 @@ inline float shadow_visibility(const Image2D<float>& map, const ShadowSampler& s
         return shadow_pcf(map, sampler, glm::vec3(s, t, d_ref), pcf_size);
     });
 }
+// shadow_visibility, reporting its lookup to this thread's LookupTrace for its current lane
+// (raster/lookup_trace.h): what a per-fragment shader's `traced` body calls. Same bits.
+inline float shadow_visibility_traced(const Image2D<float>& map, const ShadowSampler& sampler, int pcf_size,
+                                      const glm::vec4& q, float bias) {
+    return detail::shadow_visibility_with(q, bias, [&](float s, float t, float d_ref) {
+        const float r = shadow_pcf(map, sampler, glm::vec3(s, t, d_ref), pcf_size);
+        if (LookupTrace* trace = active_lookup_trace(); trace && trace->current >= 0) {
+            const unsigned lanes = trace->lanes;
+            trace->lanes = 1u << trace->current;
+            trace_shadow_lookup(map, sampler, Quad(s), Quad(t), Quad(d_ref), Quad(r), pcf_size);
+            trace->lanes = lanes;
+        }
+        return r;
+    });
+}
 template <class L>
 L shadow_visibility(const Image2D<float>& map, const ShadowSampler& sampler, int pcf_size, const PackVec4<L>& q,
                     L bias) {
