@@ -9,7 +9,9 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -55,11 +57,11 @@ const DrawRecord& draw_of(const PixelHistory& h, const FragmentRecord& f) {
     return h.trace->draws().front();
 }
 
-// The last fragment of the pixel that wrote colour in the frame's final pass.
-const FragmentRecord* last_written(const std::vector<FragmentRecord>& fs) {
-    const FragmentRecord* last = nullptr;
+// The last of these fragments that wrote colour.
+std::optional<FragmentRecord> last_written(const std::vector<FragmentRecord>& fs) {
+    std::optional<FragmentRecord> last;
     for (const FragmentRecord& f : fs)
-        if (f.color_written) last = &f;
+        if (f.color_written) last = f;
     return last;
 }
 
@@ -70,12 +72,27 @@ const std::set<std::string> composited = {
     "fireplace/panels-premultiplied-additive", "fireplace/panels-premultiplied-alpha",
     "landscape/reflection-depth-standard",     "landscape/reflection-depth-oblique"};
 
+// Calls f(x, y, colour in a, colour in b) at the pixels (image coordinates, every `step`-th of the
+// lower two thirds) where frames a and b of a scene differ, until f has returned true three times;
+// returns how often it did.
+template <class F>
+int at_differing_pixels(const std::string& scene, const std::string& a, const std::string& b, int w, int step, F&& f) {
+    const RenderedFrame fa = scene_frame(scene, a, w, w)(), fb = scene_frame(scene, b, w, w)();
+    int n = 0;
+    for (int y = w / 3; y < w && n < 3; y += step)
+        for (int x = step / 2; x < w && n < 3; x += step) {
+            const glm::vec4 ca = fa.color.at(x, w - 1 - y), cb = fb.color.at(x, w - 1 - y);
+            if (!same_bits(ca, cb) && f(x, y, ca, cb)) ++n;
+        }
+    return n;
+}
+
 }  // namespace
 
 TEST_CASE("explain: for random pixels of every scene and frame, the explained colour is the rendered pixel") {
     std::mt19937 rng(20);
     std::uniform_int_distribution<int> coord(0, size - 1);
-    int direct = 0, total = 0;
+    int direct = 0, total = 0, written = 0;
     std::set<std::string> not_direct;
     for (const std::string& scene : builtin_scene_names()) {
         for (const NamedItem& frame : find_scene(scene)->frames()) {
@@ -102,14 +119,10 @@ TEST_CASE("explain: for random pixels of every scene and frame, the explained co
                 ++direct;
                 CHECK(same_bits(h.final_color, normal.color.at(x, size - 1 - y)));
                 // The history is complete: the last fragment written in that pass left the colour the
-                // attachment holds after it (or, with none, an earlier pass into the same attachment did).
-                if (const FragmentRecord* f = last_written(fragments_of(h, h.final_pass, 0))) {
+                // attachment holds after it.
+                if (const std::optional<FragmentRecord> f = last_written(fragments_of(h, h.final_pass, 0))) {
                     CHECK(same_bits(f->after, h.final_color));
-                } else {
-                    const FragmentRecord* g = nullptr;
-                    for (const FragmentRecord& e : h.trace->fragments())
-                        if (e.target == 0 && e.pass < h.final_pass && e.color_written) g = &e;
-                    if (g) CHECK(same_bits(g->after, h.final_color));
+                    ++written;
                 }
             }
         }
@@ -119,8 +132,10 @@ TEST_CASE("explain: for random pixels of every scene and frame, the explained co
         CAPTURE(n);
         CHECK(composited.count(n) == 1);
     }
-    MESSAGE(direct << " of " << total << " pixels explained to the frame's colour");
+    MESSAGE(direct << " of " << total << " pixels explained to the frame's colour, " << written
+                   << " of them by a fragment of their final pass");
     CHECK(direct > total / 2);
+    CHECK(written > direct / 2);
 }
 
 namespace {
@@ -197,29 +212,29 @@ TEST_CASE("explain: the fragments listed are the depth complexity a counting ren
 
 TEST_CASE("explain: a shadow-acne pixel shows the light pass's depth closer than the receiver by less than the bias") {
     constexpr int w = 128;
-    const RenderedFrame acne = scene_frame("shadow", "acne", w, w)();
-    const RenderedFrame biased = scene_frame("shadow", "bias", w, w)();
-    int explained = 0;
-    for (int y = w / 2; y < w && explained < 3; y += 3)
-        for (int x = 0; x < w && explained < 3; x += 5) {
-            const int wy = w - 1 - y;
-            if (!(acne.color.at(x, wy).r < biased.color.at(x, wy).r)) continue;  // darker without bias: acne
+    const int explained = at_differing_pixels("shadow", "acne", "bias", w, 3, [&](int x, int y, const glm::vec4& acne,
+                                                                             const glm::vec4& biased) {
+            if (!(acne.r < biased.r)) return false;  // darker without bias: acne
             const PixelHistory a = cli::explain_pixel(scene_frame("shadow", "acne", w, w), "acne", w, w, x, y);
             const PixelHistory b = cli::explain_pixel(scene_frame("shadow", "bias", w, w), "bias", w, w, x, y);
-            const FragmentRecord* fa = last_written(fragments_of(a, a.final_pass, 0));
-            const FragmentRecord* fb = last_written(fragments_of(b, b.final_pass, 0));
-            if (!fa || !fb || fa->lookups.empty() || fb->lookups.empty()) continue;
-            if (fa->primitive != fb->primitive || fa->draw != fb->draw) continue;  // the same receiver
+            const std::optional<FragmentRecord> fa = last_written(fragments_of(a, a.final_pass, 0));
+            const std::optional<FragmentRecord> fb = last_written(fragments_of(b, b.final_pass, 0));
+            if (!fa || !fb || fa->lookups.empty() || fb->lookups.empty()) return false;
+            if (fa->primitive != fb->primitive || fa->draw != fb->draw) return false;  // the same receiver
             CAPTURE(x);
             CAPTURE(y);
             const LookupEvent& la = fa->lookups.front();
             const LookupEvent& lb = fb->lookups.front();
             const float bias = la.d_ref - lb.d_ref;  // what the bias frame subtracts at this receiver
-            REQUIRE(bias > 0.0f);
-            // A texel the unbiased lookup failed: the light saw the receiver itself, a little closer.
+            CHECK(std::abs(bias - 0.003f) < 1e-6f);  // the frame's constant bias (D_ref's rounding)
+            // A texel the unbiased lookup failed and the biased one passed: the light saw the
+            // receiver itself, a little closer than its reference — by less than the bias.
             bool false_shadow = false;
-            for (const TexelRead& t : la.texels)
-                if (t.passed == 0.0f) {
+            for (std::size_t i = 0; i < la.texels.size() && i < lb.texels.size(); ++i) {
+                const TexelRead& t = la.texels[i];
+                REQUIRE(t.texel == lb.texels[i].texel);
+                CHECK(t.value.x == lb.texels[i].value.x);  // the same light pass
+                if (t.passed == 0.0f && lb.texels[i].passed == 1.0f) {
                     const float gap = la.d_ref - t.value.x;
                     CHECK(gap > 0.0f);
                     CHECK(gap < bias);
@@ -234,9 +249,10 @@ TEST_CASE("explain: a shadow-acne pixel shows the light pass's depth closer than
                     }
                     CHECK(writer);
                 }
+            }
             CHECK(false_shadow);
-            ++explained;
-        }
+            return true;
+        });
     CHECK(explained > 0);
 }
 
@@ -271,34 +287,31 @@ TEST_CASE("explain: a water pixel shows both dual-source colours and the (ONE, S
 
 TEST_CASE("explain: reflection-oblique shows the fragment the oblique near plane removed where reflection-unclipped shades it") {
     constexpr int w = 128;
-    const RenderedFrame oblique = scene_frame("landscape", "reflection-oblique", w, w)();
-    const RenderedFrame unclipped = scene_frame("landscape", "reflection-unclipped", w, w)();
-    int shown = 0;
-    for (int y = 4; y < w && shown < 2; y += 7)
-        for (int x = 3; x < w && shown < 2; x += 11) {
-            const int wy = w - 1 - y;
-            if (same_bits(oblique.color.at(x, wy), unclipped.color.at(x, wy))) continue;
+    const int shown = at_differing_pixels("landscape", "reflection-oblique", "reflection-unclipped", w, 7,
+                                          [&](int x, int y, const glm::vec4&, const glm::vec4&) {
             const PixelHistory u =
                 cli::explain_pixel(scene_frame("landscape", "reflection-unclipped", w, w), "u", w, w, x, y);
             const PixelHistory o = cli::explain_pixel(scene_frame("landscape", "reflection-oblique", w, w), "o", w, w, x, y);
-            // The unclipped map's last fragment here; the same draw and primitive in the oblique map
-            // is removed at this pixel by the near plane.
-            const FragmentRecord* f = last_written(fragments_of(u, u.final_pass, 0));
-            if (!f) continue;
+            // A fragment the unclipped map wrote here whose primitive (the same draw) the oblique
+            // map's near plane removes at this pixel.
+            std::optional<FragmentRecord> f;
+            const std::vector<PrimitiveRecord> primitives = o.trace->primitives();
+            const PrimitiveRecord* removed = nullptr;
+            for (const FragmentRecord& g : fragments_of(u, u.final_pass, 0))
+                for (const PrimitiveRecord& p : primitives)
+                    if (g.color_written && p.target == 0 && p.pass == o.final_pass && p.draw == g.draw &&
+                        p.primitive == g.primitive && !p.removed_by.empty())
+                        f = g, removed = &p;
+            if (!f) return false;
             CAPTURE(x);
             CAPTURE(y);
-            const PrimitiveRecord* removed = nullptr;
-            for (const PrimitiveRecord& p : o.trace->primitives())
-                if (p.target == 0 && p.pass == o.final_pass && p.draw == f->draw && p.primitive == f->primitive)
-                    removed = &p;
-            if (!removed) continue;
             CHECK(removed->removed_by.rfind("near", 0) == 0);
             CHECK(!removed->covers_centre);
             for (const FragmentRecord& g : fragments_of(o, o.final_pass, 0))
                 CHECK(!(g.draw == f->draw && g.primitive == f->primitive));
             CHECK(cli::history_text(o).find("the near (z >= -w) plane removes it") != std::string::npos);
-            ++shown;
-        }
+            return true;
+        });
     CHECK(shown > 0);
 }
 

@@ -198,8 +198,9 @@ std::string history_text(const PixelHistory& h) {
     o << "\n";
     for (const PassRecord& p : tr.passes()) {
         o << "\n== Pass " << p.index << ": " << p.width << "x" << p.height << ", "
-          << (p.color ? "RGBA32F colour" : p.color8 ? (p.srgb8 ? "SRGB8_ALPHA8 colour" : "RGBA8 colour") : "no colour")
-          << (p.depth ? " + depth" : "") << (p.color || p.color8 ? "" : " (a depth-only pass, e.g. a shadow map)")
+          << (p.color ? "RGBA32F colour" : p.color8 ? (p.srgb8 ? "SRGB8_ALPHA8 colour" : "RGBA8 colour") : "depth only")
+          << (p.depth && (p.color || p.color8) ? " + depth" : "")
+          << (p.color || p.color8 ? "" : " (a light pass: a shadow map)")
           << "\n";
         for (std::size_t k = 0; k < p.targets.size(); ++k) {
             const int t = p.targets[k];
@@ -231,7 +232,8 @@ std::string history_text(const PixelHistory& h) {
                     o << "     " << (f.early_depth ? "early" : "late") << " depth test "
                       << compare_name(d ? d->state.depth.func : CompareFunc::less) << ": fragment "
                       << num(f.depth_tested_value) << " vs stored " << num(f.depth_stored) << " -> "
-                      << (f.depth_passed ? "passed" : "failed") << (d && d->state.depth.write ? ", depth written" : "")
+                      << (f.depth_passed ? "passed" : "failed")
+                      << (f.depth_passed && d && d->state.depth.write ? ", depth written" : "")
                       << "\n";
                 else if (d && !d->depth_only)
                     o << "     no depth test\n";
