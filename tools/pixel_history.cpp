@@ -269,8 +269,11 @@ std::string history_text(const PixelHistory& h) {
                 }
                 o << "     => " << f.fate << "\n";
             }
-            if (k < p.final_color.size())
-                o << "   after the pass: colour " << vec(p.final_color[k]) << ", depth " << num(p.final_depth[k]) << "\n";
+            if (k < p.final_color.size()) {
+                o << "   after the pass:";
+                if (p.color || p.color8) o << " colour " << vec(p.final_color[k]) << ",";
+                o << " depth " << num(p.final_depth[k]) << "\n";
+            }
         }
     }
     return o.str();
