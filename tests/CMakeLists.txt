@@ -40,6 +40,8 @@ endforeach()
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
 if(TARGET test_explain)
   target_link_libraries(test_explain PRIVATE rasterkit_cli)
+  # Every scene's every frame explained at random pixels: traced renders run the reference lanes.
+  set_tests_properties(test_explain PROPERTIES TIMEOUT 1200)
 endif()
 
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
