@@ -19,6 +19,7 @@ struct CommandLine {
     BenchArgs bench_args;
     MatricesArgs matrices_args;
     CompareArgs compare_args;
+    ExplainArgs explain_args;
     CLI::App* render = nullptr;
     CLI::App* scenes = nullptr;
     CLI::App* figures = nullptr;
@@ -26,6 +27,7 @@ struct CommandLine {
     CLI::App* bench = nullptr;
     CLI::App* matrices = nullptr;
     CLI::App* compare = nullptr;
+    CLI::App* explain = nullptr;
 
     CommandLine();
     CommandLine(const CommandLine&) = delete;
