@@ -1,6 +1,7 @@
 // rasterkit explain: one pixel's history through a frame (docs/explain.md).
 #include "tools/output/image_output.h"
 #include "tools/output/whole_files.h"
+#include "scenes/image_files/file_extension.h"
 #include "tools/cli_errors.h"
 #include "tools/cli_options.h"
 #include "tools/commands.h"
