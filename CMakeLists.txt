@@ -25,6 +25,12 @@ endif()
 # same formula could round differently in two code paths (early vs late depth, one draw vs
 # another). Every result must be reproducible from the formula in the code.
 add_compile_options(-ffp-contract=off)
+# The WebAssembly build (emcmake cmake, tools/web/build.sh): raster/, pipeline/ and the built-in
+# scenes for the browser page (docs/web.md), nothing else.
+if(EMSCRIPTEN)
+  add_subdirectory(tools/web)
+  return()
+endif()
 if(RASTERKIT_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -84,8 +84,13 @@ public:
                 {"low", "close to the ground: the plane crosses the near plane"}};
     }
 
+    std::vector<SceneParameter> parameters(const std::string& frame) const override {
+        find_named(frames(), frame, "frame", name());
+        return orbit_parameters();
+    }
+
     RenderedFrame render(const FrameRequest& req) const override {
-        find_named(frames(), req.frame, "frame", name());
+        check_parameters(req.parameters, parameters(req.frame), name());
         Camera cam;
         if (req.custom_camera) {
             cam = *req.custom_camera;
@@ -101,6 +106,7 @@ public:
         const float angle = static_cast<float>(req.time) * glm::radians(10.0f);
         const glm::mat4 orbit = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 1, 0));
         cam.eye = glm::vec3(orbit * glm::vec4(cam.eye - cam.target, 0.0f)) + cam.target;
+        cam = orbit_camera(cam, req.parameters);
 
         RenderedFrame f;
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));

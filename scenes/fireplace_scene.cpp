@@ -363,19 +363,52 @@ public:
         return {{"default", "the figure's view: the three piles from the front, slightly above"}};
     }
 
+    std::vector<SceneParameter> parameters(const std::string& frame_name) const override {
+        const std::size_t frame = find_named(frames(), frame_name, "frame", name());
+        if (frame >= 2) {  // a panels frame: its blend mode
+            std::vector<std::string> modes;
+            for (const PanelFrame& p : panel_frames) modes.push_back(std::string(p.frame).substr(7));
+            return {{"blend", "the panels' blend mode (the slides' five)",
+                     static_cast<float>(panel_frames[frame - 2].mode), 0.0f, 0.0f, 1.0f, modes}};
+        }
+        std::vector<SceneParameter> p = {
+            {"particles.smoke", "smoke particles per pile (the course's slider 'Smoke Particles': 256)", 256.0f, 0.0f,
+             2048.0f, 1.0f, {}},
+            {"particles.fire", "fire particles per pile (the course's slider 'Fire Particles': 1024)", 1024.0f, 0.0f,
+             4096.0f, 1.0f, {}},
+        };
+        for (SceneParameter& o : orbit_parameters()) p.push_back(std::move(o));
+        return p;
+    }
+
     RenderedFrame render(const FrameRequest& req) const override {
+        check_parameters(req.parameters, parameters(req.frame), name());
         // frames(): default, particle-layer, then the panels.
         const std::size_t frame = find_named(frames(), req.frame, "frame", name());
         if (frame == 0) return render_fires(req);
         if (frame == 1) return render_particle_layer(req);
-        return render_panels(panel_frames[frame - 2].mode, req);
+        const auto mode = parameter(req.parameters, "blend");
+        const PanelMode panel_mode = mode ? static_cast<PanelMode>(static_cast<int>(*mode)) : panel_frames[frame - 2].mode;
+        return render_panels(panel_mode, req);
     }
 
 private:
     Camera request_camera(const FrameRequest& req) const {
-        if (req.custom_camera) return *req.custom_camera;
+        if (req.custom_camera) return orbit_camera(*req.custom_camera, req.parameters);
         find_named(cameras(), req.camera, "camera", name());
-        return fireplace_camera();
+        return orbit_camera(fireplace_camera(), req.parameters);
+    }
+
+    // The piles with the request's particle counts (a pile without smoke or fire keeps none).
+    static std::array<FireplacePile, 3> request_piles(const FrameRequest& req) {
+        auto piles = fireplace_piles();
+        const auto smoke = parameter(req.parameters, "particles.smoke");
+        const auto fire = parameter(req.parameters, "particles.fire");
+        for (FireplacePile& p : piles) {
+            if (smoke && p.smoke_count > 0) p.smoke_count = static_cast<int>(*smoke);
+            if (fire && p.fire_count > 0) p.fire_count = static_cast<int>(*fire);
+        }
+        return piles;
     }
 
     // Opaque first: ground and logs, depth tested and written.
@@ -397,8 +430,8 @@ private:
     }
 
     // Each pile's particles at time t, sorted back to front for `view`.
-    static std::array<std::vector<Particle>, 3> sorted_particles(double t, const glm::mat4& view) {
-        const auto piles = fireplace_piles();
+    static std::array<std::vector<Particle>, 3> sorted_particles(const std::array<FireplacePile, 3>& piles, double t,
+                                                                 const glm::mat4& view) {
         std::array<std::vector<Particle>, 3> sorted;
         for (std::size_t i = 0; i < piles.size(); ++i) {
             sorted[i] = fireplace_particles(piles[i], t);
@@ -416,8 +449,8 @@ private:
         const Camera cam = request_camera(req);
         const glm::mat4 view = cam.view();
         const glm::mat4 vp = cam.projection(static_cast<float>(req.width) / static_cast<float>(req.height)) * view;
-        const auto piles = fireplace_piles();
-        const auto sorted = sorted_particles(req.time, view);
+        const auto piles = request_piles(req);
+        const auto sorted = sorted_particles(piles, req.time, view);
 
         RenderedFrame f;
         f.color = Image2D<glm::vec4>(req.width, req.height);
@@ -446,7 +479,7 @@ private:
         const Camera cam = request_camera(req);
         const glm::mat4 view = cam.view();
         const glm::mat4 vp = cam.projection(static_cast<float>(req.width) / static_cast<float>(req.height)) * view;
-        const auto sorted = sorted_particles(req.time, view);
+        const auto sorted = sorted_particles(request_piles(req), req.time, view);
 
         RenderedFrame f;
         Image2D<glm::vec4> opaque(req.width, req.height);

@@ -465,6 +465,7 @@ public:
             throw std::invalid_argument("scene 'raster-stages' has no camera '" + req.camera + "' (cameras: default)");
         if (req.custom_camera)
             throw std::invalid_argument("scene 'raster-stages' draws fixed diagrams: it takes no camera");
+        check_parameters(req.parameters, {}, name());
         if (req.width < 16 || req.height < 16)
             throw std::invalid_argument("scene 'raster-stages' needs at least 16x16 pixels");
         const std::vector<StageFrame>& frames = stage_frames();

@@ -5,6 +5,7 @@
 #include "pipeline/camera.h"
 #include "pipeline/stats.h"
 #include "raster/image.h"
+#include "scenes/scene_parameters.h"
 
 #include <glm/glm.hpp>
 
@@ -29,6 +30,9 @@ struct FrameRequest {
     // Whether the caller reads RenderedFrame::aovs. When false a scene may leave them out (and
     // skip the draw buffers that only feed them); colour, depth and the passes stay the same.
     bool aovs = true;
+    // Values for the scene's parameters (Scene::parameters; scenes/scene_parameters.h), by name;
+    // those not given keep the frame's own.
+    ParameterValues parameters;
 };
 
 // One pass's counters, for --stats.
@@ -107,6 +111,10 @@ public:
     // The matrices the scene's passes use for the request's camera and size; empty for a scene
     // that has none worth showing. Throws std::invalid_argument like render().
     virtual std::vector<NamedMatrix> matrices(const FrameRequest&) const { return {}; }
+    // What a request may vary for `frame` (the course's sliders), each with the frame's own
+    // value; render() throws std::invalid_argument for any other name or a value out of range.
+    // Throws std::invalid_argument for an unknown frame, like render().
+    virtual std::vector<SceneParameter> parameters(const std::string& frame) const;
 };
 
 // Appends components 0, 1, … of `image` as the float AOVs names[0], names[1], … (at most four).

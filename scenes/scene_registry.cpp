@@ -59,6 +59,11 @@ std::unique_ptr<Scene> find_scene(const std::string& name) {
     return nullptr;
 }
 
+std::vector<SceneParameter> Scene::parameters(const std::string& frame) const {
+    find_named(frames(), frame, "frame", name());
+    return {};
+}
+
 std::vector<NamedItem> camera_items(std::span<const NamedCamera> cameras) {
     std::vector<NamedItem> items;
     for (const NamedCamera& c : cameras) items.push_back({c.name, c.description});

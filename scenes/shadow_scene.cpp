@@ -265,6 +265,15 @@ ShadowBias normal_offset_bias() {
     return b;
 }
 
+// The bias modes a request chooses from (parameter bias.mode), and which one a bias is.
+constexpr std::array<const char*, 5> bias_modes = {"none", "constant", "slope-scaled", "polygon-offset",
+                                                   "normal-offset"};
+int bias_mode(const ShadowBias& b) {
+    if (b.polygon_offset.enabled) return 3;
+    if (b.normal_offset_texels != 0.0f) return 4;
+    return b.depth == DepthBias::constant ? 1 : b.depth == DepthBias::slope_scaled ? 2 : 0;
+}
+
 std::vector<FrameSpec> frame_specs(const ShadowSceneSetup& setup) {
     const ShadowBias course = setup.bias;  // constant 0.003
     return {
@@ -391,15 +400,52 @@ public:
     std::vector<NamedItem> frames() const override { return frame_items(std::span<const FrameSpec>(frames_)); }
     std::vector<NamedItem> cameras() const override { return camera_items(cameras_); }
 
+    std::vector<SceneParameter> parameters(const std::string& frame) const override {
+        const FrameSpec& spec = find_frame(frame);
+        const ShadowBias& b = spec.bias;
+        const ShadowBias slope = slope_scaled_bias(), offset = polygon_offset_bias(), normal = normal_offset_bias();
+        const float pcf = static_cast<float>(spec.pcf_panels.front());
+        std::vector<SceneParameter> p = {
+            {"bias.mode", "how the lookup keeps a surface from shadowing itself (slides 'Shadow Bias')",
+             static_cast<float>(bias_mode(b)), 0.0f, 0.0f, 1.0f, {bias_modes.begin(), bias_modes.end()}},
+            {"bias.constant", "constant: b in D_ref - b <= D_t, window depth (the course: 0.003; 0 gives acne)",
+             b.depth == DepthBias::constant ? b.constant : setup_.bias.constant, 0.0f, 0.05f, 0.0f, {}},
+            {"bias.slope", "slope-scaled: k of max(k (1 - N.L), 0.0005)",
+             b.depth == DepthBias::slope_scaled ? b.slope_scale : slope.slope_scale, 0.0f, 0.05f, 0.0f, {}},
+            {"offset.factor", "polygon offset in the light pass: factor (times the depth slope)",
+             (b.polygon_offset.enabled ? b : offset).polygon_offset.factor, 0.0f, 8.0f, 0.0f, {}},
+            {"offset.units", "polygon offset in the light pass: units (of the depth resolution)",
+             (b.polygon_offset.enabled ? b : offset).polygon_offset.units, 0.0f, 256.0f, 0.0f, {}},
+            {"normal-offset", "normal offset: the lookup moved along N by this many texels",
+             b.normal_offset_texels != 0.0f ? b.normal_offset_texels : normal.normal_offset_texels, 0.0f, 4.0f,
+             0.0f, {}},
+            {"pcf", "PCF: n x n comparisons averaged (1 = one NEAREST compare, 2 = LINEAR)", pcf, 1.0f, 7.0f, 1.0f, {}},
+            {"map.size", "shadow map resolution, texels per side", static_cast<float>(setup_.shadow_map_size), 64.0f,
+             4096.0f, 64.0f, {}},
+        };
+        if (!spec.directional)
+            for (int i = 0; i < 3; ++i)
+                p.push_back({std::string("light.") + "xyz"[i],
+                             "the spot light's position (it keeps aiming at the same point)", setup_.light.position[i],
+                             i == 1 ? 2.0f : -40.0f, 40.0f, 0.0f, {}});
+        for (SceneParameter& o : orbit_parameters()) p.push_back(std::move(o));
+        return p;
+    }
+
     RenderedFrame render(const FrameRequest& req) const override {
-        const FrameSpec& spec = find_frame(req.frame);
-        const Camera camera =
-            req.custom_camera ? *req.custom_camera : find_camera(req.camera.empty() ? spec.camera : req.camera);
+        check_parameters(req.parameters, parameters(req.frame), name());
+        const FrameSpec spec = adjusted_frame(find_frame(req.frame), req.parameters);
+        const Camera camera = orbit_camera(
+            req.custom_camera ? *req.custom_camera : find_camera(req.camera.empty() ? spec.camera : req.camera),
+            req.parameters);
+        const SpotLight spot = adjusted_light(req.parameters);
+        const int map_size =
+            static_cast<int>(parameter(req.parameters, "map.size").value_or(float(setup_.shadow_map_size)));
 
         // Pass 1: the shadow map.
         const LightMatrices light =
-            spec.directional ? directional_light_matrices(sun_direction(), bounds_) : spot_light_matrices(setup_.light);
-        ShadowMap map = make_shadow_map(setup_.shadow_map_size, light);
+            spec.directional ? directional_light_matrices(sun_direction(), bounds_) : spot_light_matrices(spot);
+        ShadowMap map = make_shadow_map(map_size, light);
         RenderedFrame f;
         {
             ShadowPass pass(map, spec.bias.polygon_offset, CullFace::none, req.threads);
@@ -434,7 +480,7 @@ public:
                 vp.height = req.height / rows;
                 vp.x = (i % columns) * vp.width;
                 vp.y = (rows - 1 - i / columns) * vp.height;  // panel 0 top left
-                draw_view(pass, vp, camera, map, spec, spec.pcf_panels[static_cast<std::size_t>(i)]);
+                draw_view(pass, vp, camera, map, spec, spot, spec.pcf_panels[static_cast<std::size_t>(i)]);
             }
             pass.finish();
             f.passes.push_back({"camera", pass.stats()});
@@ -469,8 +515,44 @@ private:
     // The directional frame's sun: along the spot light's axis, so its shadows compare with the spot's.
     glm::vec3 sun_direction() const { return setup_.light.direction; }
 
+    // The frame with the request's bias and PCF parameters: a bias mode brings the slide's values
+    // for that mode (the frames' own), then the amounts of that mode apply.
+    FrameSpec adjusted_frame(FrameSpec spec, const ParameterValues& values) const {
+        ShadowBias& b = spec.bias;
+        if (const auto mode = parameter(values, "bias.mode")) {
+            const float constant = b.depth == DepthBias::constant ? b.constant : setup_.bias.constant;
+            switch (static_cast<int>(*mode)) {
+                case 0: b = no_bias(); break;
+                case 1: b = constant_bias(constant); break;
+                case 2: b = slope_scaled_bias(); break;
+                case 3: b = polygon_offset_bias(); break;
+                default: b = normal_offset_bias(); break;
+            }
+        }
+        if (const auto v = parameter(values, "bias.constant"); v && b.depth == DepthBias::constant) b.constant = *v;
+        if (const auto v = parameter(values, "bias.slope"); v && b.depth == DepthBias::slope_scaled) b.slope_scale = *v;
+        PolygonOffset& offset = b.polygon_offset;
+        if (const auto v = parameter(values, "offset.factor"); v && offset.enabled) offset.factor = *v;
+        if (const auto v = parameter(values, "offset.units"); v && offset.enabled) offset.units = *v;
+        if (const auto v = parameter(values, "normal-offset"); v && bias_mode(b) == 4) b.normal_offset_texels = *v;
+        if (const auto v = parameter(values, "pcf")) spec.pcf_panels = {static_cast<int>(*v)};
+        return spec;
+    }
+
+    // The spot light moved to light.x/y/z, still aimed at the point its axis meets the ground.
+    SpotLight adjusted_light(const ParameterValues& values) const {
+        SpotLight l = setup_.light;
+        const auto x = parameter(values, "light.x"), y = parameter(values, "light.y"), z = parameter(values, "light.z");
+        const glm::vec3 position{x.value_or(l.position.x), y.value_or(l.position.y), z.value_or(l.position.z)};
+        if (position == l.position) return l;  // its own place: the light as it is
+        const glm::vec3 aim = l.position + l.direction * (-l.position.y / l.direction.y);
+        l.position = position;
+        l.direction = glm::normalize(aim - l.position);
+        return l;
+    }
+
     void draw_view(RenderPass& pass, const Viewport& vp, const Camera& camera, const ShadowMap& map,
-                   const FrameSpec& spec, int pcf) const {
+                   const FrameSpec& spec, const SpotLight& light, int pcf) const {
         const glm::mat4 vp_camera = camera.projection(float(vp.width) / float(vp.height)) * camera.view();
         RenderState state;
         state.raster.viewport = vp;
@@ -478,7 +560,7 @@ private:
         state.depth.test = true;
         const ReceiverVertexShader vs{vp_camera, map.world_to_texture()};
         const ReceiverShader fs{&map,      map.world_to_texture(), setup_.sampler, spec.bias,        pcf,
-                                spec.view, setup_.albedo,          setup_.light,   spec.directional, -sun_direction(),
+                                spec.view, setup_.albedo,          light,          spec.directional, -sun_direction(),
                                 0.8f};
         for (const TriangleMesh& m : setup_.objects)
             pass.draw(std::span<const MeshVertex>(m.vertices), std::span<const std::uint32_t>(m.indices), vs, fs,

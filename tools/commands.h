@@ -27,6 +27,7 @@ struct RenderArgs {
     bool stats = false;
     bool stage = false;
     std::string aov;
+    std::vector<std::string> set;  // --set NAME=VALUE: a built-in scene's parameters (FrameRequest::parameters)
     std::string frames;
     double fps = 24.0;
     double time = 0.0;

@@ -238,6 +238,12 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                              ->type_name("FILE")
                              ->group("Input");
     model->excludes(a.scene_option);
+    cmd->add_option("--set", a.set,
+                    "built-in scenes: set a parameter of the frame, e.g. bias.constant=0 or clip=0\n"
+                    "(the web page's controls; docs/web.md lists them); repeatable")
+        ->type_name("NAME=VALUE")
+        ->excludes(model)
+        ->group("Input");
     cmd->add_flag("--stage", a.stage, "models: add a ground plane, a sun and its shadows")->group("Input");
     cmd->add_flag("--double-sided", a.double_sided,
                   "models: light both sides of every material (no back-face culling), for files that need it")

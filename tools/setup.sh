@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages rasterkit needs to build, run and test — only those missing.
-# A no-op when everything is present. Run as root (or with sudo available).
+# `tools/setup.sh web` installs the web page's instead (below). A no-op when everything is
+# present. Run as root (or with sudo available).
 set -euo pipefail
 packages=(
   g++ cmake make ninja-build pkg-config
@@ -14,6 +15,12 @@ packages=(
   hyperfine                     # start-up and write timings (docs/robustness.md)
   parallel                      # tools/render-farm.sh (GNU parallel), and its test
 )
+# `tools/setup.sh web`: what the web page needs instead (tools/web/build.sh), and its browser test.
+web_packages=(
+  emscripten                    # the WebAssembly build (Debian's emcc)
+  chromium chromium-driver python3-selenium  # the page's test in a headless browser (tests/web)
+)
+[ "${1:-}" = web ] && packages=("${web_packages[@]}")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,7 +12,9 @@
 # Without clang-14 (tools/setup.sh installs it) part 2 is built by g++ and part 4 is skipped.
 # Mesa's own sanitizer reports are suppressed by tests/sanitizers/*.supp, nothing of rasterkit's.
 # Parts can be chosen: tools/test.sh release asan tsan fuzz (default: all). Each part prints its
-# time. ccache is used when installed.
+# time. ccache is used when installed. A fifth part, not in the default list (its cost is in
+# docs/web.md): `web`, the WebAssembly build's frames against the native ones and the page in
+# headless Chromium (tests/web/; installs emscripten and Chromium: tools/setup.sh web).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
@@ -98,6 +100,12 @@ tsan() {
     ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R "$regex"
 }
 
+web() {
+  tools/setup.sh web
+  tools/build.sh -DRASTERKIT_WERROR=ON
+  ctest --test-dir build --output-on-failure -R '^web_'
+}
+
 fuzz() {
   if ! have_clang; then
     echo "test.sh: clang++-14 is not installed: the fuzz regression pass is skipped"
@@ -130,8 +138,8 @@ fuzz() {
 total=$SECONDS
 for part in "${parts[@]}"; do
   case $part in
-    release | asan | tsan | fuzz) timed "$part" "$part" ;;
-    *) echo "test.sh: unknown part '$part' (parts: release asan tsan fuzz)" >&2; exit 2 ;;
+    release | asan | tsan | fuzz | web) timed "$part" "$part" ;;
+    *) echo "test.sh: unknown part '$part' (parts: release asan tsan fuzz web)" >&2; exit 2 ;;
   esac
 done
 cpu_seconds

@@ -1,5 +1,7 @@
 #include "pipeline/techniques/shadow_pass.h"
 
+#include "pipeline/camera.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -12,7 +14,7 @@ LightMatrices spot_light_matrices(const glm::vec3& position, const glm::vec3& di
                                   float fov_radians, float near_plane, float far_plane) {
     LightMatrices m;
     m.view = glm::lookAt(position, position + direction, up);
-    m.projection = glm::perspective(fov_radians, 1.0f, near_plane, far_plane);
+    m.projection = perspective(fov_radians, 1.0f, near_plane, far_plane);
     m.perspective = true;
     m.near_plane = near_plane;
     m.far_plane = far_plane;

@@ -106,20 +106,26 @@ bool has_extension(const std::string& path, const std::string& ext) {
     return lower(std::filesystem::path(path).extension().string()) == lower(ext);
 }
 
-std::vector<std::uint8_t> encode_png(const Image2D<glm::vec4>& color) {
+std::vector<std::uint8_t> srgb8_rows(const Image2D<glm::vec4>& color, int channels) {
     const int w = color.width, h = color.height;
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(w) * h * 3);
+    const std::size_t n = static_cast<std::size_t>(channels);
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(w) * h * n);
     for (int y = 0; y < h; ++y) {
         const glm::vec4* src = color.row(h - 1 - y);  // file rows top first
-        std::uint8_t* dst = bytes.data() + static_cast<std::size_t>(y) * w * 3;
+        std::uint8_t* dst = bytes.data() + static_cast<std::size_t>(y) * w * n;
         for (int x = 0; x < w; ++x) {
             const Rgba8 c = linear_to_srgb8_alpha8(src[x]);
-            dst[3 * x + 0] = c.r;
-            dst[3 * x + 1] = c.g;
-            dst[3 * x + 2] = c.b;
+            dst[n * x + 0] = c.r;
+            dst[n * x + 1] = c.g;
+            dst[n * x + 2] = c.b;
+            if (n == 4) dst[n * x + 3] = 255;
         }
     }
-    return encode_png(w, h, 3, bytes.data());
+    return bytes;
+}
+
+std::vector<std::uint8_t> encode_png(const Image2D<glm::vec4>& color) {
+    return encode_png(color.width, color.height, 3, srgb8_rows(color, 3).data());
 }
 
 std::vector<std::uint8_t> encode_png_rgba(const Image2D<glm::vec4>& color) {

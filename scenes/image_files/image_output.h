@@ -26,6 +26,9 @@ struct ExrChannel {
 
 // PNG: RGB, sRGB-encoded 8-bit (the colour as a GL window would show it; alpha is dropped).
 std::vector<std::uint8_t> encode_png(const Image2D<glm::vec4>& color);
+// The pixels encode_png stores: sRGB-encoded 8-bit, rows top first, `channels` = 3 (RGB) or 4
+// (RGB and an alpha of 255: a canvas's ImageData, tools/web/).
+std::vector<std::uint8_t> srgb8_rows(const Image2D<glm::vec4>& color, int channels);
 // PNG RGBA 8-bit from premultiplied colour: straight alpha, as PNG requires (PNG spec §12.8):
 // rgb/a sRGB-encoded, a linear; a = 0 pixels are transparent black.
 std::vector<std::uint8_t> encode_png_rgba(const Image2D<glm::vec4>& color);

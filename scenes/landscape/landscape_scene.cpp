@@ -135,9 +135,9 @@ std::vector<NamedCamera> scene_cameras(const LandscapeSetup& setup) {
 // ---- Per-frame state ----------------------------------------------------------------------------
 
 // The light of the scene: a white sun (a little warm) and a blue sky light.
-SunLight scene_sun(const LandscapeSetup& s) {
+SunLight scene_sun(const glm::vec3& sun_direction) {
     SunLight l;
-    l.direction = s.sun_direction;
+    l.direction = sun_direction;
     l.irradiance = {1.25f, 1.2f, 1.1f};
     l.ambient = {0.16f, 0.2f, 0.28f};
     return l;
@@ -165,8 +165,19 @@ struct BlackShader {
     }
 };
 
+// The numbers a request may vary (LandscapeScene::parameters): the setup's, or the request's.
+struct Knobs {
+    float water_height = 0.0f;
+    glm::vec3 sun_direction{0.0f};  // propagation
+    glm::vec3 sigma_t{0.0f};        // the water's extinction per unit, per channel
+    float fresnel_r0 = 0.0f;
+    float wave_strength = 0.0f;
+    float lod_distance = 0.0f;      // full terrain detail within this distance of the eye
+};
+
 // What one view (the camera or the mirrored camera) draws with.
 struct ViewSetup {
+    const Knobs* knobs = nullptr;
     glm::mat4 view, projection;  // projection: the one rasterised with (oblique or standard)
     glm::mat4 sky_inverse_vp;    // inverse(P_standard · view) for the sky's rays
     glm::vec3 eye;               // the (mirrored) eye, for the sky
@@ -196,7 +207,7 @@ public:
 
     std::vector<NamedMatrix> matrices(const FrameRequest& req) const override {
         const Camera cam = request_camera(req);
-        const ReflectionMatrices m = reflection_matrices(cam, aspect(req), setup_.water_height);
+        const ReflectionMatrices m = reflection_matrices(cam, aspect(req), knobs(req).water_height);
         std::vector<NamedMatrix> out;
         out.push_back({"V", "the camera's view matrix", m.view});
         out.push_back({"P", "the camera's projection (GL clip volume)", m.projection});
@@ -215,21 +226,24 @@ public:
     }
 
     RenderedFrame render(const FrameRequest& req) const override {
-        const FrameSpec& spec = find_frame(req.frame);
+        check_parameters(req.parameters, parameters(req.frame), name());
+        FrameSpec spec = find_frame(req.frame);
+        if (const auto clip = parameter(req.parameters, "clip")) spec.clip = static_cast<ReflectionClip>(int(*clip));
+        const Knobs k = knobs(req);
         const Camera cam = request_camera(req);
-        const ReflectionMatrices m = reflection_matrices(cam, aspect(req), setup_.water_height);
+        const ReflectionMatrices m = reflection_matrices(cam, aspect(req), k.water_height);
         // One render at a time: the passes and targets are the scene's, kept between frames.
         const std::lock_guard<std::mutex> lock(targets_mutex_);
         LandscapeTargets& t = targets(req);
         RenderedFrame f;
 
         // Pass 1: the shadow map (every patch, the camera's level of detail).
-        f.passes.push_back({"shadow map", render_shadow_map(m, cam, t)});
+        f.passes.push_back({"shadow map", render_shadow_map(m, cam, t, k)});
         const ShadowMap& shadow = t.shadow;
 
         // Pass 2: the reflection map.
         const Image2D<glm::vec4>& reflection = t.reflection;
-        const PassStats reflection_stats = render_reflection(m, cam, spec.clip, shadow, req, t);
+        const PassStats reflection_stats = render_reflection(m, cam, spec.clip, shadow, req, t, k);
         if (spec.kind == FrameKind::reflection_map || spec.kind == FrameKind::reflection_depth) {
             // The frame is the reflection pass itself: it is the frame's last pass.
             f.passes.push_back({"reflection", reflection_stats});
@@ -240,7 +254,7 @@ public:
                 f.color = depth_as_grey(t.reflection_depth);
             }
             f.aovs.emplace_back("reflection.depth", t.reflection_depth);
-            f.aovs.emplace_back("reflection.height", reflection_height(m, cam, spec.clip, req));
+            f.aovs.emplace_back("reflection.height", reflection_height(m, cam, spec.clip, req, k));
             return f;
         }
         f.passes.push_back({"reflection", reflection_stats});
@@ -257,7 +271,7 @@ public:
             t.water_add.fill(glm::vec4(0.0f));
             t.water_mul.fill(glm::vec4(0.0f));
         }
-        const ViewSetup camera_view = direct_view(m, cam);
+        const ViewSetup camera_view = direct_view(m, cam, k);
         PassStats camera_stats;
         {
             Framebuffer fb{&t.color, &t.depth};
@@ -312,12 +326,74 @@ private:
     const FrameSpec& find_frame(const std::string& frame) const {
         return frames_[find_named(frames(), frame, "frame", name())];
     }
-    // The frame's own camera unless another is asked for by name or given.
+    // The frame's own camera unless another is asked for by name or given; then the orbit.
     Camera request_camera(const FrameRequest& req) const {
-        if (req.custom_camera) return *req.custom_camera;
+        if (req.custom_camera) return orbit_camera(*req.custom_camera, req.parameters);
         const std::string camera = req.camera.empty() ? std::string(find_frame(req.frame).camera) : req.camera;
-        return cameras_[find_named(cameras(), camera, "camera", name())].camera;
+        return orbit_camera(cameras_[find_named(cameras(), camera, "camera", name())].camera, req.parameters);
     }
+
+    // The sun's direction of propagation from its azimuth and elevation (degrees) towards the sun.
+    static glm::vec3 sun_from_angles(float azimuth, float elevation) {
+        const float a = glm::radians(azimuth), e = glm::radians(elevation);
+        return -glm::vec3(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a));
+    }
+
+    Knobs knobs(const FrameRequest& req) const {
+        const ParameterValues& v = req.parameters;
+        Knobs k;
+        k.water_height = parameter(v, "water.height").value_or(setup_.water_height);
+        k.sun_direction = setup_.sun_direction;
+        const auto azimuth = parameter(v, "sun.azimuth"), elevation = parameter(v, "sun.elevation");
+        const SunAngles own = sun_angles();
+        const float a = azimuth.value_or(own.azimuth), e = elevation.value_or(own.elevation);
+        if (a != own.azimuth || e != own.elevation) k.sun_direction = sun_from_angles(a, e);
+        const glm::vec3 sigma = water_extinction();
+        k.sigma_t = {parameter(v, "sigma_t.r").value_or(sigma.r), parameter(v, "sigma_t.g").value_or(sigma.g),
+                     parameter(v, "sigma_t.b").value_or(sigma.b)};
+        k.fresnel_r0 = parameter(v, "fresnel.r0").value_or(water_fresnel_r0);
+        k.wave_strength = parameter(v, "waves").value_or(wave_strength);
+        k.lod_distance = parameter(v, "lod.distance").value_or(PatchSelection{}.lod_distance);
+        return k;
+    }
+
+    // The setup's sun as azimuth and elevation (degrees) of the direction towards it.
+    struct SunAngles {
+        float azimuth, elevation;
+    };
+    SunAngles sun_angles() const {
+        const glm::vec3 to_sun = -setup_.sun_direction;
+        return {glm::degrees(std::atan2(to_sun.x, to_sun.z)), glm::degrees(std::asin(to_sun.y))};
+    }
+
+public:
+    std::vector<SceneParameter> parameters(const std::string& frame) const override {
+        const FrameSpec& spec = find_frame(frame);
+        const glm::vec3 sigma = water_extinction();
+        const SunAngles sun = sun_angles();
+        std::vector<SceneParameter> p = {
+            {"clip", "how the reflection pass keeps out what lies below the water (none shows it: wrong)",
+             static_cast<float>(spec.clip), 0.0f, 0.0f, 1.0f, {"none", "discard", "oblique"}},
+            {"water.height", "the water plane's height y = h (the mirror of the reflection pass)", setup_.water_height,
+             15.0f, 45.0f, 0.0f, {}},
+            {"sun.azimuth", "the sun's azimuth, degrees (0 = towards +z)", sun.azimuth, -180.0f, 180.0f, 0.0f, {}},
+            {"sun.elevation", "the sun's elevation above the horizon, degrees", sun.elevation, 5.0f, 89.0f, 0.0f, {}},
+            {"sigma_t.r", "the water's extinction sigma_t, red, per unit (Beer: T = exp(-sigma_t d))", sigma.r, 0.0f,
+             0.5f, 0.0f, {}},
+            {"sigma_t.g", "the water's extinction sigma_t, green, per unit", sigma.g, 0.0f, 0.5f, 0.0f, {}},
+            {"sigma_t.b", "the water's extinction sigma_t, blue, per unit", sigma.b, 0.0f, 0.5f, 0.0f, {}},
+            {"fresnel.r0", "Schlick's R0: the reflectance looking straight down (water: 0.02)", water_fresnel_r0, 0.0f,
+             1.0f, 0.0f, {}},
+            {"waves", "the wave normals' strength (0 = a flat mirror)", wave_strength, 0.0f, 0.5f, 0.0f, {}},
+            {"lod.distance", "level of detail: full terrain resolution within this distance, half up to twice it, ...",
+             PatchSelection{}.lod_distance, 10.0f, 1000.0f, 0.0f, {}},
+        };
+        for (SceneParameter& o : orbit_parameters()) p.push_back(std::move(o));
+        return p;
+    }
+
+private:
+    static constexpr float wave_strength = 0.06f;
 
     // Where the rocket flies: placed so that the camera of the sheet sees it where the figure has
     // it (the nozzle at about (390, 45) of 512², climbing to the upper right, the trail coming up
@@ -346,14 +422,15 @@ private:
     }
 
     // The light pass into the targets' shadow map, on a ShadowPass kept between frames.
-    PassStats render_shadow_map(const ReflectionMatrices& m, const Camera& cam, LandscapeTargets& t) const {
+    PassStats render_shadow_map(const ReflectionMatrices& m, const Camera& cam, LandscapeTargets& t,
+                                const Knobs& k) const {
         ShadowMap& map = t.shadow;
-        map.light = directional_light_matrices(setup_.sun_direction, assets().bounds);
+        map.light = directional_light_matrices(k.sun_direction, assets().bounds);
         TerrainMesh& mesh = t.shadow_mesh;
         PatchSelection sel;
         sel.cull = false;
         sel.lod_eye = cam.eye;
-        sel.lod_distance = 110.0f;  // the camera pass's level of detail, …
+        sel.lod_distance = k.lod_distance;  // the camera pass's level of detail, …
         // … but no caster grid finer than about 2.5 shadow-map texels: the map's texel is 1.7
         // units at 2048² (512² frames), coarser than the camera's full-detail grid of 1 unit, so
         // casters at a 4-unit grid write nearly the same depths. Measured on the final frame at
@@ -368,8 +445,8 @@ private:
         // sun shines towards +z, the course's camera looks towards −z: the full-detail ground
         // behind the camera casts its shadows away from everything seen. The margin of 4 texels
         // covers the 2 × 2 PCF footprint (terrain_patches.h, Frustum::shadow_reaches).
-        sel.receiver_views = {direct_view(m, cam).cull_vp, mirrored_view(m, cam, ReflectionClip::none).cull_vp};
-        sel.light_direction = setup_.sun_direction;
+        sel.receiver_views = {direct_view(m, cam, k).cull_vp, mirrored_view(m, cam, ReflectionClip::none, k).cull_vp};
+        sel.light_direction = k.sun_direction;
         sel.caster_margin = 4.0f * texel;
         assets().patches.build(sel, mesh);
         if (!t.shadow_pass)
@@ -390,8 +467,9 @@ private:
         return pass.stats();
     }
 
-    ViewSetup direct_view(const ReflectionMatrices& m, const Camera& cam) const {
+    ViewSetup direct_view(const ReflectionMatrices& m, const Camera& cam, const Knobs& k) const {
         ViewSetup v;
+        v.knobs = &k;
         v.view = m.view;
         v.projection = m.projection;
         v.sky_inverse_vp = glm::inverse(m.projection * m.view);
@@ -401,8 +479,9 @@ private:
         return v;
     }
 
-    ViewSetup mirrored_view(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip) const {
+    ViewSetup mirrored_view(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip, const Knobs& k) const {
         ViewSetup v;
+        v.knobs = &k;
         v.view = m.view_reflected;
         v.projection = clip == ReflectionClip::oblique ? m.projection_oblique : m.projection;
         v.sky_inverse_vp = glm::inverse(m.projection * m.view_reflected);
@@ -421,6 +500,7 @@ private:
         PatchSelection sel;
         sel.view_projection = v.cull_vp;
         sel.lod_eye = cam.eye;  // the real camera decides the detail, also for its reflection
+        sel.lod_distance = v.knobs->lod_distance;
         sel.keep_side = v.keep_side;
         sel.skirts = !v.mirrored;
         assets().patches.build(sel, mesh);
@@ -445,10 +525,10 @@ private:
         fs.bias.depth = DepthBias::grazing_scaled;
         fs.bias.constant = 3.0f / (shadow.light.far_plane - shadow.light.near_plane);
         fs.bias.grazing_scale = 3.0f;
-        fs.sun = scene_sun(setup_);
-        fs.water_height = setup_.water_height;
+        fs.sun = scene_sun(v.knobs->sun_direction);
+        fs.water_height = v.knobs->water_height;
         fs.eye = v.real_eye;
-        fs.sigma_t = water_extinction();
+        fs.sigma_t = v.knobs->sigma_t;
         fs.output = out;
         fs.clip_plane = v.clip_plane;
         return fs;
@@ -472,7 +552,7 @@ private:
     }
 
     void draw_rocket(RenderPass& pass, const ViewSetup& v) const {
-        const LitShader fs{glm::vec3(0.03f), scene_sun(setup_), glm::vec3(0.0f)};
+        const LitShader fs{glm::vec3(0.03f), scene_sun(v.knobs->sun_direction), glm::vec3(0.0f)};
         pass.draw(std::span<const MeshVertex>(rocket_.vertices), std::span<const std::uint32_t>(rocket_.indices),
                   LitVertexShader{v.projection * v.view}, fs, opaque_state(v));
     }
@@ -484,7 +564,7 @@ private:
         s.depth.write = false;
         const auto tri = sky_triangle();
         pass.draw(std::span<const SkyVertex>(tri), {}, SkyVertexShader{},
-                  SkyShader{v.sky_inverse_vp, v.eye, -setup_.sun_direction, SkyColors{}}, s);
+                  SkyShader{v.sky_inverse_vp, v.eye, -v.knobs->sun_direction, SkyColors{}}, s);
     }
 
     void draw_trail(RenderPass& pass, const ViewSetup& v, double time, glm::vec2 viewport,
@@ -509,13 +589,13 @@ private:
                     const glm::mat4& rvp_to_tex, const glm::vec3& eye, WaterOutput out,
                     ReflectionLookup lookup) const {
         const Bounds b = assets().bounds;
-        const float h = setup_.water_height;
+        const float h = v.knobs->water_height;
         const WaterVertex quad[4] = {
             {{b.lo.x, h, b.lo.z}}, {{b.lo.x, h, b.hi.z}}, {{b.hi.x, h, b.hi.z}}, {{b.hi.x, h, b.lo.z}}};
         const std::uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
         const glm::vec3 surface = glm::pow(glm::vec3(0.6f, 0.8f, 0.8f), glm::vec3(1.5f));
         const WaterShader fs{&reflection, ReflectionSampler{}, &assets().textures, rvp_to_tex, eye, h,
-                             0.06f,       surface,             lookup,             out};
+                             v.knobs->wave_strength, surface, lookup, out, v.knobs->fresnel_r0};
         RenderState s;
         s.depth.test = true;
         s.raster.cull = CullFace::none;  // seen from above and from below
@@ -525,8 +605,9 @@ private:
     }
 
     PassStats render_reflection(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip,
-                                const ShadowMap& shadow, const FrameRequest& req, LandscapeTargets& t) const {
-        const ViewSetup v = mirrored_view(m, cam, clip);
+                                const ShadowMap& shadow, const FrameRequest& req, LandscapeTargets& t,
+                                const Knobs& k) const {
+        const ViewSetup v = mirrored_view(m, cam, clip, k);
         RenderPass& pass = t.pass(t.reflection_pass, Framebuffer{&t.reflection, &t.reflection_depth});
         pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
         select_patches(v, cam, t.reflection_mesh);
@@ -541,8 +622,8 @@ private:
     // The world height of what each pixel of the reflection map shows (+∞ for the sky): the
     // tests' check that nothing behind the plane survives clipping.
     Image2D<float> reflection_height(const ReflectionMatrices& m, const Camera& cam, ReflectionClip clip,
-                                     const FrameRequest& req) const {
-        const ViewSetup v = mirrored_view(m, cam, clip);
+                                     const FrameRequest& req, const Knobs& k) const {
+        const ViewSetup v = mirrored_view(m, cam, clip, k);
         Image2D<glm::vec4> color(req.width, req.height);
         Image2D<float> depth(req.width, req.height);
         RenderPass pass(Framebuffer{&color, &depth}, req.threads);

@@ -279,6 +279,7 @@ struct WaterShader {
     glm::vec3 surface_transmission;  // (0.6, 0.8, 0.8)^1.5
     ReflectionLookup lookup;
     WaterOutput output;
+    float fresnel_r0;  // Schlick's R0 (water: water_fresnel_r0)
 
     template <class L>
     void operator()(const Lanes<WaterVaryings, L>& in, LaneOut<L>& out) const {
@@ -293,7 +294,7 @@ struct WaterShader {
         // Seen from below the water the surface's normal faces down.
         const Vec3<L> nv = eye.y >= water_height ? n : -n;
         const L cos_theta = min(max(dot(nv, v), zero), one);  // std::clamp(·, 0, 1)
-        const L r = schlick_fresnel(cos_theta, water_fresnel_r0);
+        const L r = schlick_fresnel(cos_theta, fresnel_r0);
         const Vec3<L> dir = -v - nv * dot(nv, -v) * L(2.0f);  // glm::reflect(I, N) = I − N·dot(N, I)·2
         const Vec4<L> h =
             lookup == ReflectionLookup::point ? rvp_to_tex * Vec4<L>(p, one) : rvp_to_tex * Vec4<L>(dir, zero);
