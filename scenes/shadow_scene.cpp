@@ -419,10 +419,12 @@ public:
             {"normal-offset", "normal offset: the lookup moved along N by this many texels",
              b.normal_offset_texels != 0.0f ? b.normal_offset_texels : normal.normal_offset_texels, 0.0f, 4.0f,
              0.0f, {}},
-            {"pcf", "PCF: n x n comparisons averaged (1 = one NEAREST compare, 2 = LINEAR)", pcf, 1.0f, 7.0f, 1.0f, {}},
             {"map.size", "shadow map resolution, texels per side", static_cast<float>(setup_.shadow_map_size), 64.0f,
              4096.0f, 64.0f, {}},
         };
+        if (spec.pcf_panels.size() == 1)  // the pcf frame shows four sizes side by side
+            p.push_back({"pcf", "PCF: n x n comparisons averaged (1 = one NEAREST compare, 2 = LINEAR)", pcf, 1.0f,
+                         7.0f, 1.0f, {}});
         if (!spec.directional)
             for (int i = 0; i < 3; ++i)
                 p.push_back({std::string("light.") + "xyz"[i],
@@ -535,7 +537,7 @@ private:
         if (const auto v = parameter(values, "offset.factor"); v && offset.enabled) offset.factor = *v;
         if (const auto v = parameter(values, "offset.units"); v && offset.enabled) offset.units = *v;
         if (const auto v = parameter(values, "normal-offset"); v && bias_mode(b) == 4) b.normal_offset_texels = *v;
-        if (const auto v = parameter(values, "pcf")) spec.pcf_panels = {static_cast<int>(*v)};
+        if (const auto v = parameter(values, "pcf")) spec.pcf_panels.front() = static_cast<int>(*v);
         return spec;
     }
 

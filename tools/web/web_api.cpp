@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -61,25 +63,50 @@ std::string number(float v) {
     return buf;
 }
 
+// A JSON list of JSON values, and an object of (key, JSON value) fields.
+std::string json_list(const std::vector<std::string>& items) {
+    std::string out = "[";
+    for (const std::string& item : items) {
+        if (out.size() > 1) out += ',';
+        out += item;
+    }
+    out += ']';
+    return out;
+}
+std::string json_object(std::initializer_list<std::pair<const char*, std::string>> fields) {
+    std::string out = "{";
+    for (const auto& field : fields) {
+        if (out.size() > 1) out += ',';
+        out += quoted(field.first);
+        out += ':';
+        out += field.second;
+    }
+    out += '}';
+    return out;
+}
+
 std::string parameter_json(const rk::SceneParameter& p) {
-    std::string choices = "[";
-    for (const std::string& c : p.choices) choices += (choices.size() > 1 ? "," : "") + quoted(c);
-    return "{\"name\":" + quoted(p.name) + ",\"description\":" + quoted(p.description) +
-           ",\"value\":" + number(p.value) + ",\"min\":" + number(p.min) + ",\"max\":" + number(p.max) +
-           ",\"step\":" + number(p.step) + ",\"choices\":" + choices + "]}";
+    std::vector<std::string> choices;
+    for (const std::string& c : p.choices) choices.push_back(quoted(c));
+    return json_object({{"name", quoted(p.name)},
+                        {"description", quoted(p.description)},
+                        {"value", number(p.value)},
+                        {"min", number(p.min)},
+                        {"max", number(p.max)},
+                        {"step", number(p.step)},
+                        {"choices", json_list(choices)}});
 }
 
 // The frames with their parameters.
 std::string frames_json(const rk::Scene& scene) {
-    std::string out = "[";
+    std::vector<std::string> frames;
     for (const rk::NamedItem& f : scene.frames()) {
-        std::string params = "[";
-        for (const rk::SceneParameter& p : scene.parameters(f.name))
-            params += (params.size() > 1 ? "," : "") + parameter_json(p);
-        out += (out.size() > 1 ? "," : "") + std::string("{\"name\":") + quoted(f.name) +
-               ",\"description\":" + quoted(f.description) + ",\"parameters\":" + params + "]}";
+        std::vector<std::string> params;
+        for (const rk::SceneParameter& p : scene.parameters(f.name)) params.push_back(parameter_json(p));
+        frames.push_back(json_object(
+            {{"name", quoted(f.name)}, {"description", quoted(f.description)}, {"parameters", json_list(params)}}));
     }
-    return out + "]";
+    return json_list(frames);
 }
 
 // "name=value,name=value" (the page's controls) as FrameRequest::parameters.
@@ -102,11 +129,10 @@ rk::ParameterValues parse_parameters(const std::string& text) {
 }
 
 std::string items_json(const std::vector<rk::NamedItem>& items) {
-    std::string out = "[";
+    std::vector<std::string> out;
     for (const rk::NamedItem& i : items)
-        out += (out.size() > 1 ? "," : "") + std::string("{\"name\":") + quoted(i.name) +
-               ",\"description\":" + quoted(i.description) + "}";
-    return out + "]";
+        out.push_back(json_object({{"name", quoted(i.name)}, {"description", quoted(i.description)}}));
+    return json_list(out);
 }
 
 }  // namespace
@@ -116,14 +142,15 @@ extern "C" {
 const char* rk_catalog() {
     State& s = state();
     if (s.catalog.empty()) {
-        std::string out = "[";
+        std::vector<std::string> scenes;
         for (const std::string& name : rk::builtin_scene_names()) {
             const rk::Scene* scene = scene_named(name);
-            out += (out.size() > 1 ? "," : "") + std::string("{\"name\":") + quoted(name) +
-                   ",\"description\":" + quoted(scene->description()) + ",\"cameras\":" + items_json(scene->cameras()) +
-                   ",\"frames\":" + frames_json(*scene) + "}";
+            scenes.push_back(json_object({{"name", quoted(name)},
+                                          {"description", quoted(scene->description())},
+                                          {"cameras", items_json(scene->cameras())},
+                                          {"frames", frames_json(*scene)}}));
         }
-        s.catalog = out + "]";
+        s.catalog = json_list(scenes);
     }
     return s.catalog.c_str();
 }

@@ -106,7 +106,7 @@ function fillParameters() {
       input.max = p.max;
       input.step = p.step > 0 ? p.step : (p.max - p.min) / 1000;
       input.value = p.value;
-      shown.value = p.value;
+      shown.value = +p.value.toPrecision(6);  // the float's value, without its binary tail
     }
     input.id = 'param-' + p.name;
     input.dataset.parameter = p.name;
