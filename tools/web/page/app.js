@@ -35,7 +35,9 @@ function loadScript(src) {
 async function start() {
   const dir = variant() + '/';
   await loadScript(dir + 'rasterkit.js');
-  rk = await createRasterkit({ locateFile: (f) => dir + f, mainScriptUrlOrBlob: dir + 'rasterkit.js' });
+  // Absolute: the pthreads' workers resolve it from their own folder.
+  const script = new URL(dir + 'rasterkit.js', location.href).href;
+  rk = await createRasterkit({ locateFile: (f) => dir + f, mainScriptUrlOrBlob: script });
   page.threads = dir === 'mt/' ? Math.min(navigator.hardwareConcurrency || 1, 4) : 1;
   catalog = JSON.parse(rk.ccall('rk_catalog', 'string', [], []));
   catalog.sort((a, b) => sceneOrder.indexOf(a.name) - sceneOrder.indexOf(b.name));
@@ -155,7 +157,9 @@ function render() {
   const canvas = $('frame');
   canvas.width = w;
   canvas.height = h;
-  const image = new ImageData(new Uint8ClampedArray(rk.HEAPU8.buffer.slice(ptr, ptr + w * h * 4)), w, h);
+  const bytes = new Uint8ClampedArray(w * h * 4);  // a copy: ImageData takes no shared memory (mt/)
+  bytes.set(rk.HEAPU8.subarray(ptr, ptr + w * h * 4));
+  const image = new ImageData(bytes, w, h);
   canvas.getContext('2d').putImageData(image, 0, 0);
   const ms = rk.ccall('rk_frame_ms', 'number', [], []);
   page.frames += 1;
