@@ -172,6 +172,8 @@ struct FrameDraws {
     const ModelLighting& lighting;
     glm::mat4 view_projection;
     bool alpha_to_coverage = false;  // MASK surfaces of the colour pass (multisampled only)
+    const Stage* stage = nullptr;    // null: no stage
+    glm::vec4 background{0.0f};      // the clear colour, premultiplied (the ground fades into it)
 
     int material_of(const MeshInstance& inst) const {
         const int m = meshes[static_cast<std::size_t>(inst.mesh)].material;
@@ -255,7 +257,270 @@ struct FrameDraws {
             draw<Out>(pass, inst, sorted, view_projection);
         }
     }
+
+    // The stage's ground, if any.
+    template <SurfaceOutput Out>
+    void draw_ground(RenderPass& pass) const {
+        if (!stage) return;
+        RenderState s;
+        s.depth.test = true;
+        s.raster.cull = CullFace::back;
+        pass.draw(std::span<const GroundVertex>(stage->ground), std::span<const std::uint32_t>(stage->indices),
+                  GroundVertexShader{view_projection},
+                  GroundShader<Out>{&lighting, stage->centre, stage->radius, stage->tile, background}, s);
+    }
 };
+
+// The lighting of one frame without its punctual lights and shadows (added once the stage's
+// shadow maps are known): the camera, for the view direction, and the environment's image light.
+ModelLighting camera_and_image_light(const ModelView& view, const ModelRenderOptions& opt) {
+    ModelLighting lighting;
+    lighting.eye = view.eye();
+    lighting.to_viewer = -view.forward();
+    lighting.orthographic = view.orthographic;
+    if (opt.environment_intensity > 0.0f) {
+        lighting.environment = opt.environment ? opt.environment : &pbr::default_studio_environment();
+        // On the stage the sun is the key light: the image light is halved so that its shadow reads.
+        lighting.environment_intensity = opt.environment_intensity * (opt.stage ? 0.5f : 1.0f);
+        // The environment turned by θ about +Y: a world direction d is found at R_y(−θ)·d in the image.
+        lighting.world_to_environment = glm::mat3(
+            glm::rotate(glm::mat4(1.0f), glm::radians(-opt.environment_rotation_degrees), glm::vec3(0, 1, 0)));
+    }
+    return lighting;
+}
+
+// The stage's shadow maps of one frame: of the file's first directional light that shines
+// downwards, else of the stage's sun, and of the file's first point and spot lights
+// (ModelRenderOptions). Each map is rendered, or taken from its cache when light and casters are
+// unchanged: a sequence whose camera moves (a turntable) reuses it (light_pass_cache.h).
+class StageShadows {
+public:
+    StageShadows(const FrameDraws& draws, std::vector<LightPassCache>& caches, int threads)
+        : draws_(draws), caches_(caches), threads_(threads) {
+        // The casters, the same for every map: OPAQUE and MASK instances (BLEND surfaces cast no
+        // shadow: a shadow map holds one opaque depth per texel).
+        for (const MeshInstance& inst : draws.instances) {
+            const Material::AlphaMode mode = draws.mode_of(inst);
+            if (mode == Material::AlphaMode::blend) continue;
+            const PreparedMesh& mesh = draws.meshes[std::size_t(inst.mesh)];
+            casters_.add_caster(std::span<const ModelVertex>(mesh.vertices),
+                                std::span<const std::uint32_t>(mesh.indices), inst.world,
+                                mode == Material::AlphaMode::opaque ? -1 : draws.material_of(inst));
+        }
+    }
+
+    // The sun's map, fitted to the model's bounds lo..hi and its shadow on the ground. Without a
+    // directional light in `lights` that shines downwards, the stage's sun is added to them.
+    void add_sun(std::vector<pbr::PunctualLight>& lights, Stage& stage, const glm::vec3& lo, const glm::vec3& hi,
+                 const glm::vec3& centre, std::vector<PassReport>& passes) {
+        const auto directional = std::find_if(lights.begin(), lights.end(), [](const pbr::PunctualLight& l) {
+            return l.type == pbr::PunctualType::directional && l.direction.y < -1e-3f;
+        });
+        LightShadow sun;
+        if (directional == lights.end()) {
+            pbr::PunctualLight stage_sun;
+            stage_sun.type = pbr::PunctualType::directional;
+            stage_sun.direction = stage.sun_direction;
+            stage_sun.intensity = stage_sun_illuminance;
+            lights.push_back(stage_sun);
+            sun.light = int(lights.size()) - 1;
+        } else {
+            // (A light that does not shine downwards cannot cast a shadow onto the ground.)
+            stage.sun_direction = directional->direction;
+            sun.light = int(directional - lights.begin());
+        }
+        PassStats stats;
+        bool reused = true;
+        const auto map = shadow_map(directional_light_matrices(stage.sun_direction, shadow_bounds(lo, hi, stage)),
+                                    shadow_map_size, caches_[0], stats, reused);
+        // A reused map did no work this frame: its row says so (and counts nothing).
+        passes.push_back({reused ? "shadow reused" : "shadow map", stats});
+        sun.maps[0] = map.get();
+        sun.world_to_shadow[0] = map->world_to_texture();
+        sun.texel_world_size = shadow_texel_world_size(*map, centre);
+        shadows_.push_back(sun);
+    }
+
+    // The maps of the first max_shadowed_point_lights point and spot lights that reach the model
+    // (bounding sphere `sphere`): one perspective map of a spot light, a cube of a point light.
+    void add_point_and_spot(const std::vector<pbr::PunctualLight>& lights, const BoundingSphere& sphere,
+                            std::vector<PassReport>& passes) {
+        for (int i = 0; i < int(lights.size()) && int(shadows_.size()) <= max_shadowed_point_lights; ++i) {
+            const pbr::PunctualLight& l = lights[std::size_t(i)];
+            if (l.type == pbr::PunctualType::directional) continue;
+            float n = 0.0f, fp = 0.0f;
+            if (!point_light_depth_range(l.position, sphere.centre, sphere.radius, l.range, n, fp)) continue;
+            // A spot light whose cone is too wide for one perspective map is shadowed as a point light.
+            const bool cube = l.type == pbr::PunctualType::point || l.outer_cone_angle > max_spot_map_cone;
+            LightShadow s;
+            s.light = i;
+            s.faces = cube ? 6 : 1;
+            s.position = l.position;
+            PassStats stats;
+            bool reused = true;
+            const glm::vec3 axis = glm::normalize(l.direction);
+            for (int face = 0; face < s.faces; ++face) {
+                const LightMatrices m =
+                    cube ? cube_face_matrices(l.position, face, n, fp, point_shadow_map_size, shadow_margin_texels)
+                         : spot_light_matrices(l.position, axis, light_up(axis),
+                                               spot_map_fov(l.outer_cone_angle, point_shadow_map_size,
+                                                            shadow_margin_texels),
+                                               n, fp);
+                const auto map = shadow_map(m, point_shadow_map_size,
+                                            caches_[std::size_t(6 * shadows_.size() - 5 + face)], stats, reused);
+                s.maps[std::size_t(face)] = map.get();
+                s.world_to_shadow[std::size_t(face)] = map->world_to_texture();
+            }
+            // Named by the light (a wide spot's row counts the cube's six passes).
+            const bool spot = l.type == pbr::PunctualType::spot;
+            passes.push_back({std::string(spot ? "spot" : "point") + (reused ? " reused" : " shadow"), stats});
+            shadows_.push_back(s);
+        }
+    }
+
+    std::span<const LightShadow> lights() const { return shadows_; }
+
+private:
+    // One map of `size`² from `light`, or the cached one.
+    std::shared_ptr<const ShadowMap> shadow_map(const LightMatrices& light, int size, LightPassCache& cache,
+                                                PassStats& stats, bool& all_reused) {
+        LightPassKey key = casters_;
+        key.size = size;
+        key.view = light.view;
+        key.projection = light.projection;
+        bool reused = false;
+        std::shared_ptr<const ShadowMap> map = cache.find_or_render(
+            key,
+            [&] {
+                ShadowMap m = make_shadow_map(size, light);
+                draw_opaque_casters(m, stats);
+                draw_masked_casters(m, stats);
+                return m;
+            },
+            &reused);
+        all_reused = all_reused && reused;
+        maps_.push_back(map);
+        return map;
+    }
+
+    void draw_opaque_casters(ShadowMap& m, PassStats& stats) const {
+        ShadowPass pass(m, {}, CullFace::none, threads_);
+        for (const MeshInstance& inst : draws_.instances)
+            if (draws_.mode_of(inst) == Material::AlphaMode::opaque) {
+                const PreparedMesh& mesh = draws_.meshes[std::size_t(inst.mesh)];
+                pass.draw(std::span<const ModelVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices),
+                          inst.world);
+            }
+        pass.finish();
+        stats += pass.stats();
+    }
+
+    // MASK casters need their cut-outs: drawn with the surface shader (which discards) into the
+    // same depth attachment, no colour — ShadowPass's DepthOnly cannot discard.
+    void draw_masked_casters(ShadowMap& m, PassStats& stats) const {
+        RenderPass pass(Framebuffer{nullptr, &m.depth}, threads_);
+        for (const MeshInstance& inst : draws_.instances)
+            if (draws_.mode_of(inst) == Material::AlphaMode::mask)
+                draws_.draw<SurfaceOutput::albedo>(pass, inst, draws_.meshes[std::size_t(inst.mesh)].indices,
+                                                   m.view_projection(), true);
+        pass.finish();
+        stats += pass.stats();
+    }
+
+    const FrameDraws& draws_;
+    std::vector<LightPassCache>& caches_;
+    int threads_;
+    LightPassKey casters_;
+    std::vector<std::shared_ptr<const ShadowMap>> maps_;  // kept alive for the frame
+    std::vector<LightShadow> shadows_;
+};
+
+// The colour pass's attachments. With samples > 1 the pass renders into multisample images
+// (samples interleaved per pixel, raster/framebuffer.h), resolved afterwards: the colour
+// averaged, depth and the AOVs sample 0. With any AOV asked for, the normal, position and
+// albedo are draw buffers 1..3 (multiple render targets).
+struct ColourTargets {
+    Framebuffer fb;
+    int samples = 1;
+    Image2D<glm::vec4> normal, position, albedo;  // empty unless asked for
+
+    // ms_color, ms_depth: the renderer's multisample images, reallocated when the size changed.
+    ColourTargets(RenderedFrame& f, Image2D<glm::vec4>& ms_color, Image2D<float>& ms_depth,
+                  const ModelRenderOptions& opt)
+        : fb{&f.color, &f.depth}, samples(opt.samples) {
+        const int width = f.color.width, height = f.color.height, n = samples;
+        if (n > 1) {
+            if (ms_color.width != width * n || ms_color.height != height) {
+                ms_color = multisample_image(width, height, n, glm::vec4(0.0f));
+                ms_depth = multisample_image(width, height, n, 1.0f);
+            }
+            fb = Framebuffer{&ms_color, &ms_depth};
+            fb.samples = n;
+        }
+        if (opt.normal_aov || opt.position_aov || opt.albedo_aov) {
+            normal = position = albedo = multisample_image(width, height, n, glm::vec4(0.0f));
+            fb.extra_color = {&normal, &position, &albedo};
+        }
+    }
+    ColourTargets(const ColourTargets&) = delete;  // fb points at the AOV images
+    ColourTargets& operator=(const ColourTargets&) = delete;
+
+    bool aovs() const { return !normal.empty(); }
+
+    // The multisample images into the frame's single-sample ones.
+    void resolve(RenderedFrame& f) {
+        if (samples <= 1) return;
+        resolve_box(*fb.color, samples, f.color);
+        resolve_sample(*fb.depth, samples, 0, f.depth);
+        for (Image2D<glm::vec4>* aov : {&normal, &position, &albedo}) {
+            if (aov->empty()) continue;
+            Image2D<glm::vec4> single(f.color.width, f.color.height);
+            resolve_sample(*aov, samples, 0, single);
+            *aov = std::move(single);
+        }
+    }
+};
+
+// The counters of the model's triangles alone: the pass's between `start` and `end` less the
+// ground's (drawn between `opaque` and `ground`).
+PassStats model_triangles(const PassStats& start, const PassStats& opaque, const PassStats& ground,
+                          const PassStats& end) {
+    PassStats model;
+    model.triangles_submitted = opaque.triangles_submitted - start.triangles_submitted + end.triangles_submitted -
+                                ground.triangles_submitted;
+    model.triangles_culled =
+        opaque.triangles_culled - start.triangles_culled + end.triangles_culled - ground.triangles_culled;
+    model.triangles_rasterized = opaque.triangles_rasterized - start.triangles_rasterized +
+                                 end.triangles_rasterized - ground.triangles_rasterized;
+    return model;
+}
+
+// The frame's warning when the model has triangles and none of them is drawn.
+void warn_if_unseen(const PassStats& model, RenderedFrame& f) {
+    if (model.triangles_submitted > 0 && model.triangles_rasterized == 0)
+        f.warnings.push_back(
+            "nothing of the model is drawn: of its " + std::to_string(model.triangles_submitted) +
+            (model.triangles_submitted == 1 ? " triangle " : " triangles ") + std::to_string(model.triangles_culled) +
+            " face away from the camera (back faces of one-sided materials are culled; the file's winding may "
+            "be the other way round) and " +
+            std::to_string(model.triangles_submitted - model.triangles_culled) +
+            " are outside the view or too small to cover a pixel");
+}
+
+// Colour, and the AOVs in the same pass: with any AOV asked for, the shaders also write the
+// normal, position and albedo to draw buffers 1..3; BLEND draws mask those off (glColorMaski),
+// so they hold the nearest opaque surface.
+template <SurfaceOutput Out>
+void draw_colour_pass(const FrameDraws& draws, const glm::mat4& view, RenderPass& pass, RenderedFrame& f) {
+    const PassStats start = pass.stats();
+    draws.draw_opaque<Out>(pass);
+    const PassStats opaque = pass.stats();
+    // After the model, so that the early depth test skips the ground it hides.
+    draws.draw_ground<Out>(pass);
+    const PassStats ground = pass.stats();
+    draws.draw_blended<Out>(pass, view);
+    warn_if_unseen(model_triangles(start, opaque, ground, pass.stats()), f);
+}
 
 }  // namespace
 
@@ -333,236 +598,50 @@ RenderedFrame ModelRenderer::render(const ModelView& view, int width, int height
     const glm::vec4 background(opt.background * opt.background_alpha, opt.background_alpha);
     f.color = Image2D<glm::vec4>(width, height, glm::vec4(0.0f));
     f.depth = Image2D<float>(width, height, 1.0f);
-    const glm::mat4 vp = view.projection * view.view;
 
     std::vector<SurfaceMaterial> surfaces;
     surfaces.reserve(materials_.size());
     for (const Material& m : materials_) surfaces.push_back(surface_material(m));
 
-    ModelLighting lighting;
-    lighting.eye = view.eye();
-    lighting.to_viewer = -view.forward();
-    lighting.orthographic = view.orthographic;
-    if (opt.environment_intensity > 0.0f) {
-        lighting.environment = opt.environment ? opt.environment : &pbr::default_studio_environment();
-        // On the stage the sun is the key light: the image light is halved so that its shadow reads.
-        lighting.environment_intensity = opt.environment_intensity * (opt.stage ? 0.5f : 1.0f);
-        // The environment turned by θ about +Y: a world direction d is found at R_y(−θ)·d in the image.
-        lighting.world_to_environment = glm::mat3(
-            glm::rotate(glm::mat4(1.0f), glm::radians(-opt.environment_rotation_degrees), glm::vec3(0, 1, 0)));
-    }
+    ModelLighting lighting = camera_and_image_light(view, opt);
     std::vector<pbr::PunctualLight> lights = lights_;
-    // (FrameDraws holds `lighting` by reference: the stage adds its sun below.)
-    const FrameDraws draws{meshes_, instances_, materials_, surfaces, lighting, vp, opt.alpha_to_coverage && opt.samples > 1};
-
-    // ---- Shadow maps (stage only): of the file's first directional light that shines downwards,
-    // else of the stage's sun, and of the file's first point and spot lights (ModelRenderOptions).
     Stage stage = make_stage(bounds_min_, sphere_, stage_reach());
-    std::vector<std::shared_ptr<const ShadowMap>> maps;  // kept alive for the frame
-    std::vector<LightShadow> shadows;
+    // (FrameDraws holds `lighting` by reference: its lights and shadows are set below.)
+    const FrameDraws draws{meshes_,
+                           instances_,
+                           materials_,
+                           surfaces,
+                           lighting,
+                           view.projection * view.view,
+                           opt.alpha_to_coverage && opt.samples > 1,
+                           opt.stage ? &stage : nullptr,
+                           background};
+
+    StageShadows shadows(draws, *shadow_caches_, opt.threads);
     if (opt.stage) {
-        const auto directional = std::find_if(lights.begin(), lights.end(), [](const pbr::PunctualLight& l) {
-            return l.type == pbr::PunctualType::directional && l.direction.y < -1e-3f;
-        });
-        LightShadow sun;
-        if (directional == lights.end()) {
-            pbr::PunctualLight stage_sun;
-            stage_sun.type = pbr::PunctualType::directional;
-            stage_sun.direction = stage.sun_direction;
-            stage_sun.intensity = stage_sun_illuminance;
-            lights.push_back(stage_sun);
-            sun.light = int(lights.size()) - 1;
-        } else {
-            // (A light that does not shine downwards cannot cast a shadow onto the ground.)
-            stage.sun_direction = directional->direction;
-            sun.light = int(directional - lights.begin());
-        }
-        // The casters, the same for every map: OPAQUE and MASK instances (BLEND surfaces cast no
-        // shadow: a shadow map holds one opaque depth per texel).
-        LightPassKey casters;
-        for (const MeshInstance& inst : instances_) {
-            const Material::AlphaMode mode = draws.mode_of(inst);
-            if (mode == Material::AlphaMode::blend) continue;
-            const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
-            casters.add_caster(std::span<const ModelVertex>(mesh.vertices),
-                               std::span<const std::uint32_t>(mesh.indices), inst.world,
-                               mode == Material::AlphaMode::opaque ? -1 : draws.material_of(inst));
-        }
-        // One map of `size`² from `light`, or the cached one when light and casters are unchanged:
-        // a sequence whose camera moves (a turntable) reuses it (pipeline/techniques/light_pass_cache.h).
-        const auto shadow_map = [&](const LightMatrices& light, int size, LightPassCache& cache, PassStats& stats,
-                                    bool& all_reused) {
-            LightPassKey key = casters;
-            key.size = size;
-            key.view = light.view;
-            key.projection = light.projection;
-            bool reused = false;
-            std::shared_ptr<const ShadowMap> map = cache.find_or_render(
-                key,
-                [&] {
-                    ShadowMap m = make_shadow_map(size, light);
-                    {
-                        ShadowPass pass(m, {}, CullFace::none, opt.threads);
-                        for (const MeshInstance& inst : instances_)
-                            if (draws.mode_of(inst) == Material::AlphaMode::opaque) {
-                                const PreparedMesh& mesh = meshes_[std::size_t(inst.mesh)];
-                                pass.draw(std::span<const ModelVertex>(mesh.vertices),
-                                          std::span<const std::uint32_t>(mesh.indices), inst.world);
-                            }
-                        pass.finish();
-                        stats += pass.stats();
-                    }
-                    // MASK casters need their cut-outs: drawn with the surface shader (which discards)
-                    // into the same depth attachment, no colour — ShadowPass's DepthOnly cannot discard.
-                    {
-                        RenderPass pass(Framebuffer{nullptr, &m.depth}, opt.threads);
-                        for (const MeshInstance& inst : instances_)
-                            if (draws.mode_of(inst) == Material::AlphaMode::mask)
-                                draws.draw<SurfaceOutput::albedo>(pass, inst, meshes_[std::size_t(inst.mesh)].indices,
-                                                                  m.view_projection(), true);
-                        pass.finish();
-                        stats += pass.stats();
-                    }
-                    return m;
-                },
-                &reused);
-            all_reused = all_reused && reused;
-            maps.push_back(map);
-            return map;
-        };
-        {
-            PassStats stats;
-            bool reused = true;
-            const auto map = shadow_map(directional_light_matrices(stage.sun_direction,
-                                                                   shadow_bounds(bounds_min_, bounds_max_, stage)),
-                                        shadow_map_size, (*shadow_caches_)[0], stats, reused);
-            // A reused map did no work this frame: its row says so (and counts nothing).
-            f.passes.push_back({reused ? "shadow reused" : "shadow map", stats});
-            sun.maps[0] = map.get();
-            sun.world_to_shadow[0] = map->world_to_texture();
-            sun.texel_world_size = shadow_texel_world_size(*map, sphere_.centre);
-            shadows.push_back(sun);
-        }
-        for (int i = 0; i < int(lights.size()) && int(shadows.size()) <= max_shadowed_point_lights; ++i) {
-            const pbr::PunctualLight& l = lights[std::size_t(i)];
-            if (l.type == pbr::PunctualType::directional) continue;
-            float n = 0.0f, fp = 0.0f;
-            if (!point_light_depth_range(l.position, sphere_.centre, sphere_.radius, l.range, n, fp)) continue;
-            // A spot light whose cone is too wide for one perspective map is shadowed as a point light.
-            const bool cube = l.type == pbr::PunctualType::point || l.outer_cone_angle > max_spot_map_cone;
-            LightShadow s;
-            s.light = i;
-            s.faces = cube ? 6 : 1;
-            s.position = l.position;
-            PassStats stats;
-            bool reused = true;
-            const glm::vec3 axis = glm::normalize(l.direction);
-            for (int face = 0; face < s.faces; ++face) {
-                const LightMatrices m =
-                    cube ? cube_face_matrices(l.position, face, n, fp, point_shadow_map_size, shadow_margin_texels)
-                         : spot_light_matrices(l.position, axis, light_up(axis),
-                                               spot_map_fov(l.outer_cone_angle, point_shadow_map_size,
-                                                            shadow_margin_texels),
-                                               n, fp);
-                const auto map = shadow_map(m, point_shadow_map_size,
-                                            (*shadow_caches_)[std::size_t(6 * shadows.size() - 5 + face)], stats,
-                                            reused);
-                s.maps[std::size_t(face)] = map.get();
-                s.world_to_shadow[std::size_t(face)] = map->world_to_texture();
-            }
-            // Named by the light (a wide spot's row counts the cube's six passes).
-            const bool spot = l.type == pbr::PunctualType::spot;
-            f.passes.push_back({std::string(spot ? "spot" : "point") + (reused ? " reused" : " shadow"), stats});
-            shadows.push_back(s);
-        }
-        lighting.shadows.lights = shadows;
+        shadows.add_sun(lights, stage, bounds_min_, bounds_max_, sphere_.centre, f.passes);
+        shadows.add_point_and_spot(lights, sphere_, f.passes);
+        lighting.shadows.lights = shadows.lights();
     }
     lighting.lights = lights;
 
-    const auto draw_ground = [&]<SurfaceOutput Out>(RenderPass& pass) {
-        if (!opt.stage) return;
-        RenderState s;
-        s.depth.test = true;
-        s.raster.cull = CullFace::back;
-        pass.draw(std::span<const GroundVertex>(stage.ground), std::span<const std::uint32_t>(stage.indices),
-                  GroundVertexShader{vp},
-                  GroundShader<Out>{&lighting, stage.centre, stage.radius, stage.tile, background}, s);
-    };
-
-    // ---- Colour, and the AOVs in the same pass: with any AOV asked for, the shaders also write
-    // the normal, position and albedo to draw buffers 1..3 (multiple render targets); BLEND
-    // draws mask those off (glColorMaski), so they hold the nearest opaque surface.
-    // With samples > 1 the pass renders into multisample images (samples interleaved per pixel,
-    // raster/framebuffer.h), resolved afterwards: the colour averaged, depth and AOVs sample 0.
-    const bool aovs = opt.normal_aov || opt.position_aov || opt.albedo_aov;
-    const int n = opt.samples;
-    Image2D<glm::vec4> normal, position, albedo;
-    std::unique_lock<std::mutex> ms_lock;
-    Image2D<glm::vec4>& ms_color = multisample_->color;
-    Image2D<float>& ms_depth = multisample_->depth;
-    Framebuffer fb{&f.color, &f.depth};
-    if (n > 1) {
-        ms_lock = std::unique_lock<std::mutex>(multisample_->mutex);
-        if (ms_color.width != width * n || ms_color.height != height) {
-            ms_color = multisample_image(width, height, n, glm::vec4(0.0f));
-            ms_depth = multisample_image(width, height, n, 1.0f);
-        }
-        fb = Framebuffer{&ms_color, &ms_depth};
-        fb.samples = n;
-    }
-    if (aovs) {
-        normal = position = albedo = multisample_image(width, height, n, glm::vec4(0.0f));
-        fb.extra_color = {&normal, &position, &albedo};
-    }
+    std::unique_lock<std::mutex> ms_lock;  // the multisample images, one render at a time
+    if (opt.samples > 1) ms_lock = std::unique_lock<std::mutex>(multisample_->mutex);
+    ColourTargets targets(f, multisample_->color, multisample_->depth, opt);
     {
-        RenderPass pass(fb, opt.threads);
+        RenderPass pass(targets.fb, opt.threads);
         pass.clear(background, 1.0f);
-        PassStats model;  // the model's triangles alone (the ground's left out)
-        const auto draw_all = [&]<SurfaceOutput Out>() {
-            const PassStats start = pass.stats();
-            draws.draw_opaque<Out>(pass);
-            const PassStats opaque = pass.stats();
-            // After the model, so that the early depth test skips the ground it hides.
-            draw_ground.template operator()<Out>(pass);
-            const PassStats ground = pass.stats();
-            draws.draw_blended<Out>(pass, view.view);
-            const PassStats& end = pass.stats();
-            model.triangles_submitted = opaque.triangles_submitted - start.triangles_submitted +
-                                        end.triangles_submitted - ground.triangles_submitted;
-            model.triangles_culled =
-                opaque.triangles_culled - start.triangles_culled + end.triangles_culled - ground.triangles_culled;
-            model.triangles_rasterized = opaque.triangles_rasterized - start.triangles_rasterized +
-                                         end.triangles_rasterized - ground.triangles_rasterized;
-        };
-        if (aovs)
-            draw_all.template operator()<SurfaceOutput::shaded_aovs>();
+        if (targets.aovs())
+            draw_colour_pass<SurfaceOutput::shaded_aovs>(draws, view.view, pass, f);
         else
-            draw_all.template operator()<SurfaceOutput::shaded>();
+            draw_colour_pass<SurfaceOutput::shaded>(draws, view.view, pass, f);
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
-        if (model.triangles_submitted > 0 && model.triangles_rasterized == 0)
-            f.warnings.push_back(
-                "nothing of the model is drawn: of its " + std::to_string(model.triangles_submitted) +
-                (model.triangles_submitted == 1 ? " triangle " : " triangles ") + std::to_string(model.triangles_culled) +
-                " face away from the camera (back faces of one-sided materials are culled; the file's winding may "
-                "be the other way round) and " +
-                std::to_string(model.triangles_submitted - model.triangles_culled) +
-                " are outside the view or too small to cover a pixel");
     }
-    if (n > 1) {
-        resolve_box(ms_color, n, f.color);
-        resolve_sample(ms_depth, n, 0, f.depth);
-        for (Image2D<glm::vec4>* aov : {&normal, &position, &albedo}) {
-            if (aov->empty()) continue;
-            Image2D<glm::vec4> single(width, height);
-            resolve_sample(*aov, n, 0, single);
-            *aov = std::move(single);
-        }
-    }
-    if (opt.normal_aov) add_channel_aovs(f, normal, {"N.X", "N.Y", "N.Z"});
-    if (opt.position_aov) add_channel_aovs(f, position, {"P.X", "P.Y", "P.Z"});
-    if (opt.albedo_aov) add_channel_aovs(f, albedo, {"albedo.R", "albedo.G", "albedo.B"});
-
+    targets.resolve(f);
+    if (opt.normal_aov) add_channel_aovs(f, targets.normal, {"N.X", "N.Y", "N.Z"});
+    if (opt.position_aov) add_channel_aovs(f, targets.position, {"P.X", "P.Y", "P.Z"});
+    if (opt.albedo_aov) add_channel_aovs(f, targets.albedo, {"albedo.R", "albedo.G", "albedo.B"});
     return f;
 }
 
