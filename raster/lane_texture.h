@@ -5,6 +5,9 @@
 //                                  quad as llvmpipe computes it, so every lane of a quad reads the
 //                                  same levels;
 //   texture_lod(tex, s, st, lod)   λ_base = lod;
+//   texture_grad(tex, s, st, dPdx, dPdy)  λ_base from the given derivatives, which must be equal
+//                                  across each quad (the quad's own, or those moved by a uniform
+//                                  matrix: a texture transform);
 //   texture_at_lambda(tex, s, st, λ) for an already clamped λ.
 //
 // The sampler is a run-time Sampler or a FixedSampler whose filters and wraps are template
@@ -195,6 +198,39 @@ Vec4<L> texture_lod(const Texture2D<Texel>& tex, const S& s, const PackVec2<L>& 
         return texture_at_lambda(tex, s, st, lambda);
     else
         return texture_at_lambda(tex, rs, st, lambda);
+}
+
+// GLSL textureGrad(sampler2D, st, dPdx, dPdy) in a lane shader, with a run-time sampler (a glTF
+// file's): λ per quad from the derivatives of its top-left lane. On Pack lanes a trilinear
+// (LINEAR_MIPMAP_LINEAR, LINEAR) sampler with REPEAT or CLAMP_TO_EDGE wraps takes the vectorised
+// lookup of its FixedSampler (the same state: λ is already clamped, so only the filters and wraps
+// matter); other states read each lane through raster/texture.h.
+template <class Texel, class L>
+Vec4<L> texture_grad(const Texture2D<Texel>& tex, const Sampler& s, const PackVec2<L>& st, const PackVec2<L>& dPdx,
+                     const PackVec2<L>& dPdy) {
+    if (tex.empty()) return Vec4<L>(L(0.0f), L(0.0f), L(0.0f), L(1.0f));
+    const glm::ivec2 size(tex.width(), tex.height());
+    const L lambda = per_quad<L>([&](int q) {
+        const int l = quad_lane<L>(q);
+        const glm::vec2 ddx(lane(dPdx.x, l), lane(dPdx.y, l)), ddy(lane(dPdy.x, l), lane(dPdy.y, l));
+        return texture_lambda(s, lod_from_derivatives(size, ddx, ddy));
+    });
+#if RK_PACK_AVX2
+    if constexpr (std::is_same_v<L, Pack> && std::is_same_v<Texel, glm::vec4>) {
+        const auto fast = [](Wrap w) { return w == Wrap::repeat || w == Wrap::clamp_to_edge; };
+        if (s.min_filter == Filter::linear_mipmap_linear && s.mag_filter == Filter::linear && fast(s.wrap_s) &&
+            fast(s.wrap_t)) {
+            const auto wrap_t = [&]<Wrap S>() {
+                return s.wrap_t == Wrap::repeat ? texture_at_lambda(tex, TrilinearSampler<S, Wrap::repeat>{}, st, lambda)
+                                                : texture_at_lambda(tex, TrilinearSampler<S, Wrap::clamp_to_edge>{}, st,
+                                                                    lambda);
+            };
+            return s.wrap_s == Wrap::repeat ? wrap_t.template operator()<Wrap::repeat>()
+                                            : wrap_t.template operator()<Wrap::clamp_to_edge>();
+        }
+    }
+#endif
+    return texture_at_lambda(tex, s, st, lambda);
 }
 
 }  // namespace rk

@@ -9,7 +9,7 @@
 //   normalize(a)   = a · (1 / sqrt(dot(a, a)))               (glm: v · inversesqrt(dot(v, v)))
 //   max/min(a, b)  per component with std::max/std::min semantics (glm::max is x < y ? y : x)
 //   clamp(x, lo, hi) = min(max(x, lo), hi)                    (glm::clamp)
-//   mix(x, y, a)   = x · (1 − a) + y · a                      (glm::mix for float a)
+//   mix(x, y, a)   = x · (1 − a) + y · a                      (glm::mix for float a; Vec3, Vec4)
 #pragma once
 
 #include "raster/pack.h"
@@ -134,6 +134,11 @@ template <class L>
 PackVec3<L> normalize(const PackVec3<L>& a) {
     return a * (L(1.0f) / sqrt(dot(a, a)));
 }
+// glm::cross: (x.y·y.z − y.y·x.z, x.z·y.x − y.z·x.x, x.x·y.y − y.x·x.y).
+template <class L>
+PackVec3<L> cross(const PackVec3<L>& x, const PackVec3<L>& y) {
+    return {x.y * y.z - y.y * x.z, x.z * y.x - y.z * x.x, x.x * y.y - y.x * x.y};
+}
 template <class L>
 PackVec3<L> max(const PackVec3<L>& a, const PackVec3<L>& b) {
     return {max(a.x, b.x), max(a.y, b.y), max(a.z, b.z)};
@@ -148,6 +153,10 @@ PackVec3<L> clamp(const PackVec3<L>& x, const PackVec3<L>& lo, const PackVec3<L>
 }
 template <class L>
 PackVec3<L> mix(const PackVec3<L>& x, const PackVec3<L>& y, L a) {
+    return x * (L(1.0f) - a) + y * a;
+}
+template <class L>
+PackVec4<L> mix(const PackVec4<L>& x, const PackVec4<L>& y, L a) {
     return x * (L(1.0f) - a) + y * a;
 }
 template <class L>
@@ -166,6 +175,21 @@ inline glm::vec4 lane(const glm::vec4& v, int) { return v; }
 template <class L>
 glm::vec4 lane(const PackVec4<L>& v, int i) {
     return {lane(v.x, i), lane(v.y, i), lane(v.z, i), lane(v.w, i)};
+}
+
+inline glm::vec3 lane(const glm::vec3& v, int) { return v; }
+template <class L>
+glm::vec3 lane(const PackVec3<L>& v, int i) {
+    return {lane(v.x, i), lane(v.y, i), lane(v.z, i)};
+}
+
+// A Vec3<L> from one glm::vec3 per lane: lane i is f(i).
+template <class L, class F>
+Vec3<L> make_vec3_lanes(F f) {
+    glm::vec3 v[lane_width<L>];
+    for (int i = 0; i < lane_width<L>; ++i) v[i] = f(i);
+    return Vec3<L>(make_lanes<L>([&](int i) { return v[i].x; }), make_lanes<L>([&](int i) { return v[i].y; }),
+                   make_lanes<L>([&](int i) { return v[i].z; }));
 }
 
 // A Vec4<L> from one glm::vec4 per lane: lane i is f(i).

@@ -11,9 +11,12 @@
 #include "pipeline/render_pass.h"
 #include "scenes/model/model.h"
 #include "scenes/model/model_scene.h"
+#include "scenes/model/model_shaders.h"
 #include "scenes/scene.h"
 
 #include <doctest/doctest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cstring>
 #include <functional>
@@ -28,6 +31,16 @@ template <class T>
 bool same_bits(const Image2D<T>& a, const Image2D<T>& b) {
     return a.width == b.width && a.height == b.height &&
            std::memcmp(a.texels.data(), b.texels.data(), a.texels.size() * sizeof(T)) == 0;
+}
+
+// Every counter of two passes equal (the timings aside).
+bool same_counters(const PassStats& a, const PassStats& b) {
+    return a.triangles_submitted == b.triangles_submitted && a.triangles_dropped == b.triangles_dropped &&
+           a.triangles_culled == b.triangles_culled && a.triangles_rasterized == b.triangles_rasterized &&
+           a.triangles_clipped == b.triangles_clipped && a.triangles_set_up == b.triangles_set_up &&
+           a.fragments_shaded == b.fragments_shaded && a.fragments_depth_rejected == b.fragments_depth_rejected &&
+           a.fragments_written == b.fragments_written && a.samples == b.samples &&
+           a.draws_general_blend == b.draws_general_blend;
 }
 
 // Renders with the reference instantiation and with the wide one.
@@ -107,6 +120,82 @@ TEST_CASE("loaded models: wide lanes equal the reference bit for bit") {
         const auto [reference, wide] = both_ways([&] { return scene.render(request); });
         check_frames_equal(reference, wide);
     }
+}
+
+// The model's shaders are lane shaders (no per-fragment or quad adapter between them and the lanes).
+static_assert(LaneShader<SurfaceShader<SurfaceOutput::shaded, false>, SurfaceVaryings>);
+static_assert(LaneShader<SurfaceShader<SurfaceOutput::shaded_aovs, true>, SurfaceVaryings>);
+static_assert(LaneShader<SurfaceShader<SurfaceOutput::albedo, true>, SurfaceVaryings>);
+static_assert(LaneShader<GroundShader<SurfaceOutput::shaded_aovs>, GroundVaryings>);
+
+namespace {
+
+Model test_model(const std::string& file) {
+    return load_model(std::string(RASTERKIT_SOURCE_DIR) + "/tests/data/models/" + file);
+}
+
+// features.glb (emissive, normal, occlusion, transformed and NEAREST textures) with what no test
+// file has: a metallic-roughness texture on every material, a specular factor below 1, an
+// unlit material, and a mirrored copy of each instance (CW front faces, flipped tangents).
+Model material_variations() {
+    Model model = test_model("features.glb");
+    REQUIRE(!model.textures.empty());
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        Material& m = model.materials[i];
+        m.metallic_roughness_texture = int(i % model.textures.size());
+        m.metallic_factor = 0.8f, m.roughness_factor = 0.9f;
+        m.specular_factor = 0.5f;
+        m.unlit = i == 2;
+    }
+    const std::size_t n = model.instances.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        MeshInstance mirrored = model.instances[i];
+        mirrored.world = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)) * mirrored.world;
+        model.instances.push_back(mirrored);
+    }
+    return model;
+}
+
+}  // namespace
+
+TEST_CASE("models on the stage (shadows), multisampled, with alpha to coverage, AOVs, the image light: wide equals reference") {
+    struct Look {
+        const char* name;
+        bool stage;
+        int samples;
+        bool alpha_to_coverage, aovs;
+        float environment;
+    };
+    const Look looks[] = {{"stage, 4x MSAA, AOVs", true, 4, false, true, 1.0f},
+                          {"stage, 4x MSAA, alpha to coverage", true, 4, true, false, 1.0f},
+                          {"one sample, no image light, AOVs", false, 1, false, true, 0.0f}};
+    const std::pair<const char*, Model> models[] = {
+        {"features.glb", test_model("features.glb")},  {"hierarchy.gltf (MASK, BLEND)", test_model("hierarchy.gltf")},
+        {"lights.glb", test_model("lights.glb")},      {"shadows.glb", test_model("shadows.glb")},
+        {"spheres.glb", test_model("spheres.glb")},    {"material variations", material_variations()}};
+    for (const auto& [name, model] : models)
+        for (const Look& look : looks)
+            for (int threads : {1, 2}) {
+                INFO(name << ", " << look.name << ", " << threads << " threads");
+                ModelRenderOptions options;
+                options.stage = look.stage;
+                options.samples = look.samples;
+                options.alpha_to_coverage = look.alpha_to_coverage;
+                options.normal_aov = options.position_aov = options.albedo_aov = look.aovs;
+                options.environment_intensity = look.environment;
+                FrameRequest request;
+                request.width = 98, request.height = 74;
+                request.threads = threads;
+                // A scene per render: its shadow maps are rendered, not taken from the other's cache.
+                const auto [reference, wide] = both_ways([&] { return ModelScene(model, options).render(request); });
+                check_frames_equal(reference, wide);
+                CHECK(reference.passes.size() == wide.passes.size());
+                for (std::size_t i = 0; i < reference.passes.size() && i < wide.passes.size(); ++i) {
+                    INFO("pass " << reference.passes[i].name);
+                    CHECK(reference.passes[i].name == wide.passes[i].name);
+                    CHECK(same_counters(reference.passes[i].stats, wide.passes[i].stats));
+                }
+            }
 }
 
 namespace {

@@ -23,10 +23,11 @@ L schlick_weight(L cos_theta) {
     return c2 * c2 * c;
 }
 
-// R0 + (1 − R0)·weight: a float R0, or per channel for a coloured one (glm::vec3).
-template <class R>
-inline R schlick_mix(R r0, float weight) {
-    return r0 + (1.0f - r0) * weight;
+// R0 + (1 − R0)·weight: a float R0, or per channel for a coloured one (glm::vec3); for lanes R0
+// and the weight as lanes (L, Vec3<L>).
+template <class R, class W>
+inline R schlick_mix(const R& r0, W weight) {
+    return r0 + (R(1.0f) - r0) * weight;
 }
 
 template <class L>

@@ -33,12 +33,10 @@
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/world_position_shader.h"
 #include "raster/color.h"
+#include "raster/lane_texture.h"
 #include "raster/shadow_sampler.h"
 #include "raster/texture.h"
 #include "scenes/model/model.h"
-
-#include <algorithm>
-#include <cmath>
 
 #include <glm/glm.hpp>
 
@@ -62,14 +60,17 @@ struct ModelVertex {
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
 };
 
-struct SurfaceVaryings {
-    glm::vec3 world;      // world-space position
-    glm::vec3 normal;     // world-space normal, normalised per fragment
-    glm::vec2 texcoord;   // TEXCOORD_0
-    glm::vec4 color;      // COLOR_0
-    glm::vec2 texcoord1;  // TEXCOORD_1
-    glm::vec4 tangent;    // world-space tangent (xyz) and the bitangent's sign (w)
+// A template over the float type, so that the lane shader reads them as lanes (pipeline/shader.h).
+template <class L>
+struct SurfaceVaryingsOf {
+    Vec3<L> world;      // world-space position
+    Vec3<L> normal;     // world-space normal, normalised per fragment
+    Vec2<L> texcoord;   // TEXCOORD_0
+    Vec4<L> color;      // COLOR_0
+    Vec2<L> texcoord1;  // TEXCOORD_1
+    Vec4<L> tangent;    // world-space tangent (xyz) and the bitangent's sign (w)
 };
+using SurfaceVaryings = SurfaceVaryingsOf<float>;
 
 // World position p = M·x, clip position = VP·p, normal = (M⁻¹)ᵀ·n: the inverse transpose keeps
 // normals perpendicular to the surface under non-uniform scale, and for a mirrored instance it
@@ -183,6 +184,15 @@ struct ModelShadows {
             perspective_shadow_bias(bias, n_dot_l, texel, map->light.near_plane, map->light.far_plane, z_v);
         return shadow_visibility(map->depth, sampler, pcf, q, b);
     }
+
+    // The same test on lanes, lane by lane (the lanes in `lanes`; the others get 1): a map
+    // chosen per lane (a cube's face) and a 3×3 PCF have no vectorised lookup yet.
+    template <class L>
+    L visibility(const LightShadow& s, const Vec3<L>& p, const Vec3<L>& n, L n_dot_l, unsigned lanes) const {
+        return make_lanes<L>([&](int i) {
+            return lanes & (1u << i) ? visibility(s, lane(p, i), lane(n, i), lane(n_dot_l, i)) : 1.0f;
+        });
+    }
 };
 
 // What lights a frame: punctual lights (radiometric units as KHR_lights_punctual gives them:
@@ -199,42 +209,67 @@ struct ModelLighting {
     glm::mat3 world_to_environment{1.0f};  // R_y(−rotation): a world direction in the image's frame
     ModelShadows shadows;                  // shadows.lights empty: no shadows
 
-    glm::vec3 view_direction(const glm::vec3& p) const { return orthographic ? to_viewer : glm::normalize(eye - p); }
+    template <class L>
+    Vec3<L> view_direction(const Vec3<L>& p) const {
+        return orthographic ? Vec3<L>(to_viewer) : normalize(Vec3<L>(eye) - p);
+    }
 
     // Outgoing radiance of the material m at p with shading normal n (geometric normal ng for
-    // the shadow's offset), occlusion ao on the image light.
-    glm::vec3 shade(const pbr::MetallicRoughness& m, const glm::vec3& p, const glm::vec3& n, const glm::vec3& ng,
-                    float ao) const {
-        const glm::vec3 v = view_direction(p);
-        glm::vec3 c(0.0f);
+    // the shadow's offset), occlusion ao on the image light. For one fragment (L = float) or
+    // lanes; `lanes` (bit i: lane i) are those whose result is used: the shadow test and the
+    // image light, read lane by lane, skip the others (helper and discarded lanes).
+    template <class L>
+    Vec3<L> shade(const pbr::MetallicRoughnessOf<L>& m, const Vec3<L>& p, const Vec3<L>& n, const Vec3<L>& ng, L ao,
+                  unsigned lanes = ~0u) const {
+        const Vec3<L> v = view_direction<L>(p);
+        Vec3<L> c(L(0.0f));
         for (std::size_t i = 0; i < lights.size(); ++i) {
-            const pbr::LightSample s = pbr::sample_punctual(lights[i], p);
-            const float n_dot_l = glm::dot(n, s.l);
-            if (n_dot_l <= 0.0f) continue;
-            glm::vec3 e = s.illuminance * n_dot_l;
+            const pbr::LightSampleOf<L> s = pbr::sample_punctual<L>(lights[i], p);
+            const L n_dot_l = dot(n, s.l);
+            const Mask<L> facing = !(n_dot_l <= L(0.0f));
+            const unsigned lit = mask_bits(facing) & lanes;
+            if (!lit) continue;
+            Vec3<L> e = s.illuminance * n_dot_l;
             if (const LightShadow* sh = shadows.of(int(i)))
-                e *= shadows.visibility(*sh, p, ng, std::max(glm::dot(ng, s.l), 0.0f));
-            c += pbr::gltf_brdf(m, n, v, s.l) * e;
+                e = e * shadows.visibility<L>(*sh, p, ng, max(dot(ng, s.l), L(0.0f)), lit);
+            c = select(facing, c + pbr::gltf_brdf<L>(m, n, v, s.l) * e, c);
         }
-        if (environment)
-            c += (environment_intensity * ao) *
-                 pbr::ibl_radiance(*environment, m, world_to_environment * n, world_to_environment * v);
+        if (environment) c = c + (L(environment_intensity) * ao) * image_light<L>(m, n, v, lanes);
         return c;
     }
 
-    // The irradiance a Lambertian surface with normal n receives (the stage's ground).
-    glm::vec3 irradiance(const glm::vec3& p, const glm::vec3& n) const {
-        glm::vec3 e(0.0f);
+    // ibl_radiance in the environment's frame, lane by lane (the lanes in `lanes`; the others
+    // get 0): its lookups (atan2, asin, the prefiltered levels) have no lane version yet.
+    template <class L>
+    Vec3<L> image_light(const pbr::MetallicRoughnessOf<L>& m, const Vec3<L>& n, const Vec3<L>& v,
+                        unsigned lanes) const {
+        return make_vec3_lanes<L>([&](int i) {
+            if (!(lanes & (1u << i))) return glm::vec3(0.0f);
+            const pbr::MetallicRoughness mi{lane(m.base_color, i), lane(m.metallic, i), lane(m.roughness, i),
+                                            lane(m.specular, i)};
+            return pbr::ibl_radiance(*environment, mi, world_to_environment * lane(n, i),
+                                     world_to_environment * lane(v, i));
+        });
+    }
+
+    // The irradiance a Lambertian surface with the constant normal n receives (the stage's ground).
+    template <class L>
+    Vec3<L> irradiance(const Vec3<L>& p, const glm::vec3& n, unsigned lanes = ~0u) const {
+        Vec3<L> e(L(0.0f));
         for (std::size_t i = 0; i < lights.size(); ++i) {
-            const pbr::LightSample s = pbr::sample_punctual(lights[i], p);
-            const float n_dot_l = glm::dot(n, s.l);
-            if (n_dot_l <= 0.0f) continue;
-            float vis = 1.0f;
-            if (const LightShadow* sh = shadows.of(int(i))) vis = shadows.visibility(*sh, p, n, n_dot_l);
-            e += s.illuminance * (n_dot_l * vis);
+            const pbr::LightSampleOf<L> s = pbr::sample_punctual<L>(lights[i], p);
+            const L n_dot_l = dot(Vec3<L>(n), s.l);
+            const Mask<L> facing = !(n_dot_l <= L(0.0f));
+            const unsigned lit = mask_bits(facing) & lanes;
+            if (!lit) continue;
+            L vis(1.0f);
+            if (const LightShadow* sh = shadows.of(int(i)))
+                vis = shadows.visibility<L>(*sh, p, Vec3<L>(n), n_dot_l, lit);
+            e = select(facing, e + s.illuminance * (n_dot_l * vis), e);
         }
         if (environment)
-            e += environment_intensity * pbr::sh_irradiance(environment->irradiance_sh, world_to_environment * n);
+            e = e + Vec3<L>(environment_intensity *
+                            pbr::sh_irradiance(environment->irradiance_sh, world_to_environment * n));
         return e;
     }
 };
@@ -251,36 +286,33 @@ enum class SurfaceOutput : std::uint8_t {
     shaded_aovs,
 };
 
-// Texture coordinates of one texture read: uv' = M·(uv, 1), derivatives by M's linear part.
-struct TextureLookup {
-    glm::vec2 st, dx, dy;
+// The texture coordinate sets a texture may read, and their derivatives across the quad.
+template <class L>
+struct SurfaceCoordinates {
+    PackVec2<L> uv[2];
+    PackVec2<L> dx[2] = {PackVec2<L>(L(0.0f)), PackVec2<L>(L(0.0f))};
+    PackVec2<L> dy[2] = {PackVec2<L>(L(0.0f)), PackVec2<L>(L(0.0f))};
 };
-inline TextureLookup texture_lookup(const MaterialTexture& t, const glm::vec2 (&uv)[2], const glm::vec2 (&dx)[2],
-                                    const glm::vec2 (&dy)[2]) {
+
+// One texture read: uv' = M·(uv, 1), the derivatives moved by M's linear part, as glm's mat3 ·
+// vec3 and mat2 · vec2 compute them (the sum of the columns' products, left to right).
+template <class L>
+Vec4<L> read_texture(const MaterialTexture& t, const SurfaceCoordinates<L>& c) {
     const int set = t.texcoord;
-    const glm::mat2 linear(glm::vec2(t.transform[0]), glm::vec2(t.transform[1]));
-    return {glm::vec2(t.transform * glm::vec3(uv[set], 1.0f)), linear * dx[set], linear * dy[set]};
-}
-inline glm::vec4 read_texture(const MaterialTexture& t, const glm::vec2 (&uv)[2], const glm::vec2 (&dx)[2],
-                              const glm::vec2 (&dy)[2]) {
-    const TextureLookup l = texture_lookup(t, uv, dx, dy);
-    return texture_grad(*t.texture, t.sampler, l.st, l.dx, l.dy);
-}
-
-// The base colour's alpha of one fragment: factor × COLOR_0 × texture (glTF 2.0 §3.9.2).
-inline float base_alpha(const SurfaceMaterial& m, const SurfaceVaryings& in, const glm::vec2 (&dx)[2],
-                        const glm::vec2 (&dy)[2]) {
-    float a = m.base_color_factor.a * in.color.a;
-    if (m.base_color.texture) {
-        const glm::vec2 uv[2] = {in.texcoord, in.texcoord1};
-        a *= read_texture(m.base_color, uv, dx, dy).a;
-    }
-    return a;
+    const glm::mat3& m = t.transform;
+    const PackVec2<L>& uv = c.uv[set];
+    const PackVec2<L> st(L(m[0][0]) * uv.x + L(m[1][0]) * uv.y + L(m[2][0]),
+                         L(m[0][1]) * uv.x + L(m[1][1]) * uv.y + L(m[2][1]));
+    const auto linear = [&](const PackVec2<L>& d) {
+        return PackVec2<L>(L(m[0][0]) * d.x + L(m[1][0]) * d.y, L(m[0][1]) * d.x + L(m[1][1]) * d.y);
+    };
+    return texture_grad(*t.texture, t.sampler, st, linear(c.dx[set]), linear(c.dy[set]));
 }
 
-// The surface's fragment shader. Masked is glTF's alphaMode MASK: fragments whose alpha is
-// below alphaCutoff are discarded (glTF 2.0 §3.9.4), the others drawn opaque. Being a
-// compile-time switch, only masked draws lose the early depth test (shader.h: may_discard).
+// The surface's fragment shader, one body for the reference lanes (Quad) and the wide ones
+// (Pack). Masked is glTF's alphaMode MASK: fragments whose alpha is below alphaCutoff are
+// discarded (glTF 2.0 §3.9.4), the others drawn opaque. Being a compile-time switch, only masked
+// draws lose the early depth test (shader.h: may_discard).
 //
 // With alpha_to_coverage (multisampled draws with RenderState::sample_alpha_to_coverage and
 // sample_alpha_to_one), MASK does not cut at the pixel centre: the cutoff's edge is spread over
@@ -298,102 +330,95 @@ struct SurfaceShader {
     const ModelLighting* lighting;
     bool alpha_to_coverage = false;  // only read when Masked
 
-    void operator()(const FragmentQuad<SurfaceVaryings>& quad, FragmentQuadOut& out) const {
+    template <class L>
+    void operator()(const Lanes<SurfaceVaryings, L>& in, LaneOut<L>& out) const {
         const SurfaceMaterial& m = *material;
-        glm::vec2 dx[2] = {glm::vec2(0.0f), glm::vec2(0.0f)}, dy[2] = {glm::vec2(0.0f), glm::vec2(0.0f)};
-        if (m.any_texture()) {
-            const glm::vec2 st0[4] = {quad.in[0].texcoord, quad.in[1].texcoord, quad.in[2].texcoord,
-                                      quad.in[3].texcoord};
-            const glm::vec2 st1[4] = {quad.in[0].texcoord1, quad.in[1].texcoord1, quad.in[2].texcoord1,
-                                      quad.in[3].texcoord1};
-            dx[0] = dFdx(st0);
-            dy[0] = dFdy(st0);
-            dx[1] = dFdx(st1);
-            dy[1] = dFdy(st1);
-        }
-        float coverage_alpha[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // alpha' of alpha to coverage, per lane
+        const SurfaceVaryingsOf<L>& v = in.v;
+        SurfaceCoordinates<L> c{{v.texcoord, v.texcoord1}};
+        if (m.any_texture())
+            for (int set = 0; set < 2; ++set) {
+                c.dx[set] = dFdx(c.uv[set]);
+                c.dy[set] = dFdy(c.uv[set]);
+            }
+        Vec4<L> base = Vec4<L>(m.base_color_factor) * v.color;
+        if (m.base_color.texture) base = base * read_texture(m.base_color, c);
+        L coverage_alpha(1.0f);  // alpha' of alpha to coverage
         if constexpr (Masked) {
             if (alpha_to_coverage) {
-                float a[4];
-                for (int lane = 0; lane < 4; ++lane) a[lane] = base_alpha(m, quad.in[lane], dx, dy);
-                const float fw = std::abs(dFdx(a)) + std::abs(dFdy(a));
-                for (int lane = 0; lane < 4; ++lane)
-                    coverage_alpha[lane] = fw > 0.0f ? std::clamp((a[lane] - m.alpha_cutoff) / fw + 0.5f, 0.0f, 1.0f)
-                                                     : (a[lane] < m.alpha_cutoff ? 0.0f : 1.0f);
+                const L a = base.w, cutoff(m.alpha_cutoff);
+                const L fw = abs(dFdx(a)) + abs(dFdy(a));
+                coverage_alpha = select(fw > L(0.0f), pbr::clamp01((a - cutoff) / fw + L(0.5f)),
+                                        select(a < cutoff, L(0.0f), L(1.0f)));
+                out.discard(coverage_alpha <= L(0.0f));
+            } else {
+                out.discard(base.w < L(m.alpha_cutoff));
             }
         }
-        for (int lane = 0; lane < 4; ++lane) {
-            const SurfaceVaryings& in = quad.in[lane];
-            FragmentOut& o = out.lane[lane];
-            const glm::vec2 uv[2] = {in.texcoord, in.texcoord1};
-            glm::vec4 base = m.base_color_factor * in.color;
-            if (m.base_color.texture) base *= read_texture(m.base_color, uv, dx, dy);
-            if constexpr (Masked) {
-                if (alpha_to_coverage ? coverage_alpha[lane] <= 0.0f : base.a < m.alpha_cutoff) {
-                    o.discard();
-                    continue;
-                }
+        if constexpr (Out == SurfaceOutput::albedo) {
+            out.color0 = Vec4<L>(xyz(base), coverage_alpha);
+            return;
+        }
+        // The lanes whose colour is kept: live and not discarded (the per-lane lookups skip the rest).
+        const unsigned used = in.live & ~mask_bits(out.discarded);
+        const Vec3<L> ng = geometric_normal(v, in.front_facing);
+        const Vec3<L> n = m.normal.texture ? mapped_normal(v, ng, in.front_facing, c) : ng;
+        Vec3<L> rgb = xyz(base);
+        if (!m.unlit) {
+            pbr::MetallicRoughnessOf<L> mr{xyz(base), L(m.metallic), L(m.roughness), L(m.specular)};
+            if (m.metallic_roughness.texture) {
+                const Vec4<L> t = read_texture(m.metallic_roughness, c);
+                mr.roughness = mr.roughness * t.y;
+                mr.metallic = mr.metallic * t.z;
             }
-            if constexpr (Out == SurfaceOutput::albedo) {
-                o.color0 = glm::vec4(glm::vec3(base), coverage_alpha[lane]);
-                continue;
-            }
-            const glm::vec3 ng = geometric_normal(in, quad.front_facing);
-            const glm::vec3 n = m.normal.texture ? mapped_normal(in, ng, quad.front_facing, uv, dx, dy) : ng;
-            glm::vec3 rgb = glm::vec3(base);
-            if (!m.unlit) {
-                pbr::MetallicRoughness mr{glm::vec3(base), m.metallic, m.roughness, m.specular};
-                if (m.metallic_roughness.texture) {
-                    const glm::vec4 t = read_texture(m.metallic_roughness, uv, dx, dy);
-                    mr.roughness *= t.g;
-                    mr.metallic *= t.b;
-                }
-                float ao = 1.0f;
-                if (m.occlusion.texture)
-                    ao = 1.0f + m.occlusion_strength * (read_texture(m.occlusion, uv, dx, dy).r - 1.0f);
-                rgb = lighting->shade(mr, in.world, n, ng, ao);
-                glm::vec3 emission = m.emissive_factor;
-                if (m.emissive.texture) emission *= glm::vec3(read_texture(m.emissive, uv, dx, dy));
-                rgb += emission;
-            }
-            o.color0 = m.alpha_mode == Material::AlphaMode::blend ? glm::vec4(rgb * base.a, base.a)
-                                                                  : glm::vec4(rgb, coverage_alpha[lane]);
-            if constexpr (Out == SurfaceOutput::shaded_aovs) {
-                o.extra_color[0] = glm::vec4(n, 1.0f);
-                o.extra_color[1] = glm::vec4(in.world, 1.0f);
-                o.extra_color[2] = glm::vec4(glm::vec3(base), 1.0f);
-            }
+            L ao(1.0f);
+            if (m.occlusion.texture)
+                ao = L(1.0f) + L(m.occlusion_strength) * (read_texture(m.occlusion, c).x - L(1.0f));
+            rgb = lighting->shade<L>(mr, v.world, n, ng, ao, used);
+            Vec3<L> emission(m.emissive_factor);
+            if (m.emissive.texture) emission = emission * xyz(read_texture(m.emissive, c));
+            rgb = rgb + emission;
+        }
+        out.color0 = m.alpha_mode == Material::AlphaMode::blend ? Vec4<L>(rgb * base.w, base.w)
+                                                                : Vec4<L>(rgb, coverage_alpha);
+        if constexpr (Out == SurfaceOutput::shaded_aovs) {
+            out.extra_color[0] = Vec4<L>(n, L(1.0f));
+            out.extra_color[1] = Vec4<L>(v.world, L(1.0f));
+            out.extra_color[2] = Vec4<L>(xyz(base), L(1.0f));
         }
     }
 
     // The interpolated normal, normalised, turned towards the viewer on back faces of
     // double-sided materials (glTF 2.0 §3.9.5: "back-face … normals reversed"). A degenerate
     // normal (zero in the file) falls back to the view direction.
-    glm::vec3 geometric_normal(const SurfaceVaryings& in, bool front_facing) const {
-        const float len2 = glm::dot(in.normal, in.normal);
-        if (!(len2 > 1e-24f)) return lighting->view_direction(in.world);
-        const glm::vec3 n = in.normal / std::sqrt(len2);
-        return front_facing ? n : -n;
+    template <class L>
+    Vec3<L> geometric_normal(const SurfaceVaryingsOf<L>& v, bool front_facing) const {
+        const L len2 = dot(v.normal, v.normal);
+        const Vec3<L> n = v.normal / sqrt(len2);
+        return select(!(len2 > L(1e-24f)), lighting->view_direction<L>(v.world), front_facing ? n : -n);
     }
 
     // The normal texture's normal in the tangent frame (T, B, N) (glTF 2.0 §3.9.3): T is the
     // interpolated tangent made perpendicular to N (Gram-Schmidt), B = w·(N × T). On a back face
     // the whole frame is reversed (T, B, N → −T, −B, −N, as the sample viewer does), so the
-    // result is the front's perturbed normal reversed: a thin sheet seen from behind.
-    glm::vec3 mapped_normal(const SurfaceVaryings& in, const glm::vec3& n_facing, bool front_facing,
-                            const glm::vec2 (&uv)[2], const glm::vec2 (&dx)[2], const glm::vec2 (&dy)[2]) const {
+    // result is the front's perturbed normal reversed: a thin sheet seen from behind. A
+    // degenerate tangent or result falls back to n_facing.
+    template <class L>
+    Vec3<L> mapped_normal(const SurfaceVaryingsOf<L>& v, const Vec3<L>& n_facing, bool front_facing,
+                          const SurfaceCoordinates<L>& c) const {
         const SurfaceMaterial& m = *material;
-        const glm::vec3 n = front_facing ? n_facing : -n_facing;
-        glm::vec3 t = glm::vec3(in.tangent) - n * glm::dot(n, glm::vec3(in.tangent));
-        const float len2 = glm::dot(t, t);
-        if (!(len2 > 1e-24f)) return n_facing;
-        t /= std::sqrt(len2);
-        const glm::vec3 b = (in.tangent.w < 0.0f ? -1.0f : 1.0f) * glm::cross(n, t);
-        const glm::vec3 texel = glm::vec3(read_texture(m.normal, uv, dx, dy)) * 2.0f - 1.0f;
-        const glm::vec3 mapped = t * (texel.x * m.normal_scale) + b * (texel.y * m.normal_scale) + n * texel.z;
-        const float mlen2 = glm::dot(mapped, mapped);
-        if (!(mlen2 > 1e-24f)) return n_facing;
-        return (front_facing ? 1.0f : -1.0f) * mapped / std::sqrt(mlen2);
+        const Vec3<L> n = front_facing ? n_facing : -n_facing;
+        const Vec3<L> tangent = xyz(v.tangent);
+        Vec3<L> t = tangent - n * dot(n, tangent);
+        const L len2 = dot(t, t);
+        t = t / sqrt(len2);
+        const Vec3<L> b = select(v.tangent.w < L(0.0f), L(-1.0f), L(1.0f)) * cross(n, t);
+        const Vec3<L> texel = xyz(read_texture(m.normal, c)) * L(2.0f) - L(1.0f);
+        const L scale(m.normal_scale);
+        const Vec3<L> mapped = t * (texel.x * scale) + b * (texel.y * scale) + n * texel.z;
+        const L mlen2 = dot(mapped, mapped);
+        const Vec3<L> result = L(front_facing ? 1.0f : -1.0f) * mapped / sqrt(mlen2);
+        const Mask<L> degenerate = !((len2 > L(1e-24f)) & (mlen2 > L(1e-24f)));
+        return select(degenerate, n_facing, result);
     }
 };
 
@@ -421,28 +446,27 @@ struct GroundShader {
     float tile;
     glm::vec4 background;  // premultiplied, as cleared
 
-    void operator()(const FragmentQuad<GroundVaryings>& quad, FragmentQuadOut& out) const {
+    template <class L>
+    void operator()(const Lanes<GroundVaryings, L>& in, LaneOut<L>& out) const {
         const glm::vec3 up(0.0f, 1.0f, 0.0f);
-        glm::vec2 p[4];
-        for (int lane = 0; lane < 4; ++lane) p[lane] = glm::vec2(quad.in[lane].world.x, quad.in[lane].world.z) / tile;
-        const glm::vec2 w = glm::max(glm::abs(dFdx(p)), glm::abs(dFdy(p))) + glm::vec2(1e-4f);
-        for (int lane = 0; lane < 4; ++lane) {
-            const glm::vec3& world = quad.in[lane].world;
-            glm::vec4& o = out.lane[lane].color0;
-            const auto tri = [](glm::vec2 x) { return glm::abs(glm::fract(x * 0.5f) - 0.5f); };
-            const glm::vec2 i = 2.0f * (tri(p[lane] - 0.5f * w) - tri(p[lane] + 0.5f * w)) / w;
-            const float checker = 0.5f - 0.5f * i.x * i.y;
-            const glm::vec3 base(0.44f + 0.06f * checker);
-            const glm::vec3 lit = base * lighting->irradiance(world, up) * (1.0f / pbr::pi);  // Lambert: c/π·E
-            const float r = glm::length(glm::vec2(world.x - centre.x, world.z - centre.z));
-            const float u = std::clamp((r - 0.6f * radius) / (0.4f * radius), 0.0f, 1.0f);
-            const float fade = u * u * (3.0f - 2.0f * u);
-            o = glm::mix(glm::vec4(lit, 1.0f), background, fade);
-            if constexpr (Out == SurfaceOutput::shaded_aovs) {
-                out.lane[lane].extra_color[0] = glm::vec4(up, 1.0f);
-                out.lane[lane].extra_color[1] = glm::vec4(world, 1.0f);
-                out.lane[lane].extra_color[2] = glm::vec4(base, 1.0f);
-            }
+        const Vec3<L>& world = in.v.world;
+        const PackVec2<L> p = PackVec2<L>(world.x, world.z) / L(tile);
+        const PackVec2<L> px = dFdx(p), py = dFdy(p);
+        const PackVec2<L> w(max(abs(px.x), abs(py.x)) + L(1e-4f), max(abs(px.y), abs(py.y)) + L(1e-4f));
+        const auto tri = [](L x) { return abs(x * L(0.5f) - floor(x * L(0.5f)) - L(0.5f)); };  // |fract(x/2) − ½|
+        const auto filtered = [&](L x, L wx) { return L(2.0f) * (tri(x - L(0.5f) * wx) - tri(x + L(0.5f) * wx)) / wx; };
+        const L checker = L(0.5f) - L(0.5f) * filtered(p.x, w.x) * filtered(p.y, w.y);
+        const Vec3<L> base(L(0.44f) + L(0.06f) * checker);
+        const Vec3<L> lit = base * lighting->irradiance<L>(world, up, in.live) * L(1.0f / pbr::pi);  // Lambert: c/π·E
+        const L dx = world.x - L(centre.x), dz = world.z - L(centre.z);
+        const L r = sqrt(dx * dx + dz * dz);
+        const L u = pbr::clamp01((r - L(0.6f * radius)) / L(0.4f * radius));
+        const L fade = u * u * (L(3.0f) - L(2.0f) * u);
+        out.color0 = mix(Vec4<L>(lit, L(1.0f)), Vec4<L>(background), fade);
+        if constexpr (Out == SurfaceOutput::shaded_aovs) {
+            out.extra_color[0] = Vec4<L>(glm::vec4(up, 1.0f));
+            out.extra_color[1] = Vec4<L>(world, L(1.0f));
+            out.extra_color[2] = Vec4<L>(base, L(1.0f));
         }
     }
 };

@@ -9,7 +9,9 @@
 //             + emissive · emissive_strength
 //     pixel   = tone_map(colour · exposure_scale(EV))                        (tone_mapping.h; PNG only — an EXR
 //                                                                            output keeps the linear colour)
-//   All functions are straight-line float code on glm vectors: no allocation, no virtual calls.
+//   All functions are straight-line code, written once for one value (L = float, glm vectors) and for
+//   lanes (L = Quad or Pack, raster/lane_vector.h: the same operations in glm's order, so both agree
+//   bit for bit); the branches are selects. No allocation, no virtual calls.
 //
 // The maths (Appendix B.3, α = roughness², because perceptual roughness squared is what the
 // microfacet distribution takes):
@@ -38,6 +40,7 @@
 #pragma once
 
 #include "pipeline/techniques/fresnel.h"
+#include "raster/lane_vector.h"
 
 #include <glm/glm.hpp>
 
@@ -49,76 +52,95 @@ namespace rk::pbr {
 inline constexpr float pi = 3.14159265358979323846f;
 inline constexpr float dielectric_f0 = 0.04f;  // ((1 − ior)/(1 + ior))² for ior = 1.5
 
-struct MetallicRoughness {
-    glm::vec3 base_color{1.0f};
-    float metallic = 1.0f;  // glTF defaults: metallicFactor = roughnessFactor = 1
-    float roughness = 1.0f;
+template <class L>
+struct MetallicRoughnessOf {
+    Vec3<L> base_color = Vec3<L>(L(1.0f));
+    L metallic = L(1.0f);  // glTF defaults: metallicFactor = roughnessFactor = 1
+    L roughness = L(1.0f);
     // KHR_materials_specular's specularFactor (white specularColor): the dielectric's Fresnel
     // becomes specular·Fd, i.e. F0 = 0.04·specular and F90 = specular; 1 is plain glTF.
-    float specular = 1.0f;
+    L specular = L(1.0f);
 };
+using MetallicRoughness = MetallicRoughnessOf<float>;
+
+// std::clamp(x, 0, 1) as min(max(x, 0), 1): the same result, NaN and −0 included.
+template <class L>
+L clamp01(L x) {
+    return min(max(x, L(0.0f)), L(1.0f));
+}
 
 // α = roughness²; the roughness is clamped to [0, 1] as the material factors are.
-inline float ggx_alpha(float roughness) {
-    const float r = std::clamp(roughness, 0.0f, 1.0f);
+template <class L>
+L ggx_alpha(L roughness) {
+    const L r = clamp01(roughness);
     return r * r;
 }
 
-inline float ggx_distribution(float n_dot_h, float alpha) {
-    if (n_dot_h <= 0.0f) return 0.0f;
-    const float a2 = alpha * alpha;
-    const float d = n_dot_h * n_dot_h * (a2 - 1.0f) + 1.0f;
-    return a2 / (pi * d * d);
+template <class L>
+L ggx_distribution(L n_dot_h, L alpha) {
+    const L a2 = alpha * alpha;
+    const L d = n_dot_h * n_dot_h * (a2 - L(1.0f)) + L(1.0f);
+    return select(n_dot_h <= L(0.0f), L(0.0f), a2 / (L(pi) * d * d));
 }
 
 // V = G/(4|n·l||n·v|) for the height-correlated Smith G of GGX; the χ⁺(h·l), χ⁺(h·v) factors are
 // the caller's (gltf_brdf tests them once).
-inline float smith_visibility(float n_dot_l, float n_dot_v, float alpha) {
-    const float a2 = alpha * alpha;
-    const float gv = n_dot_l * std::sqrt(a2 + (1.0f - a2) * n_dot_v * n_dot_v);
-    const float gl = n_dot_v * std::sqrt(a2 + (1.0f - a2) * n_dot_l * n_dot_l);
-    const float sum = gv + gl;
-    return sum > 0.0f ? 0.5f / sum : 0.0f;
+template <class L>
+L smith_visibility(L n_dot_l, L n_dot_v, L alpha) {
+    using std::sqrt;
+    const L a2 = alpha * alpha;
+    const L gv = n_dot_l * sqrt(a2 + (L(1.0f) - a2) * n_dot_v * n_dot_v);
+    const L gl = n_dot_v * sqrt(a2 + (L(1.0f) - a2) * n_dot_l * n_dot_l);
+    const L sum = gv + gl;
+    return select(sum > L(0.0f), L(0.5f) / sum, L(0.0f));
 }
 
-// The local geometry of one light/view pair. Returns false where the BRDF is zero: light or eye
-// below the surface (n·l ≤ 0, n·v ≤ 0: a rasterizer shades only the front side) or a half vector
-// facing away from l or v.
-struct BrdfGeometry {
-    float n_dot_l, n_dot_v, n_dot_h, v_dot_h;
+// The local geometry of one light/view pair. The mask is false where the BRDF is zero: light or
+// eye below the surface (n·l ≤ 0, n·v ≤ 0: a rasterizer shades only the front side) or a half
+// vector facing away from l or v.
+template <class L>
+struct BrdfGeometryOf {
+    L n_dot_l, n_dot_v, n_dot_h, v_dot_h;
 };
+using BrdfGeometry = BrdfGeometryOf<float>;
 
-inline bool brdf_geometry(glm::vec3 n, glm::vec3 v, glm::vec3 l, BrdfGeometry& g) {
-    g.n_dot_l = glm::dot(n, l);
-    g.n_dot_v = glm::dot(n, v);
-    if (g.n_dot_l <= 0.0f || g.n_dot_v <= 0.0f) return false;
-    const glm::vec3 h = glm::normalize(l + v);
-    g.n_dot_h = glm::dot(n, h);
-    g.v_dot_h = glm::dot(v, h);  // = l·h for the half vector
-    return g.v_dot_h > 0.0f;
+template <class L>
+Mask<L> brdf_geometry(const Vec3<L>& n, const Vec3<L>& v, const Vec3<L>& l, BrdfGeometryOf<L>& g) {
+    g.n_dot_l = dot(n, l);
+    g.n_dot_v = dot(n, v);
+    const Vec3<L> h = normalize(l + v);
+    g.n_dot_h = dot(n, h);
+    g.v_dot_h = dot(v, h);  // = l·h for the half vector
+    const Mask<L> below = (g.n_dot_l <= L(0.0f)) | (g.n_dot_v <= L(0.0f));
+    const Mask<L> away = !(g.v_dot_h > L(0.0f));
+    return !(below | away);
 }
 
 // f(l, v) as Appendix B.3.6 combines it: mix(dielectric, metal, metallic). Unit vectors in.
+template <class L>
+Vec3<L> gltf_brdf(const MetallicRoughnessOf<L>& m, const Vec3<L>& n, const Vec3<L>& v, const Vec3<L>& l) {
+    BrdfGeometryOf<L> g;
+    const Mask<L> nonzero = brdf_geometry<L>(n, v, l, g);
+    const L alpha = ggx_alpha(m.roughness);
+    const L specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
+    const L s = schlick_weight(g.v_dot_h);
+    const L fd = m.specular * schlick_mix(L(dielectric_f0), s);  // fresnel_mix's weight for ior 1.5
+    const L metallic = clamp01(m.metallic);
+    const Vec3<L> dielectric = (L(1.0f) - fd) * m.base_color * L(1.0f / pi) + Vec3<L>(fd * specular);
+    const Vec3<L> metal = schlick_mix(m.base_color, s) * specular;  // conductor_fresnel
+    return select(nonzero, mix(dielectric, metal, metallic), Vec3<L>(L(0.0f)));
+}
 inline glm::vec3 gltf_brdf(const MetallicRoughness& m, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
-    BrdfGeometry g;
-    if (!brdf_geometry(n, v, l, g)) return glm::vec3(0.0f);
-    const float alpha = ggx_alpha(m.roughness);
-    const float specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
-    const float s = schlick_weight(g.v_dot_h);
-    const float fd = m.specular * schlick_mix(dielectric_f0, s);  // fresnel_mix's weight for ior 1.5
-    const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
-    const glm::vec3 dielectric = (1.0f - fd) * m.base_color * (1.0f / pi) + glm::vec3(fd * specular);
-    const glm::vec3 metal = schlick_mix(m.base_color, s) * specular;  // conductor_fresnel
-    return glm::mix(dielectric, metal, metallic);
+    return gltf_brdf<float>(m, n, v, l);
 }
 
 // The shorthand of Appendix B.3.6: (1 − F) c_diff/π + F D V with F0 = mix(0.04, c, metallic).
 inline glm::vec3 gltf_brdf_shorthand(const MetallicRoughness& m, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
     BrdfGeometry g;
-    if (!brdf_geometry(n, v, l, g)) return glm::vec3(0.0f);
+    if (!brdf_geometry<float>(n, v, l, g)) return glm::vec3(0.0f);
     const float alpha = ggx_alpha(m.roughness);
     const float specular = ggx_distribution(g.n_dot_h, alpha) * smith_visibility(g.n_dot_l, g.n_dot_v, alpha);
-    const float metallic = std::clamp(m.metallic, 0.0f, 1.0f);
+    const float metallic = clamp01(m.metallic);
     const glm::vec3 f0 = glm::mix(glm::vec3(dielectric_f0), m.base_color, metallic);
     const glm::vec3 c_diff = glm::mix(m.base_color, glm::vec3(0.0f), metallic);
     const glm::vec3 f = schlick_mix(f0, schlick_weight(g.v_dot_h));

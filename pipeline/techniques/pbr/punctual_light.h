@@ -21,7 +21,12 @@
 //
 // Direction: a light shines along its node's local −Z; `direction` here is that world-space
 // direction of travel (unit), the node transform applied by the caller.
+//
+// The functions are written once for one fragment (L = float) and for lanes (L = Quad or Pack,
+// raster/lane_vector.h), with the same operations in the same order.
 #pragma once
+
+#include "raster/lane_vector.h"
 
 #include <glm/glm.hpp>
 
@@ -45,42 +50,50 @@ struct PunctualLight {
 };
 
 // The extension's recommended range window times the inverse square.
-inline float range_attenuation(float distance, float range) {
-    const float d2 = distance * distance;
-    if (range <= 0.0f) return 1.0f / d2;
-    const float q = distance / range;
-    const float q2 = q * q;
-    return std::clamp(1.0f - q2 * q2, 0.0f, 1.0f) / d2;
+template <class L>
+L range_attenuation(L distance, float range) {
+    const L d2 = distance * distance;
+    if (range <= 0.0f) return L(1.0f) / d2;
+    const L q = distance / L(range);
+    const L q2 = q * q;
+    return min(max(L(1.0f) - q2 * q2, L(0.0f)), L(1.0f)) / d2;  // std::clamp(·, 0, 1)
 }
 
-inline float spot_attenuation(float cos_theta, float inner_cone_angle, float outer_cone_angle) {
+template <class L>
+L spot_attenuation(L cos_theta, float inner_cone_angle, float outer_cone_angle) {
     const float cos_outer = std::cos(outer_cone_angle);
     const float scale = 1.0f / std::max(0.001f, std::cos(inner_cone_angle) - cos_outer);
-    const float t = std::clamp(cos_theta * scale - cos_outer * scale, 0.0f, 1.0f);
+    const L t = min(max(cos_theta * L(scale) - L(cos_outer * scale), L(0.0f)), L(1.0f));
     return t * t;
 }
 
-struct LightSample {
-    glm::vec3 l{0.0f};            // unit, from the fragment towards the light
-    glm::vec3 illuminance{0.0f};  // lux per channel: colour · intensity · attenuation
+template <class L>
+struct LightSampleOf {
+    Vec3<L> l = Vec3<L>(L(0.0f));            // unit, from the fragment towards the light
+    Vec3<L> illuminance = Vec3<L>(L(0.0f));  // lux per channel: colour · intensity · attenuation
 };
+using LightSample = LightSampleOf<float>;
 
-inline LightSample sample_punctual(const PunctualLight& light, glm::vec3 p) {
-    LightSample s;
+template <class L>
+LightSampleOf<L> sample_punctual(const PunctualLight& light, const Vec3<L>& p) {
+    LightSampleOf<L> s;
     if (light.type == PunctualType::directional) {
-        s.l = -light.direction;
-        s.illuminance = light.color * light.intensity;
+        s.l = Vec3<L>(-light.direction);
+        s.illuminance = Vec3<L>(light.color * light.intensity);
         return s;
     }
-    const glm::vec3 to_light = light.position - p;
-    const float d = glm::length(to_light);
-    if (!(d > 0.0f)) return s;  // a fragment at the light's position receives nothing defined
-    s.l = to_light / d;
-    float a = range_attenuation(d, light.range);
+    const Vec3<L> to_light = Vec3<L>(light.position) - p;
+    const L d = length(to_light);
+    const Vec3<L> l = to_light / d;
+    L a = range_attenuation(d, light.range);
     if (light.type == PunctualType::spot)
-        a *= spot_attenuation(glm::dot(light.direction, -s.l), light.inner_cone_angle, light.outer_cone_angle);
-    s.illuminance = light.color * (light.intensity * a);
+        a = a * spot_attenuation(dot(Vec3<L>(light.direction), -l), light.inner_cone_angle, light.outer_cone_angle);
+    // A fragment at the light's position receives nothing defined: l and E stay 0.
+    const Mask<L> defined = d > L(0.0f);
+    s.l = select(defined, l, s.l);
+    s.illuminance = select(defined, Vec3<L>(light.color) * (L(light.intensity) * a), s.illuminance);
     return s;
 }
+inline LightSample sample_punctual(const PunctualLight& light, glm::vec3 p) { return sample_punctual<float>(light, p); }
 
 }  // namespace rk::pbr
