@@ -166,8 +166,10 @@ TEST_CASE("models on the stage (shadows), multisampled, with alpha to coverage, 
         bool alpha_to_coverage, aovs;
         float environment;
     };
-    const Look looks[] = {{"stage, 4x MSAA, AOVs", true, 4, false, true, 1.0f},
+    // (Multisampled draws shade one quad at a time: only single-sample ones run the wide lanes.)
+    const Look looks[] = {{"stage, one sample, AOVs", true, 1, false, true, 1.0f},
                           {"stage, 4x MSAA, alpha to coverage", true, 4, true, false, 1.0f},
+                          {"4x MSAA, AOVs", false, 4, false, true, 1.0f},
                           {"one sample, no image light, AOVs", false, 1, false, true, 0.0f}};
     const std::pair<const char*, Model> models[] = {
         {"features.glb", test_model("features.glb")},  {"hierarchy.gltf (MASK, BLEND)", test_model("hierarchy.gltf")},
