@@ -21,6 +21,9 @@ get_target_property(TINYOBJLOADER_INCLUDE_DIR tinyobjloader::tinyobjloader INTER
 target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${TINYOBJLOADER_INCLUDE_DIR})
 target_compile_definitions(rasterkit_scenes PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json)
+# The environment cache's keys and checksums (scenes/model/environment_cache.cpp): XXH3-128.
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
+target_link_libraries(rasterkit_scenes PRIVATE PkgConfig::xxhash)
 # Sanitizer and fuzz builds leave tinyobjloader's own code uninstrumented, as its prebuilt
 # library was: the checks under test are ours (obj_loader.cpp, instrumented as everything else).
 if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)

@@ -26,7 +26,8 @@ foreach(src ${TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     RASTERKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RASTERKIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  # No test reads or fills the user's environment cache: those that test it name their own.
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 ENVIRONMENT RASTERKIT_CACHE_DIR=none)
 endforeach()
 
 # Command-line tests: each tests/cli/*.sh runs the real executable.
@@ -34,10 +35,11 @@ file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:rasterkit> ${CMAKE_CURRENT_BINARY_DIR}/cli_${name})
-  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300)
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 300 ENVIRONMENT RASTERKIT_CACHE_DIR=none)
 endforeach()
 
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
+target_link_libraries(test_environment_cache PRIVATE rasterkit_cli)
 
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
 # the benchmark's scene frames and their check.

@@ -33,6 +33,7 @@ struct RenderArgs {
     int threads = 0;
     // Light and picture (models): the environment, its turn and scale; the tone curve and exposure.
     std::string env;
+    std::string env_cache;  // --env-cache: a folder, or none; empty = RASTERKIT_CACHE_DIR, else the XDG one
     float env_rotation = 0.0f;
     float env_intensity = 1.0f;
     std::string tonemap;  // empty = khronos-neutral for a model, none for a built-in scene

@@ -2,6 +2,7 @@
 
 #include "scenes/model/model.h"
 #include "scenes/model/model_adjustments.h"
+#include "scenes/model/environment_cache.h"
 #include "scenes/model/model_environment.h"
 #include "scenes/model/model_scene.h"
 #include "tools/cli_errors.h"
@@ -55,12 +56,15 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     FrameSource source;
     ModelRenderOptions options;
     if (!a.env.empty()) {
-        Image2D<glm::vec4> env =
-            bounded_environment(environment ? read_environment(*environment) : read_environment(a.env));
+        // Decoded and prefiltered, or read from the cache (scenes/model/environment_cache.h).
         const auto prefilter_start = std::chrono::steady_clock::now();
-        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(pbr::prefilter_environment(env));
+        CachedEnvironment cached = prefiltered_environment(environment ? *environment : open_environment(a.env),
+                                                           environment_cache_folder(a.env_cache));
+        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(std::move(cached.environment));
         options.environment = source.environment.get();
         source.environment_ms = elapsed_since(prefilter_start);
+        source.environment_cached = cached.hit;
+        if (!cached.warning.empty()) std::cerr << "rasterkit: warning: " << cached.warning << "\n";
     } else if (a.env_intensity > 0.0f) {
         // The studio is prefiltered on first use: here, so that its time is its own row of --stats.
         const auto prefilter_start = std::chrono::steady_clock::now();

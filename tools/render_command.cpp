@@ -291,6 +291,11 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
                     "(default: a built-in neutral studio)")
         ->type_name("FILE")
         ->group("Light");
+    cmd->add_option("--env-cache", a.env_cache,
+                    "models: the folder keeping --env's prefiltered result between runs, or none\n"
+                    "(default: $RASTERKIT_CACHE_DIR, else $XDG_CACHE_HOME/rasterkit, else ~/.cache/rasterkit)")
+        ->type_name("DIR|none")
+        ->group("Light");
     cmd->add_option("--env-rotation", a.env_rotation, "models: turn the environment about +Y (default 0)")
         ->type_name("DEG")
         ->group("Light");
@@ -395,6 +400,7 @@ void run_render(const RenderArgs& a) {
         StepTimes times;
         times.load_ms = k == 0 ? source.load_ms : 0.0;
         times.environment_ms = k == 0 ? source.environment_ms : 0.0;
+        times.environment_cached = source.environment_cached;
         auto start = std::chrono::steady_clock::now();
         const RenderedFrame frame = render_at(source, time);
         times.render_ms = elapsed_ms(start);

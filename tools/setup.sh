@@ -6,6 +6,7 @@ packages=(
   g++ cmake make ninja-build pkg-config
   libglm-dev libstb-dev libopenimageio-dev openimageio-tools doctest-dev libcli11-dev
   libtinygltf-dev nlohmann-json3-dev libtinyobjloader-dev
+  libxxhash-dev                 # the environment cache's keys and checksums (scenes/model/environment_cache.h)
   libjpeg62-turbo-dev           # JPEG textures (libjpeg-turbo, linked statically: scenes/image_files/jpeg_codec.h)
   fonts-dejavu-core
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri

@@ -29,7 +29,8 @@ void print_stats(const std::string& title, const std::vector<PassReport>& passes
     }
     if (passes.size() > 1) print_row("total", total);
     if (times.environment_ms > 0.0)
-        std::fprintf(stderr, "  %-13s %*s%9.2f\n", "env prefilter", 107, "", times.environment_ms);
+        std::fprintf(stderr, "  %-13s %*s%9.2f\n", times.environment_cached ? "env cached" : "env prefilter", 107, "",
+                     times.environment_ms);
     std::fprintf(stderr,
                  "  triangles = dropped + culled + rasterized (dropped: outside the view, zero area or no sample "
                  "covered); clipped: those the clipper cut\n"
@@ -38,8 +39,9 @@ void print_stats(const std::string& title, const std::vector<PassReport>& passes
     if (total.draws_general_blend)
         std::fprintf(stderr, "  %llu draws took the general blend path (no fast path compiled for their shader and state)\n",
                      (unsigned long long)total.draws_general_blend);
-    std::fprintf(stderr, "  time: load %.1f ms, environment prefilter %.1f ms, render %.1f ms, write %.1f ms\n",
-                 times.load_ms, times.environment_ms, times.render_ms, times.write_ms);
+    std::fprintf(stderr, "  time: load %.1f ms, environment %s %.1f ms, render %.1f ms, write %.1f ms\n", times.load_ms,
+                 times.environment_cached ? "from the cache" : "prefilter", times.environment_ms, times.render_ms,
+                 times.write_ms);
 }
 
 }  // namespace rk::cli

@@ -13,6 +13,7 @@ namespace rk::cli {
 struct StepTimes {
     double load_ms = 0.0;         // reading and preparing the model (0 for built-in scenes)
     double environment_ms = 0.0;  // prefiltering a model's environment (first frame only)
+    bool environment_cached = false;  // environment_ms read it from the cache instead
     double render_ms = 0.0;  // all passes of the frame
     double write_ms = 0.0;   // encoding and writing the files
 };

@@ -2,6 +2,7 @@
 #include "pipeline/techniques/pbr/environment.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +11,8 @@ namespace rk::pbr {
 namespace {
 
 constexpr double dpi = 3.14159265358979323846;
+
+std::atomic<std::uint64_t> prefilter_count{0};
 
 Sampler environment_sampler() {
     Sampler s;
@@ -177,6 +180,7 @@ glm::vec2 brdf_lut_lookup(const Image2D<glm::vec2>& lut, float n_dot_v, float ro
 PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int levels, int samples) {
     if (env.empty()) throw std::invalid_argument("environment map is empty");
     if (levels < 1 || samples < 1) throw std::invalid_argument("environment prefilter needs levels, samples >= 1");
+    prefilter_count.fetch_add(1, std::memory_order_relaxed);
     PrefilteredEnvironment out;
     out.irradiance_sh = project_sh(env);
     out.specular.levels.push_back(env);
@@ -195,6 +199,8 @@ PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int 
     out.brdf_lut = compute_brdf_lut();
     return out;
 }
+
+std::uint64_t prefilter_runs() { return prefilter_count.load(std::memory_order_relaxed); }
 
 glm::vec3 prefiltered_radiance(const PrefilteredEnvironment& env, glm::vec3 r, float lod) {
     static const Sampler s = environment_sampler();

@@ -37,6 +37,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace rk::pbr {
@@ -77,6 +78,14 @@ glm::vec2 brdf_lut_lookup(const Image2D<glm::vec2>& lut, float n_dot_v, float ro
 
 // Throws std::invalid_argument for an empty environment or levels < 1.
 PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int levels = 6, int samples = 128);
+
+// The version of prefilter_environment's result: results are kept between processes
+// (scenes/model/environment_cache.h), keyed by it. Bump it with any change to what this file
+// computes (the prefilter, the SH projection, the split-sum table), or old results are used.
+inline constexpr int prefilter_version = 1;
+
+// How many times prefilter_environment has run in this process (tests count them).
+std::uint64_t prefilter_runs();
 
 // A neutral studio: sky-to-ground gradient (0.25 ground, 0.6 horizon, 0.9 zenith), a soft key light
 // (peak 12) up and to the left behind the default camera, so it lights a model's front, and a fill
