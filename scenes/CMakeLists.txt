@@ -21,9 +21,12 @@ get_target_property(TINYOBJLOADER_INCLUDE_DIR tinyobjloader::tinyobjloader INTER
 target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR} ${TINYOBJLOADER_INCLUDE_DIR})
 target_compile_definitions(rasterkit_scenes PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 target_link_libraries(rasterkit_scenes PRIVATE nlohmann_json::nlohmann_json)
-# The environment cache's keys and checksums (scenes/model/environment_cache.cpp): XXH3-128.
-pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
-target_link_libraries(rasterkit_scenes PRIVATE PkgConfig::xxhash)
+# The environment cache's keys and checksums (scenes/model/environment_cache.cpp): XXH3-128 of
+# libxxhash, linked statically as libjpeg is, so that the executable names no library of its own.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(XXHASH_STATIC_LIBRARY NAMES libxxhash.a REQUIRED)
+target_include_directories(rasterkit_scenes SYSTEM PRIVATE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(rasterkit_scenes PRIVATE ${XXHASH_STATIC_LIBRARY})
 # Sanitizer and fuzz builds leave tinyobjloader's own code uninstrumented, as its prebuilt
 # library was: the checks under test are ours (obj_loader.cpp, instrumented as everything else).
 if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)

@@ -221,3 +221,19 @@ TEST_CASE("a cache folder that cannot be made or written is a warning, never a f
     REQUIRE(render(dir / "a-file" / "cache", dir / "warned.exr") == 0);
     CHECK(bytes_of(dir / "warned.exr") == bytes_of(dir / "uncached.exr"));
 }
+
+TEST_CASE("the built-in studio is cached too, as the floats default_studio_environment() holds") {
+    const fs::path cache = fresh_dir("studio");
+    const std::string name = studio_cache_name();
+    CHECK(name != environment_cache_name(environment()));
+    const CachedEnvironment cold = prefiltered_studio(cache.string());
+    CHECK_FALSE(cold.hit);
+    REQUIRE(fs::exists(cache / name));
+    const std::uint64_t before = pbr::prefilter_runs();
+    const CachedEnvironment warm = prefiltered_studio(cache.string());
+    CHECK(warm.hit);
+    CHECK(pbr::prefilter_runs() == before);
+    const std::vector<std::uint8_t> studio = encode_prefiltered(pbr::default_studio_environment(), name);
+    CHECK(encode_prefiltered(cold.environment, name) == studio);
+    CHECK(encode_prefiltered(warm.environment, name) == studio);
+}

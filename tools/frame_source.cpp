@@ -55,21 +55,19 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     };
     FrameSource source;
     ModelRenderOptions options;
-    if (!a.env.empty()) {
-        // Decoded and prefiltered, or read from the cache (scenes/model/environment_cache.h).
+    if (!a.env.empty() || a.env_intensity > 0.0f) {
+        // --env's file or the studio: decoded and prefiltered, or read from the cache
+        // (scenes/model/environment_cache.h), here so that its time is its own row of --stats.
         const auto prefilter_start = std::chrono::steady_clock::now();
-        CachedEnvironment cached = prefiltered_environment(environment ? *environment : open_environment(a.env),
-                                                           environment_cache_folder(a.env_cache));
+        const std::string folder = environment_cache_folder(a.env_cache);
+        CachedEnvironment cached =
+            a.env.empty() ? prefiltered_studio(folder)
+                          : prefiltered_environment(environment ? *environment : open_environment(a.env), folder);
         source.environment = std::make_unique<pbr::PrefilteredEnvironment>(std::move(cached.environment));
         options.environment = source.environment.get();
         source.environment_ms = elapsed_since(prefilter_start);
         source.environment_cached = cached.hit;
         if (!cached.warning.empty()) std::cerr << "rasterkit: warning: " << cached.warning << "\n";
-    } else if (a.env_intensity > 0.0f) {
-        // The studio is prefiltered on first use: here, so that its time is its own row of --stats.
-        const auto prefilter_start = std::chrono::steady_clock::now();
-        pbr::default_studio_environment();
-        source.environment_ms = elapsed_since(prefilter_start);
     }
     options.environment_intensity = a.env_intensity;
     options.environment_rotation_degrees = a.env_rotation;

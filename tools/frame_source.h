@@ -24,7 +24,7 @@ struct FrameSource {
     FrameRequest request;
     double load_ms = 0.0;         // reading and preparing the model (the prefilter not included)
     double environment_ms = 0.0;  // prefiltering the environment (--env's or the studio's), once
-    bool environment_cached = false;  // --env's was read from the cache folder instead
+    bool environment_cached = false;  // it was read from the cache folder instead
 };
 
 // The model file a.model as a ModelScene: loaded and prepared once, rendered per frame from the

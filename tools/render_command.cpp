@@ -292,7 +292,7 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
         ->type_name("FILE")
         ->group("Light");
     cmd->add_option("--env-cache", a.env_cache,
-                    "models: the folder keeping --env's prefiltered result between runs, or none\n"
+                    "models: the folder keeping the prefiltered environment between runs, or none\n"
                     "(default: $RASTERKIT_CACHE_DIR, else $XDG_CACHE_HOME/rasterkit, else ~/.cache/rasterkit)")
         ->type_name("DIR|none")
         ->group("Light");

@@ -115,11 +115,16 @@ std::string environment_cache_folder(const std::string& flag) {
     return folder == "none" ? "" : folder;
 }
 
-std::string environment_cache_name(const EnvironmentFile& file, const PrefilterSettings& settings) {
+namespace {
+
+// The name of the result of prefiltering what `data` holds: a file's bytes (kind 0) or the
+// studio's texels (kind 1).
+std::string cache_name(std::int32_t kind, const void* data, std::size_t size, const PrefilterSettings& settings) {
     const std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> state(XXH3_createState(), &XXH3_freeState);
     if (!state) throw std::bad_alloc();
     XXH3_128bits_reset(state.get());
-    const std::int32_t inputs[] = {std::int32_t(environment_cache_format),
+    const std::int32_t inputs[] = {kind,
+                                   std::int32_t(environment_cache_format),
                                    std::int32_t(pbr::prefilter_version),
                                    settings.max_width,
                                    settings.levels,
@@ -127,8 +132,44 @@ std::string environment_cache_name(const EnvironmentFile& file, const PrefilterS
                                    pbr::brdf_lut_size,
                                    std::int32_t(sizeof(glm::vec4))};
     XXH3_128bits_update(state.get(), inputs, sizeof inputs);
-    XXH3_128bits_update(state.get(), file.bytes.data(), file.bytes.size());
+    XXH3_128bits_update(state.get(), data, size);
     return "env-" + hex(XXH3_128bits_digest(state.get())) + ".rkenv";
+}
+
+// The result named `name` from `folder`, else compute() stored there.
+template <class Compute>
+CachedEnvironment cached(const std::string& folder, const std::string& name, Compute compute) {
+    CachedEnvironment out;
+    const std::string path = folder + "/" + name;
+    if (!folder.empty()) {
+        std::vector<std::uint8_t> bytes;
+        if (!read_input_file(path, bytes))  // a missing or unreadable file is a miss
+            if (std::optional<pbr::PrefilteredEnvironment> env = decode_prefiltered(bytes, name)) {
+                out.environment = std::move(*env);
+                out.hit = true;
+                return out;
+            }
+    }
+    out.environment = compute();
+    if (folder.empty()) return out;
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) {
+        out.warning = cache_warning(folder + ": " + error.message());
+        return out;
+    }
+    try {
+        write_whole_file(path, encode_prefiltered(out.environment, name));
+    } catch (const std::exception& e) {
+        out.warning = cache_warning(e.what());
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string environment_cache_name(const EnvironmentFile& file, const PrefilterSettings& settings) {
+    return cache_name(0, file.bytes.data(), file.bytes.size(), settings);
 }
 
 std::vector<std::uint8_t> encode_prefiltered(const pbr::PrefilteredEnvironment& env, const std::string& key_name) {
@@ -183,33 +224,24 @@ std::optional<pbr::PrefilteredEnvironment> decode_prefiltered(const std::vector<
 
 CachedEnvironment prefiltered_environment(const EnvironmentFile& file, const std::string& folder,
                                           const PrefilterSettings& settings) {
-    CachedEnvironment out;
-    const std::string name = folder.empty() ? "" : environment_cache_name(file, settings);
-    const std::string path = folder + "/" + name;
-    if (!folder.empty()) {
-        std::vector<std::uint8_t> bytes;
-        if (!read_input_file(path, bytes))  // a missing or unreadable file is a miss
-            if (std::optional<pbr::PrefilteredEnvironment> env = decode_prefiltered(bytes, name)) {
-                out.environment = std::move(*env);
-                out.hit = true;
-                return out;
-            }
-    }
-    out.environment = pbr::prefilter_environment(bounded_environment(read_environment(file), settings.max_width),
-                                                 settings.levels, settings.samples);
-    if (folder.empty()) return out;
-    std::error_code error;
-    std::filesystem::create_directories(folder, error);
-    if (error) {
-        out.warning = cache_warning(folder + ": " + error.message());
-        return out;
-    }
-    try {
-        write_whole_file(path, encode_prefiltered(out.environment, name));
-    } catch (const std::exception& e) {
-        out.warning = cache_warning(e.what());
-    }
-    return out;
+    return cached(folder, folder.empty() ? "" : environment_cache_name(file, settings), [&] {
+        return pbr::prefilter_environment(bounded_environment(read_environment(file), settings.max_width),
+                                          settings.levels, settings.samples);
+    });
+}
+
+std::string studio_cache_name() {
+    const Image2D<glm::vec4> studio = pbr::studio_environment();
+    PrefilterSettings settings;
+    settings.max_width = studio.width;  // not bounded
+    return cache_name(1, studio.texels.data(), studio.texels.size() * sizeof(glm::vec4), settings);
+}
+
+CachedEnvironment prefiltered_studio(const std::string& folder) {
+    return cached(folder, folder.empty() ? "" : studio_cache_name(), [] {
+        const PrefilterSettings settings;
+        return pbr::prefilter_environment(pbr::studio_environment(), settings.levels, settings.samples);
+    });
 }
 
 }  // namespace rk

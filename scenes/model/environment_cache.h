@@ -1,4 +1,5 @@
-// The prefiltered environment of an `--env` file, kept between processes in a cache folder.
+// The prefiltered environment of an `--env` file (or of the built-in studio), kept between
+// processes in a cache folder.
 //
 // Prefiltering (pipeline/techniques/pbr/environment.h) costs a few hundred milliseconds for a
 // large environment, the same every run. A process prefilters its environment once (every frame
@@ -64,5 +65,11 @@ struct CachedEnvironment {
 // read_environment throws for a file that cannot be decoded (never for the cache).
 CachedEnvironment prefiltered_environment(const EnvironmentFile& file, const std::string& folder,
                                           const PrefilterSettings& settings = {});
+
+// The same for the built-in studio (pbr::studio_environment(), the light without --env), the
+// result pbr::default_studio_environment() holds. Its key hashes the studio's texels in place of
+// a file's bytes, so a change to the studio is a new key.
+std::string studio_cache_name();
+CachedEnvironment prefiltered_studio(const std::string& folder);
 
 }  // namespace rk
