@@ -19,7 +19,7 @@ foreach(src ${TEST_SOURCES})
   # OpenImageIO directly: the tests read back the EXRs the module writes. The command line's
   # library (tools/) only where a test calls it (below), so a tree that builds a few tests
   # alone (the TSan one) does not compile it.
-  target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_image_files rasterkit_oracle doctest::doctest
+  target_link_libraries(${name} PRIVATE rasterkit_scenes rasterkit_image_files rasterkit_output rasterkit_oracle doctest::doctest
                         OpenImageIO::OpenImageIO)
   target_include_directories(${name} SYSTEM PRIVATE ${STB_INCLUDE_DIR})
   add_dependencies(${name} rasterkit_oiio)
@@ -40,6 +40,7 @@ endforeach()
 
 target_link_libraries(test_cli_output PRIVATE rasterkit_cli)
 target_link_libraries(test_environment_cache PRIVATE rasterkit_cli)
+target_link_libraries(test_image_similarity PRIVATE rasterkit_cli)
 
 # Coverage is checked on the benchmark's W3 triangles against GL; the lane paths on its workloads;
 # the benchmark's scene frames and their check.
@@ -52,6 +53,18 @@ endforeach()
 if(TARGET test_cli_depth_oracle)
   target_compile_definitions(test_cli_depth_oracle PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
   add_dependencies(test_cli_depth_oracle rasterkit)
+endif()
+
+# The figures test runs the real executable (`rasterkit figures`: every figure of docs/figures,
+# about 18 s wall and 4.5 s CPU in Release on 2 busy cores) and compares with docs/figures. Only
+# in the Release tree: the figures were made by a Release build, and the sanitizer trees (another
+# compiler, many times slower) would pay most of a minute for a check of the docs, not of memory.
+if(TARGET test_figures)
+  if(RASTERKIT_SANITIZE OR RASTERKIT_FUZZ)
+    set_tests_properties(test_figures PROPERTIES DISABLED TRUE)
+  endif()
+  target_compile_definitions(test_figures PRIVATE RASTERKIT_EXE="$<TARGET_FILE:rasterkit>")
+  add_dependencies(test_figures rasterkit)
 endif()
 
 # The longest tests start first under `ctest -j` (COST: higher starts earlier), so that no long

@@ -1,8 +1,8 @@
 // The prefiltered environment: once per process (every frame of a sequence shares it), and kept
-// between processes in the cache folder (scenes/model/environment_cache.h) — a hit gives the
+// between processes in the cache folder (tools/environment_cache.h) — a hit gives the
 // same floats and the same frame as a prefilter; a corrupt, truncated or foreign cache file is
 // ignored and the result computed again; a cache that cannot be written is a warning.
-#include "scenes/model/environment_cache.h"
+#include "tools/environment_cache.h"
 #include "tools/rasterkit_main.h"
 
 #include <doctest/doctest.h>
@@ -15,6 +15,7 @@
 #include <vector>
 
 using namespace rk;
+using namespace rk::cli;
 namespace fs = std::filesystem;
 
 namespace {

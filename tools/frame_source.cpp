@@ -2,10 +2,10 @@
 
 #include "scenes/model/model.h"
 #include "scenes/model/model_adjustments.h"
-#include "scenes/model/environment_cache.h"
 #include "scenes/model/model_environment.h"
 #include "scenes/model/model_scene.h"
 #include "tools/cli_errors.h"
+#include "tools/environment_cache.h"
 #include "tools/cli_options.h"
 #include "tools/frame_output.h"
 
@@ -57,7 +57,7 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     ModelRenderOptions options;
     if (!a.env.empty() || a.env_intensity > 0.0f) {
         // --env's file or the studio: decoded and prefiltered, or read from the cache
-        // (scenes/model/environment_cache.h), here so that its time is its own row of --stats.
+        // (tools/environment_cache.h), here so that its time is its own row of --stats.
         const auto prefilter_start = std::chrono::steady_clock::now();
         const std::string folder = environment_cache_folder(a.env_cache);
         CachedEnvironment cached =

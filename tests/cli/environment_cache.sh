@@ -1,4 +1,4 @@
-# The environment cache (scenes/model/environment_cache.h) as the command line uses it: the folder
+# The environment cache (tools/environment_cache.h) as the command line uses it: the folder
 # from --env-cache, RASTERKIT_CACHE_DIR or XDG_CACHE_HOME (none: no cache); a warm run reads what
 # a cold one wrote and draws the same bytes; two runs at once leave one whole file; a truncated
 # file is recomputed and replaced; a folder that cannot be written is one warning line.

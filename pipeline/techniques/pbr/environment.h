@@ -80,7 +80,7 @@ glm::vec2 brdf_lut_lookup(const Image2D<glm::vec2>& lut, float n_dot_v, float ro
 PrefilteredEnvironment prefilter_environment(const Image2D<glm::vec4>& env, int levels = 6, int samples = 128);
 
 // The version of prefilter_environment's result: results are kept between processes
-// (scenes/model/environment_cache.h), keyed by it. Bump it with any change to what this file
+// (tools/environment_cache.h), keyed by it. Bump it with any change to what this file
 // computes (the prefilter, the SH projection, the split-sum table), or old results are used.
 inline constexpr int prefilter_version = 1;
 

@@ -13,7 +13,7 @@
 //          payload's size and XXH3-128) and the payload (the SH irradiance, each specular level's
 //          size and texels, the poles, the split-sum table), floats as the machine holds them.
 //
-// A file is written to a temporary and renamed over its name (scenes/image_files/whole_files.h),
+// A file is written to a temporary and renamed over its name (tools/output/whole_files.h),
 // so that another process sees it whole or not at all, and two processes writing the same key at
 // once each write all of it. Reading checks the size, magic, version, key and the payload's hash:
 // a file that fails any check (corrupt, truncated, from another version) is ignored and the
@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-namespace rk {
+namespace rk::cli {
 
 inline constexpr std::uint32_t environment_cache_format = 1;  // bump when the file's layout changes
 
@@ -72,4 +72,4 @@ CachedEnvironment prefiltered_environment(const EnvironmentFile& file, const std
 std::string studio_cache_name();
 CachedEnvironment prefiltered_studio(const std::string& folder);
 
-}  // namespace rk
+}  // namespace rk::cli

@@ -1,8 +1,8 @@
-#include "scenes/model/environment_cache.h"
+#include "tools/environment_cache.h"
 
 #include "scenes/image_files/input_file.h"
-#include "scenes/image_files/whole_files.h"
 #include "scenes/model/model.h"
+#include "tools/output/whole_files.h"
 
 #include <xxhash.h>
 
@@ -16,7 +16,7 @@
 #include <system_error>
 #include <type_traits>
 
-namespace rk {
+namespace rk::cli {
 
 namespace {
 
@@ -244,4 +244,4 @@ CachedEnvironment prefiltered_studio(const std::string& folder) {
     });
 }
 
-}  // namespace rk
+}  // namespace rk::cli
