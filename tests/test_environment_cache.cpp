@@ -148,6 +148,8 @@ TEST_CASE("a corrupt, truncated or foreign cache file is ignored, computed again
     const std::vector<std::uint8_t> good = bytes_of(cache / name);
     REQUIRE(good.size() > 100);
     REQUIRE(decode_prefiltered(good, name));
+    // The header the fuzz target wraps its inputs in is encode_prefiltered's.
+    CHECK(cache_file_bytes({good.begin() + 50, good.end()}, name) == good);
     REQUIRE(render("none", dir / "uncached.exr") == 0);
 
     struct Case {

@@ -180,7 +180,10 @@ std::vector<std::uint8_t> encode_prefiltered(const pbr::PrefilteredEnvironment& 
     put(payload, std::int32_t(env.poles.size()));
     put_array(payload, env.poles.data(), env.poles.size());
     put_image(payload, env.brdf_lut);
+    return cache_file_bytes(payload, key_name);
+}
 
+std::vector<std::uint8_t> cache_file_bytes(const std::vector<std::uint8_t>& payload, const std::string& key_name) {
     const XXH128_hash_t key = XXH3_128bits(key_name.data(), key_name.size());
     const XXH128_hash_t sum = XXH3_128bits(payload.data(), payload.size());
     std::vector<std::uint8_t> out(std::begin(magic), std::end(magic));

@@ -53,6 +53,9 @@ std::string environment_cache_name(const EnvironmentFile& file, const PrefilterS
 std::vector<std::uint8_t> encode_prefiltered(const pbr::PrefilteredEnvironment& env, const std::string& key_name);
 std::optional<pbr::PrefilteredEnvironment> decode_prefiltered(const std::vector<std::uint8_t>& bytes,
                                                               const std::string& key_name);
+// A payload in a valid header of `key_name` (what encode_prefiltered wraps its payload in; the
+// fuzz target wraps its inputs, so that they reach the payload's parser past the hashes).
+std::vector<std::uint8_t> cache_file_bytes(const std::vector<std::uint8_t>& payload, const std::string& key_name);
 
 struct CachedEnvironment {
     pbr::PrefilteredEnvironment environment;

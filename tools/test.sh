@@ -109,7 +109,7 @@ fuzz() {
   # The regression pass: every committed input (seeds, and each crash found before) once; any
   # crash fails the run, so a crash found once stays a test.
   local t
-  for t in gltf obj image raster cli env; do
+  for t in gltf obj image raster cli env env_cache; do
     if ! build-asan/fuzz/fuzz_$t -runs=0 -timeout=20 -rss_limit_mb=2560 tests/fuzz/corpus/$t \
       >"build-asan/replay_$t.log" 2>&1; then
       tail -40 "build-asan/replay_$t.log"

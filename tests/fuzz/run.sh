@@ -14,7 +14,7 @@ seconds=${2:?usage: run.sh FUZZ_BIN_DIR SECONDS [WORK] [TARGET...]}
 work=${3:-$(mktemp -d /tmp/rk-fuzz.XXXXXX)}
 shift $(($# < 3 ? $# : 3))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(gltf obj image raster cli env)
+[ ${#targets[@]} -gt 0 ] || targets=(gltf obj image raster cli env env_cache)
 jobs=${JOBS:-2}
 seeds=$(cd "$(dirname "$0")" && pwd)/corpus
 mkdir -p "$work"
