@@ -16,6 +16,12 @@ set_target_properties(rasterkit_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE G
 target_link_libraries(rasterkit_cli PUBLIC rasterkit_scenes rasterkit_image_files rasterkit_output rasterkit_bench CLI11::CLI11)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(rasterkit_cli PUBLIC nlohmann_json::nlohmann_json)
+# The environment cache's keys and checksums (tools/environment_cache.cpp): XXH3-128 of
+# libxxhash, linked statically as libjpeg is, so that the executable names no library of its own.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+find_library(XXHASH_STATIC_LIBRARY NAMES libxxhash.a REQUIRED)
+target_include_directories(rasterkit_cli SYSTEM PRIVATE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(rasterkit_cli PRIVATE ${XXHASH_STATIC_LIBRARY})
 
 add_executable(rasterkit main.cpp)
 target_link_libraries(rasterkit PRIVATE rasterkit_cli)

@@ -6,6 +6,7 @@
 #include "scenes/model/model_environment.h"
 #include "scenes/model/model_scene.h"
 #include "tools/cli_errors.h"
+#include "tools/environment_cache.h"
 #include "tools/cli_options.h"
 #include "tools/frame_output.h"
 
@@ -55,18 +56,19 @@ FrameSource model_source(const RenderArgs& a, const std::vector<std::string>& ao
     };
     FrameSource source;
     ModelRenderOptions options;
-    if (!a.env.empty()) {
-        Image2D<glm::vec4> env =
-            bounded_environment(environment ? read_environment(*environment) : read_environment(a.env));
+    if (!a.env.empty() || a.env_intensity > 0.0f) {
+        // --env's file or the studio: decoded and prefiltered, or read from the cache
+        // (tools/environment_cache.h), here so that its time is its own row of --stats.
         const auto prefilter_start = std::chrono::steady_clock::now();
-        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(pbr::prefilter_environment(env));
+        const std::string folder = environment_cache_folder(a.env_cache);
+        CachedEnvironment cached =
+            a.env.empty() ? prefiltered_studio(folder)
+                          : prefiltered_environment(environment ? *environment : open_environment(a.env), folder);
+        source.environment = std::make_unique<pbr::PrefilteredEnvironment>(std::move(cached.environment));
         options.environment = source.environment.get();
         source.environment_ms = elapsed_since(prefilter_start);
-    } else if (a.env_intensity > 0.0f) {
-        // The studio is prefiltered on first use: here, so that its time is its own row of --stats.
-        const auto prefilter_start = std::chrono::steady_clock::now();
-        pbr::default_studio_environment();
-        source.environment_ms = elapsed_since(prefilter_start);
+        source.environment_cached = cached.hit;
+        if (!cached.warning.empty()) std::cerr << "rasterkit: warning: " << cached.warning << "\n";
     }
     options.environment_intensity = a.env_intensity;
     options.environment_rotation_degrees = a.env_rotation;
