@@ -280,34 +280,82 @@ template <BlendPath P, bool Packed, class L>
     }
 }
 
+// TriangleSetup::depth_at for lanes, then the clamp to the depth range [zmin, zmax].
+template <class L>
+[[gnu::always_inline]] inline L depth_at_lanes(const FragmentContext& c, const TriangleSetup& t, L dx, L dy) {
+    const L d = plane_at(t.z, dx, dy);
+    return clamp_lanes(select(d < L(t.z_min), L(t.z_min), select(d > L(t.z_max), L(t.z_max), d)) + L(t.z_offset),
+                       c.zmin, c.zmax);
+}
+
+// Single-sample coverage and depth of a lane group: each lane is one pixel, tested at its centre.
+// The multisample stage has the same interface with a depth per sample (SampleLanes,
+// pipeline/multisample_stage.h); shade_lanes is written once against it.
+template <class L>
+struct PixelLanes {
+    Mask<L> live;
+    unsigned bits;  // = live: the lanes still in the stage
+    L z;
+    // GL §17.3.5: the depth test (and write) of the live lanes; false when none passed.
+    [[gnu::always_inline]] bool depth_test(const FragmentContext& c, const LaneGroup<L>& grp, PassStats& stats) {
+        const L stored = grp.load(*c.fb.depth, bits);
+        const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
+        if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
+        const unsigned passed = mask_bits(pass);
+        stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
+        bits = passed;
+        live = pass;
+        return bits != 0;
+    }
+    // Keeps the lanes of `m` (the ones the shader did not discard); false when none is left.
+    [[gnu::always_inline]] bool keep(Mask<L> m) {
+        live = live & m;
+        bits = mask_bits(live);
+        return bits != 0;
+    }
+    [[gnu::always_inline]] void set_depth(L d) { z = d; }  // the shader's gl_FragDepth
+    // Alpha to coverage is a multisample operation (§17.3.1): nothing to do with one sample.
+    [[gnu::always_inline]] bool alpha_to_coverage(const FragmentContext&, LaneOut<L>&) { return true; }
+    template <BlendPath P, bool Packed>
+    [[gnu::always_inline]] void write(const FragmentContext& c, const LaneGroup<L>& grp, const LaneOut<L>& out,
+                                      PassStats& stats) {
+        write_color_lanes<P, Packed, L>(c, grp, bits, out);
+        stats.fragments_written += static_cast<unsigned>(std::popcount(bits));
+    }
+};
+
+// The covered pixels of a lane group, for a single-sample framebuffer.
+struct PixelCoverage {
+    unsigned bits;
+    template <class L>
+    [[gnu::always_inline]] PixelLanes<L> lanes(const FragmentContext&, const TriangleSetup&, const LaneGroup<L>&, L,
+                                               L, L z) const {
+        return {mask_from_bits<L>(bits), bits, z};
+    }
+};
+// The lane group `grp` of a 4×4 block's single-sample coverage mask.
+template <class L>
+[[gnu::always_inline]] inline PixelCoverage group_coverage(std::uint16_t mask, const LaneGroup<L>& grp) {
+    return {grp.bits(mask)};
+}
+
 // One group of lanes of a block through the whole fragment stage: position and depth, early
-// depth test (when the shader allows), interpolation, shading, discard, late depth test, colour.
-// Each step is the one-fragment stage's, per lane.
-template <class V, class FS, BlendPath P, bool Packed, class L>
+// depth test (when the shader allows), interpolation, shading, discard, alpha to coverage, late
+// depth test, colour. Each step is the one-fragment stage's, per lane. `coverage` is the group's
+// (PixelCoverage, or SampleCoverage of a multisample framebuffer): it decides what a depth test
+// and a colour write are — per pixel, or per sample — while the shader runs once per pixel.
+template <class V, class FS, BlendPath P, bool Packed, class L, class Coverage>
 [[gnu::always_inline]] inline void shade_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
-                                               const Plane* planes, const LaneGroup<L>& grp, unsigned bits,
+                                               const Plane* planes, const LaneGroup<L>& grp, const Coverage& coverage,
                                                PassStats& stats) {
     constexpr bool depth_only = std::is_same_v<FS, DepthOnly>;
     constexpr bool late_depth = !depth_only && (may_discard<FS>() || writes_depth<FS>());
-    Mask<L> live = mask_from_bits<L>(bits);
     const L cx = grp.centre_x(), cy = grp.centre_y();
     const L dx = cx - L(t.ref_x), dy = cy - L(t.ref_y);
-    // TriangleSetup::depth_at, then the clamp to the depth range.
-    const L d = plane_at(t.z, dx, dy);
-    L z = clamp_lanes(select(d < L(t.z_min), L(t.z_min), select(d > L(t.z_max), L(t.z_max), d)) + L(t.z_offset),
-                      c.zmin, c.zmax);
-    if constexpr (!late_depth) {
-        if (c.depth_test) {
-            const L stored = grp.load(*c.fb.depth, bits);
-            const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
-            if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
-            const unsigned passed = mask_bits(pass);
-            stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
-            bits = passed;
-            live = pass;
-            if (!bits) return;
-        }
-    }
+    const L z = depth_at_lanes(c, t, dx, dy);
+    auto cov = coverage.lanes(c, t, grp, dx, dy, z);
+    if constexpr (!late_depth)
+        if (c.depth_test && !cov.depth_test(c, grp, stats)) return;
     if constexpr (depth_only) {
         return;
     } else {
@@ -326,31 +374,20 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         }
         in.frag_coord = Vec4<L>(cx, cy, z, inv_w);
         in.front_facing = t.front_facing;
-        in.live = bits;
+        in.live = cov.bits;
         LaneOut<L> out;
         out.depth = z;
         fs(in, out);
-        stats.fragments_shaded += static_cast<unsigned>(std::popcount(bits));
-        if constexpr (may_discard<FS>()) {
-            live = live & !out.discarded;
-            bits = mask_bits(live);
-            if (!bits) return;
-        }
+        stats.fragments_shaded += static_cast<unsigned>(std::popcount(cov.bits));
+        if constexpr (may_discard<FS>())
+            if (!cov.keep(!out.discarded)) return;
+        if (!cov.alpha_to_coverage(c, out)) return;
         if constexpr (late_depth) {
-            if constexpr (writes_depth<FS>()) z = clamp_lanes(out.depth, c.zmin, c.zmax);
-            if (c.depth_test) {
-                const L stored = grp.load(*c.fb.depth, bits);
-                const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
-                if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
-                const unsigned passed = mask_bits(pass);
-                stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
-                bits = passed;
-                if (!bits) return;
-            }
+            if constexpr (writes_depth<FS>()) cov.set_depth(clamp_lanes(out.depth, c.zmin, c.zmax));
+            if (c.depth_test && !cov.depth_test(c, grp, stats)) return;
         }
         if (!c.write_color) return;
-        write_color_lanes<P, Packed, L>(c, grp, bits, out);
-        stats.fragments_written += static_cast<unsigned>(std::popcount(bits));
+        cov.template write<P, Packed>(c, grp, out, stats);
     }
 }
 
@@ -359,19 +396,20 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
 // not a multiple of 4 takes the reference instantiation, which gives the same result.
 // Flattened: the shader, its samplers and the pixel I/O are inlined into one loop body, so the
 // lanes' values stay in registers.
-template <class V, class FS, BlendPath P, bool Packed, class L>
-[[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                              int bx, int by, std::uint16_t mask, PassStats& stats) {
+template <class V, class FS, BlendPath P, bool Packed, class L, class Block>
+[[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
+                                               const Plane* planes, int bx, int by, const Block& block,
+                                               PassStats& stats) {
     if constexpr (!std::is_same_v<L, Quad>) {
         if (bx + block_size > c.width || by + block_size > c.height) {
-            shade_block_lanes<V, FS, P, false, Quad>(fs, c, t, planes, bx, by, mask, stats);
+            shade_block_lanes<V, FS, P, false, Quad>(fs, c, t, planes, bx, by, block, stats);
             return;
         }
     }
     for (int g = 0; g < LaneGroup<L>::count; ++g) {
         const LaneGroup<L> grp{bx, by, g};
-        const unsigned bits = grp.bits(mask);
-        if (bits) shade_lanes<V, FS, P, Packed, L>(fs, c, t, planes, grp, bits, stats);
+        const auto coverage = group_coverage(block, grp);
+        if (coverage.bits) shade_lanes<V, FS, P, Packed, L>(fs, c, t, planes, grp, coverage, stats);
     }
 }
 
@@ -388,7 +426,8 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         for (int by = y16; by < y16 + 16; by += block_size)
             for (int bx = x16; bx < x16 + 16; bx += block_size)
                 for (int g = 0; g < LaneGroup<L>::count; ++g)
-                    shade_lanes<V, FS, P, Packed, L>(shader, c, t, planes, LaneGroup<L>{bx, by, g}, all_lanes, stats);
+                    shade_lanes<V, FS, P, Packed, L>(shader, c, t, planes, LaneGroup<L>{bx, by, g},
+                                                     PixelCoverage{all_lanes}, stats);
     };
     // A small shader is copied to the stack first: the compiler then knows that the colour
     // stores cannot change its uniforms (floats, like the pixels), and computes what depends
@@ -478,36 +517,6 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
     }
     run(std::false_type{});
     stats += local;
-}
-
-// The tile function for a draw with blend path `path`, chosen once per draw: the wide lane
-// path, or its reference instantiation when reference_lanes() is set.
-template <class V, class FS, BlendPath P>
-BinnedDraw::TileFunction tile_function_for() {
-    if (reference_lanes()) return &rasterize_tile<V, FS, P, Quad>;
-    return &rasterize_tile<V, FS, P, Pack>;
-}
-template <class V, class FS>
-BinnedDraw::TileFunction tile_function(BlendPath path) {
-    constexpr BlendPaths paths = specialised_blend_paths<FS>();
-    switch (path) {
-        case BlendPath::replace:
-            if constexpr (paths.contains(BlendPath::replace)) return tile_function_for<V, FS, BlendPath::replace>();
-            break;
-        case BlendPath::additive:
-            if constexpr (paths.contains(BlendPath::additive)) return tile_function_for<V, FS, BlendPath::additive>();
-            break;
-        case BlendPath::premultiplied_over:
-            if constexpr (paths.contains(BlendPath::premultiplied_over))
-                return tile_function_for<V, FS, BlendPath::premultiplied_over>();
-            break;
-        case BlendPath::alpha_over:
-            if constexpr (paths.contains(BlendPath::alpha_over))
-                return tile_function_for<V, FS, BlendPath::alpha_over>();
-            break;
-        case BlendPath::general: break;
-    }
-    return tile_function_for<V, FS, BlendPath::general>();
 }
 
 }  // namespace rk

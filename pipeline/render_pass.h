@@ -28,6 +28,7 @@
 #include "pipeline/shader.h"
 #include "pipeline/stats.h"
 #include "pipeline/thread_pool.h"
+#include "pipeline/tile_function.h"
 #include "raster/framebuffer.h"
 
 #include <chrono>
@@ -105,22 +106,19 @@ void RenderPass::draw(std::span<const Vertex> vertices, std::span<const std::uin
     d->varying_count = varying_count<V>;
     d->fragment_shader = std::make_shared<const FS>(fs);
     stats_.samples = std::max(stats_.samples, std::uint32_t(fb_.samples));
-    // One fragment stage per blend path (and lane type), picked here once for the whole draw.
-    // A multisample framebuffer has its own fragment stage (pipeline/multisample_stage.h),
-    // compiled only for the shaders that declare it.
-    if (fb_.samples > 1) {
-        if constexpr (multisample_shader<FS>())
-            d->rasterize_tile = &rasterize_tile_samples<V, FS>;
-        else
+    // One fragment stage per blend path, lane type and sample count (pipeline/tile_function.h),
+    // picked here once for the whole draw. The multisample stage is compiled only for the
+    // shaders that declare it.
+    if constexpr (!multisample_shader<FS>())
+        if (fb_.samples > 1)
             throw std::logic_error("RenderPass::draw: a multisample framebuffer needs a fragment shader that declares "
                                    "`static constexpr bool multisample = true` (pipeline/shader.h)");
-    } else {
-        const BlendPath path = fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general;
-        d->rasterize_tile = tile_function<V, FS>(path);
-        if (!specialised_blend_paths<FS>().contains(path)) ++stats_.draws_general_blend;
-        if constexpr (std::is_same_v<FS, DepthOnly>)  // a light pass: whole 4×4 blocks in one register
+    const BlendPath path = fb_.color || fb_.color8 ? classify_blend(d->state.blend) : BlendPath::general;
+    d->rasterize_tile = tile_function<V, FS>(path, fb_.samples > 1);
+    if (!specialised_blend_paths<FS>().contains(path)) ++stats_.draws_general_blend;
+    if constexpr (std::is_same_v<FS, DepthOnly>)  // a light pass: whole 4×4 blocks in one register
+        if (fb_.samples == 1)
             if (const BinnedDraw::TileFunction f = depth_only_tile_function()) d->rasterize_tile = f;
-    }
     run_geometry_stage(vertices, indices, vs, d->state, draw_region(d->state, fb_.width(), fb_.height()), grid_,
                        !std::is_same_v<FS, DepthOnly>, pool_, scratch_, *d, stats_);
     stats_.geometry_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -230,4 +230,14 @@ struct DepthOnly {
     void operator()(const Lanes<V, L>&, LaneOut<L>&) const {}
 };
 
+// Whether shader FS may draw into multisample framebuffers (FS::multisample above). Only those
+// shaders get the multisample stage (pipeline/multisample_stage.h) compiled, for each of their
+// blend paths and both lane types.
+template <class FS>
+constexpr bool multisample_shader() {
+    if constexpr (requires { FS::multisample; })
+        return FS::multisample;
+    else
+        return false;
+}
 }  // namespace rk

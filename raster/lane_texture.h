@@ -16,6 +16,7 @@
 #pragma once
 
 #include "raster/lane_derivatives.h"
+#include "raster/lane_texels.h"
 #include "raster/lane_vector.h"
 #include "raster/pack.h"
 #include "raster/texture.h"
@@ -53,28 +54,6 @@ Sampler runtime_sampler(const FixedSampler<Min, Mag, WrapS, WrapT>& s) {
 namespace detail {
 
 #if RK_PACK_AVX2
-// wrap_texel for a fixed REPEAT or CLAMP_TO_EDGE, in int lanes. REPEAT of a power-of-two size is
-// i & (size − 1) (two's complement: i mod size, never negative); other sizes go lane by lane.
-template <Wrap W>
-[[gnu::always_inline]] inline PackInt wrap_lanes(PackInt i, int size) {
-    if constexpr (W == Wrap::clamp_to_edge) {
-        return min(max(i, PackInt(0)), PackInt(size - 1));
-    } else {
-        static_assert(W == Wrap::repeat);
-        if ((size & (size - 1)) == 0) return PackInt(_mm256_and_si256(i.v, _mm256_set1_epi32(size - 1)));
-        alignas(32) int t[pack_width];
-        for (int k = 0; k < pack_width; ++k) t[k] = wrap_texel(Wrap::repeat, i[k], size);
-        return PackInt(_mm256_load_si256(reinterpret_cast<const __m256i*>(t)));
-    }
-}
-
-// ⌊u⌋ as an int per lane, clamped to ±2^30 (texel_floor).
-[[gnu::always_inline]] inline PackInt floor_lanes(Pack u) {
-    constexpr float limit = 1073741824.0f;
-    const Pack f = floor(u);
-    return select(f >= Pack(limit), PackInt(1 << 30), select(f > Pack(-limit), to_int(f), PackInt(-(1 << 30))));
-}
-
 // One RGBA32F texel per lane: eight 16-byte loads, transposed to the four channels (the same
 // values as four gathers of the channels, with a quarter of the loads).
 [[gnu::always_inline]] inline PackVec4<Pack> gather_rgba(const float* base, PackInt texel) {
@@ -98,10 +77,10 @@ template <Wrap WrapS, Wrap WrapT>
 [[gnu::always_inline]] inline PackVec4<Pack> bilinear_lanes(const Image2D<glm::vec4>& level, Pack s, Pack t) {
     const Pack u = s * Pack(static_cast<float>(level.width)) - Pack(0.5f);
     const Pack v = t * Pack(static_cast<float>(level.height)) - Pack(0.5f);
-    const PackInt iu = floor_lanes(u), iv = floor_lanes(v);
+    const PackInt iu = texel_floor(u), iv = texel_floor(v);
     const Pack alpha = u - floor(u), beta = v - floor(v);
-    const PackInt i0 = wrap_lanes<WrapS>(iu, level.width), i1 = wrap_lanes<WrapS>(iu + PackInt(1), level.width);
-    const PackInt j0 = wrap_lanes<WrapT>(iv, level.height), j1 = wrap_lanes<WrapT>(iv + PackInt(1), level.height);
+    const PackInt i0 = wrap_texel<WrapS>(iu, level.width), i1 = wrap_texel<WrapS>(iu + PackInt(1), level.width);
+    const PackInt j0 = wrap_texel<WrapT>(iv, level.height), j1 = wrap_texel<WrapT>(iv + PackInt(1), level.height);
     const PackInt row0 = j0 * PackInt(level.width), row1 = j1 * PackInt(level.width);
     const float* base = &level.texels.data()->x;
     const Pack one(1.0f);
@@ -124,6 +103,13 @@ Vec4<L> texture_at_lambda(const Texture2D<Texel>& tex, const Sampler& s, const P
     return make_vec4_lanes<L>([&](int i) {
         return texture_at_lambda(tex, s, glm::vec2(lane(st.x, i), lane(st.y, i)), lane(lambda, i));
     });
+}
+// The same for a FixedSampler: its run-time state, lane by lane. The overload below, more
+// specialised, is the vectorised lookup for the states it serves; overload resolution picks it.
+template <class Texel, Filter Min, Filter Mag, Wrap WrapS, Wrap WrapT, class L>
+Vec4<L> texture_at_lambda(const Texture2D<Texel>& tex, const FixedSampler<Min, Mag, WrapS, WrapT>& s,
+                          const PackVec2<L>& st, L lambda) {
+    return texture_at_lambda(tex, s.runtime(), st, lambda);
 }
 
 #if RK_PACK_AVX2
@@ -178,12 +164,7 @@ Vec4<L> texture(const Texture2D<Texel>& tex, const S& s, const PackVec2<L>& st) 
         const glm::vec2 ddx(lane(dx.x, l), lane(dx.y, l)), ddy(lane(dy.x, l), lane(dy.y, l));
         return texture_lambda(rs, lod_from_derivatives(size, ddx, ddy));
     });
-    if constexpr (std::is_same_v<S, Sampler>)
-        return texture_at_lambda(tex, rs, st, lambda);
-    else if constexpr (requires { texture_at_lambda(tex, s, st, lambda); })
-        return texture_at_lambda(tex, s, st, lambda);
-    else
-        return texture_at_lambda(tex, rs, st, lambda);
+    return texture_at_lambda(tex, s, st, lambda);
 }
 
 // GLSL textureLod(sampler2D, st, lod) in a lane shader (lod equal across each quad).
@@ -191,10 +172,7 @@ template <class Texel, class S, class L>
 Vec4<L> texture_lod(const Texture2D<Texel>& tex, const S& s, const PackVec2<L>& st, L lod) {
     const Sampler& rs = runtime_sampler(s);
     const L lambda = per_quad<L>([&](int q) { return texture_lambda(rs, lane(lod, quad_lane<L>(q))); });
-    if constexpr (requires { texture_at_lambda(tex, s, st, lambda); } && !std::is_same_v<S, Sampler>)
-        return texture_at_lambda(tex, s, st, lambda);
-    else
-        return texture_at_lambda(tex, rs, st, lambda);
+    return texture_at_lambda(tex, s, st, lambda);
 }
 
 }  // namespace rk

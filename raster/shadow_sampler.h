@@ -20,6 +20,7 @@
 
 #include "raster/depth.h"
 #include "raster/image.h"
+#include "raster/lane_texels.h"
 #include "raster/pack.h"
 #include "raster/texture.h"
 
@@ -84,32 +85,6 @@ template <Filter F, Wrap WrapS, Wrap WrapT, CompareFunc Func>
 }
 
 namespace detail {
-
-// texel_floor per lane: ⌊u⌋, clamped to ±2^30 (NaN → −2^30).
-template <class L>
-    requires(!std::is_same_v<L, float>)
-inline LaneInt<L> texel_floor(L u) {
-    constexpr float limit = 1073741824.0f;
-    const L f = floor(u);
-    return select(f >= L(limit), LaneInt<L>(1 << 30), select(f > L(-limit), to_int(f), LaneInt<L>(-(1 << 30))));
-}
-
-// wrap_texel per lane; the clamps in int lanes, the modular wraps lane by lane.
-template <Wrap W, class I>
-inline I wrap_texel(I i, int size) {
-    if constexpr (W == Wrap::clamp_to_edge) {
-        return min(max(i, I(0)), I(size - 1));
-    } else if constexpr (W == Wrap::clamp_to_border) {
-        return min(max(i, I(-1)), I(size));
-    } else {
-        constexpr int n = sizeof(I) / sizeof(int);
-        alignas(32) int t[n];
-        for (int k = 0; k < n; ++k) t[k] = rk::wrap_texel(W, i[k], size);
-        I r;
-        std::memcpy(&r, t, sizeof r);
-        return r;
-    }
-}
 
 // fetch_texel per lane: the texel at (i, j), or the border depth outside the level.
 template <Wrap WrapS, Wrap WrapT, class L>

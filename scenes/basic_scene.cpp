@@ -1,6 +1,7 @@
 #include "scenes/basic_scene.h"
 
 #include "pipeline/render_pass.h"
+#include "scenes/sampled_attachment.h"
 #include "raster/framebuffer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -37,6 +38,7 @@ struct LitVertexShader {
 };
 
 struct ColorFragmentShader {
+    static constexpr bool multisample = true;  // --samples
     template <class L>
     void operator()(const Lanes<ColorVaryings, L>& in, LaneOut<L>& out) const {
         out.color0 = Vec4<L>(in.v.color, L(1.0f));
@@ -105,7 +107,9 @@ public:
         RenderedFrame f;
         f.color = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));
         f.depth = Image2D<float>(req.width, req.height, 1.0f);
-        RenderPass pass(Framebuffer{&f.color, &f.depth}, req.threads);
+        SampledAttachment<glm::vec4> color(f.color, req.samples, Resolve::average);
+        SampledAttachment<float> depth(f.depth, req.samples, Resolve::first_sample);
+        RenderPass pass(multisample_framebuffer(color.target(), depth.target(), req.samples), req.threads);
         pass.clear(glm::vec4(0.05f, 0.05f, 0.08f, 1.0f), 1.0f);
         RenderState state;
         state.depth.test = true;
@@ -116,6 +120,8 @@ public:
                   ColorFragmentShader{}, state);
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
+        color.resolve();
+        depth.resolve();
         return f;
     }
 

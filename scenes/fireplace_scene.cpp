@@ -8,6 +8,7 @@
 #include "raster/framebuffer.h"
 #include "scenes/meshes.h"
 #include "scenes/noise.h"
+#include "scenes/sampled_attachment.h"
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -73,6 +74,7 @@ enum class Surface : std::uint8_t { bark, ground };
 // ground also "emits" the background colour, so that away from the fires it has exactly the
 // clear colour and no horizon shows (the figure has none).
 struct FireLitShader {
+    static constexpr bool multisample = true;  // --samples
     std::array<FireLight, 3> lights;
     glm::vec3 ambient;
     glm::vec3 albedo;
@@ -237,6 +239,7 @@ glm::vec3 destination_color(glm::vec2 uv) {
 }
 
 struct DestinationShader {
+    static constexpr bool multisample = true;  // --samples
     void operator()(const PanelVaryings& in, const FragmentIn&, FragmentOut& out) const {
         out.color0 = glm::vec4(destination_color(in.uv), 1.0f);
     }
@@ -270,6 +273,7 @@ constexpr int sprite_variant = 1;
 //   premultiplied additive    (C·A, A)      the shader premultiplies
 //   premultiplied alpha       mix((S·A, A), (C·A, 0), heat)   smoke rim, additive core
 struct SpriteShader {
+    static constexpr bool multisample = true;  // --samples
     // Blending off for the source panel, then each panel's blend state (panel_blend).
     static constexpr BlendPaths blend_paths = {BlendPath::replace, BlendPath::alpha_over, BlendPath::additive,
                                                BlendPath::premultiplied_over};
@@ -422,7 +426,9 @@ private:
         RenderedFrame f;
         f.color = Image2D<glm::vec4>(req.width, req.height);
         f.depth = Image2D<float>(req.width, req.height);
-        RenderPass pass(Framebuffer{&f.color, &f.depth}, req.threads);
+        SampledAttachment<glm::vec4> color(f.color, req.samples, Resolve::average);
+        SampledAttachment<float> depth(f.depth, req.samples, Resolve::first_sample);
+        RenderPass pass(multisample_framebuffer(color.target(), depth.target(), req.samples), req.threads);
         pass.clear(background, 1.0f);
         draw_opaque(pass, vp, req.time);
         std::array<ParticleBuffers, 3> buffers;
@@ -430,6 +436,8 @@ private:
             draw_particles(pass, sorted[i], view, vp, particle_shader(piles[i].output), piles[i].blend, buffers[i]);
         pass.finish();
         f.passes.push_back({"colour", pass.stats()});
+        color.resolve();
+        depth.resolve();
         return f;
     }
 
@@ -451,16 +459,21 @@ private:
         RenderedFrame f;
         Image2D<glm::vec4> opaque(req.width, req.height);
         f.depth = Image2D<float>(req.width, req.height);
+        SampledAttachment<glm::vec4> opaque_color(opaque, req.samples, Resolve::average);
+        SampledAttachment<float> opaque_depth(f.depth, req.samples, Resolve::first_sample);
         {
-            RenderPass pass(Framebuffer{&opaque, &f.depth}, req.threads);
+            RenderPass pass(multisample_framebuffer(opaque_color.target(), opaque_depth.target(), req.samples),
+                            req.threads);
             pass.clear(background, 1.0f);
             draw_opaque(pass, vp, req.time);
             pass.finish();
             f.passes.push_back({"opaque", pass.stats()});
         }
         f.color = Image2D<glm::vec4>(req.width, req.height);
-        Image2D<float> depth = f.depth;  // tested, never written: a copy keeps f.depth the opaque one
-        RenderPass pass(Framebuffer{&f.color, &depth}, req.threads);
+        // Tested, never written: a copy (of every sample) keeps f.depth the opaque one.
+        Image2D<float> depth = *opaque_depth.target();
+        SampledAttachment<glm::vec4> color(f.color, req.samples, Resolve::average);
+        RenderPass pass(multisample_framebuffer(color.target(), &depth, req.samples), req.threads);
         pass.clear_color(glm::vec4(0.0f));
         std::array<ParticleBuffers, 3> buffers;
         for (int i = 0; i < 3; ++i)
@@ -468,6 +481,9 @@ private:
                            buffers[i]);
         pass.finish();
         f.passes.push_back({"particle layer", pass.stats()});
+        color.resolve();
+        opaque_color.resolve();
+        opaque_depth.resolve();
         add_channel_aovs(f, opaque, {"opaque.R", "opaque.G", "opaque.B"});
         return f;
     }
@@ -496,12 +512,14 @@ private:
         const auto render_panel = [&](const char* name, bool destination, bool source,
                                       const RenderState& sprite_state) {
             Image2D<glm::vec4> image(side, side, glm::vec4(0.0f));
-            RenderPass pass(Framebuffer{&image, nullptr}, req.threads);
+            SampledAttachment<glm::vec4> color(image, req.samples, Resolve::average);
+            RenderPass pass(multisample_framebuffer(color.target(), nullptr, req.samples), req.threads);
             pass.clear_color(glm::vec4(0.0f));
             if (destination) pass.draw(quad, no_indices, PanelVertexShader{}, DestinationShader{}, replace);
             if (source) pass.draw(quad, no_indices, PanelVertexShader{}, sprite, sprite_state);
             pass.finish();
             f.passes.push_back({name, pass.stats()});
+            color.resolve();
             return image;
         };
         const Image2D<glm::vec4> src = render_panel("panel source", false, true, replace);

@@ -166,6 +166,7 @@ using PuffSampler = TrilinearSampler<Wrap::clamp_to_edge, Wrap::clamp_to_edge>;
 // coarse derivatives of (s, t) (GL 4.5 §8.14.1), so a particle far away (few pixels) reads a
 // coarse mip level instead of aliasing. One λ per quad, as llvmpipe does.
 struct ParticleFragmentShader {
+    static constexpr bool multisample = true;  // --samples
     // Drawn with straight alpha, additive and premultiplied blending (ParticleOutput).
     static constexpr BlendPaths blend_paths = {BlendPath::alpha_over, BlendPath::additive,
                                                BlendPath::premultiplied_over};

@@ -467,6 +467,9 @@ public:
             throw std::invalid_argument("scene 'raster-stages' draws fixed diagrams: it takes no camera");
         if (req.width < 16 || req.height < 16)
             throw std::invalid_argument("scene 'raster-stages' needs at least 16x16 pixels");
+        if (req.samples > 1)
+            throw std::invalid_argument("scene 'raster-stages' draws the stages of single-sample rasterization "
+                                        "(pixel centres, quads, lanes): it takes no --samples");
         const std::vector<StageFrame>& frames = stage_frames();
         if (req.frame.empty()) return frames.front().render(req);
         std::string list;

@@ -29,6 +29,11 @@ struct FrameRequest {
     // Whether the caller reads RenderedFrame::aovs. When false a scene may leave them out (and
     // skip the draw buffers that only feed them); colour, depth and the passes stay the same.
     bool aovs = true;
+    // Samples per pixel of the camera pass (`--samples`): 1, or 2, 4 or 8 for a multisampled
+    // camera pass resolved into the frame (scenes/sampled_attachment.h). Every scene's figures
+    // are its 1-sample frames; a scene that cannot multisample a frame throws
+    // std::invalid_argument saying why.
+    int samples = 1;
 };
 
 // One pass's counters, for --stats.

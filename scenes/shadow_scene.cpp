@@ -4,6 +4,7 @@
 #include "pipeline/techniques/shadow_pass.h"
 #include "pipeline/techniques/texture_space.h"
 #include "pipeline/world_position_shader.h"
+#include "scenes/sampled_attachment.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -83,6 +84,7 @@ enum class View : std::uint8_t {
 inline glm::vec4 grey(float v) { return {v, v, v, 1.0f}; }
 
 struct ReceiverShader {
+    static constexpr bool multisample = true;  // --samples
     const ShadowMap* map;
     glm::mat4 world_to_shadow;
     ShadowSampler sampler;
@@ -158,6 +160,7 @@ struct WireVertexShader {
     void operator()(const WireVertex& in, VertexOut<Varyings>& out) const { out.position = in.clip; }
 };
 struct WhiteShader {
+    static constexpr bool multisample = true;  // --samples
     template <class L>
     void operator()(const Lanes<NoVaryings, L>&, LaneOut<L>& out) const {
         out.color0 = Vec4<L>(L(1.0f));
@@ -181,6 +184,7 @@ struct FaceVertexShader {
     }
 };
 struct FaceShader {
+    static constexpr bool multisample = true;  // --samples
     const ShadowMap* map;
     void operator()(const FaceVaryings& in, const FragmentIn&, FragmentOut& out) const {
         const glm::ivec2 ij =
@@ -422,8 +426,15 @@ public:
             aov_lit = Image2D<glm::vec4>(req.width, req.height, glm::vec4(0.0f));
         }
         {
-            Framebuffer fb{&f.color, &f.depth};
-            if (req.aovs) fb.extra_color = {&aov_light, &aov_lit, nullptr};
+            // With --samples N the camera pass is multisampled (the shadow map stays one depth per
+            // texel: the receivers read it, they do not draw into it).
+            SampledAttachment<glm::vec4> color(f.color, req.samples, Resolve::average);
+            SampledAttachment<float> depth(f.depth, req.samples, Resolve::first_sample);
+            SampledAttachment<glm::vec4> light(aov_light, req.aovs ? req.samples : 1, Resolve::first_sample);
+            SampledAttachment<glm::vec4> lit(aov_lit, req.aovs ? req.samples : 1, Resolve::average);
+            Framebuffer fb{color.target(), depth.target()};
+            if (req.aovs) fb.extra_color = {light.target(), lit.target(), nullptr};
+            fb.samples = req.samples;
             RenderPass pass(fb, req.threads);
             pass.clear(glm::vec4(0, 0, 0, 1), 1.0f);
             const int panels = static_cast<int>(spec.pcf_panels.size());
@@ -438,6 +449,10 @@ public:
             }
             pass.finish();
             f.passes.push_back({"camera", pass.stats()});
+            color.resolve();
+            depth.resolve();
+            light.resolve();
+            lit.resolve();
         }
 
         // Panel captions (drawn by `rasterkit figures`), in the panels' order: top left first.

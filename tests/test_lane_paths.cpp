@@ -1,8 +1,8 @@
-// The wide lane path (eight fragments per Pack) against its reference instantiation (one
-// fragment per call): every built-in scene's every named frame, the loaded models and the
-// benchmark workloads rendered both ways (set_reference_lanes), every channel compared bit for
-// bit. Sizes that are not multiples of 4 put blocks on the framebuffer's edge, which the wide
-// path hands to the reference one.
+// The wide lane path (eight fragments per Pack) against its reference instantiation (one 2×2
+// quad per call): every built-in scene's every named frame, the loaded models, the benchmark
+// workloads and multisample draws rendered both ways (set_reference_lanes), every channel
+// compared bit for bit. Sizes that are not multiples of 4 put blocks on the framebuffer's edge,
+// which the wide path hands to the reference one.
 #include "pipeline/reference_lanes.h"
 #include "tools/bench/particle_workload.h"
 #include "tools/bench/procedural_textures.h"
@@ -12,11 +12,14 @@
 #include "scenes/model/model.h"
 #include "scenes/model/model_scene.h"
 #include "scenes/scene.h"
+#include "raster/multisample_resolve.h"
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <string>
 
 using namespace rk;
@@ -110,11 +113,6 @@ TEST_CASE("loaded models: wide lanes equal the reference bit for bit") {
 }
 
 namespace {
-
-// W1's shader compiled without its blend state's path: its draws take the general blend unit.
-struct GeneralBlendConstantColorFS : ConstantColorFS {
-    static constexpr BlendPaths blend_paths = {BlendPath::replace};
-};
 
 // The benchmark's W1: 16 premultiplied quads, at any size, into RGBA32F or RGBA8.
 template <class Texel, class FS = ConstantColorFS>
@@ -265,4 +263,138 @@ TEST_CASE("benchmark W6 (shadow pass, textured PCF camera pass into RGBA8): wide
         CHECK(same_bits(*std::get<1>(reference), *std::get<1>(wide)));
         CHECK(same_bits(*std::get<2>(reference), *std::get<2>(wide)));
     }
+}
+
+namespace {
+
+// Colour triangles for a multisample framebuffer: premultiplied colour with alpha from the red
+// varying, the premultiplied-over path declared (or not: the general blend unit).
+template <BlendPaths Paths>
+struct MultisampleColorFS {
+    static constexpr bool multisample = true;
+    static constexpr BlendPaths blend_paths = Paths;
+    template <class L>
+    void operator()(const Lanes<ColorVaryings, L>& in, LaneOut<L>& out) const {
+        const L a = in.v.color.x;
+        out.color0 = Vec4<L>(in.v.color * a, a);
+    }
+};
+// The same, discarding where green < 0.3: the depth test runs after the shader (per sample).
+template <BlendPaths Paths>
+struct MultisampleDiscardFS : MultisampleColorFS<Paths> {
+    static constexpr bool may_discard = true;
+    template <class L>
+    void operator()(const Lanes<ColorVaryings, L>& in, LaneOut<L>& out) const {
+        MultisampleColorFS<Paths>::operator()(in, out);
+        out.discard(in.v.color.y < L(0.3f));
+    }
+};
+inline constexpr BlendPaths over_path{BlendPath::replace, BlendPath::premultiplied_over};
+inline constexpr BlendPaths no_over_path{BlendPath::replace};
+
+// 300 random triangles of 2 to 60 pixels across, at random depths, with random colours.
+std::vector<ColorVertex> multisample_triangles() {
+    std::uint32_t s = 7;
+    const auto next = [&s] {
+        s = s * 1664525u + 1013904223u;
+        return static_cast<float>(s >> 8) * (1.0f / 16777216.0f);
+    };
+    std::vector<ColorVertex> v;
+    for (int t = 0; t < 300; ++t) {
+        const float cx = next() * 2.2f - 1.1f, cy = next() * 2.2f - 1.1f, z = next() * 2.0f - 1.0f;
+        const float r = 0.02f + 0.45f * next() * next();
+        for (int k = 0; k < 3; ++k) {
+            const float a = next() * 6.2831853f;
+            v.push_back({{cx + r * std::cos(a), cy + r * std::sin(a), z + 0.2f * next()}, {next(), next(), next()}});
+        }
+    }
+    return v;
+}
+
+struct MultisampleFrame {
+    std::unique_ptr<Image2D<glm::vec4>> color;
+    std::unique_ptr<Image2D<Rgba8>> color8;
+    std::unique_ptr<Image2D<float>> depth;
+    PassStats stats;
+};
+
+// The triangles into a `samples`× framebuffer (RGBA32F or RGBA8) with depth LESS, blending
+// premultiplied over; alpha to coverage (and to one) when `a2c`.
+template <class FS>
+MultisampleFrame render_multisample(int w, int h, int samples, bool rgba8, bool a2c, int threads) {
+    const std::vector<ColorVertex> triangles = multisample_triangles();
+    MultisampleFrame f;
+    f.depth = std::make_unique<Image2D<float>>(multisample_image(w, h, samples, 1.0f));
+    Framebuffer fb;
+    if (rgba8) {
+        f.color8 = std::make_unique<Image2D<Rgba8>>(multisample_image(w, h, samples, Rgba8{20, 40, 60, 255}));
+        fb.color8 = f.color8.get();
+    } else {
+        f.color = std::make_unique<Image2D<glm::vec4>>(multisample_image(w, h, samples, glm::vec4(0.1f, 0.2f, 0.3f, 1.0f)));
+        fb.color = f.color.get();
+    }
+    fb.depth = f.depth.get();
+    fb.samples = samples;
+    RenderPass pass(fb, threads);
+    RenderState state = depth_less();
+    state.blend.enabled = true;
+    state.blend.src_factor_rgb = state.blend.src_factor_alpha = BlendFactor::one;
+    state.blend.dst_factor_rgb = state.blend.dst_factor_alpha = BlendFactor::one_minus_src_alpha;
+    state.sample_alpha_to_coverage = state.sample_alpha_to_one = a2c;
+    pass.draw(std::span<const ColorVertex>(triangles), {}, MvpColorVS{}, FS{}, state);
+    pass.finish();
+    f.stats = pass.stats();
+    return f;
+}
+
+void check_multisample_equal(const MultisampleFrame& a, const MultisampleFrame& b) {
+    if (a.color) CHECK(same_bits(*a.color, *b.color));
+    if (a.color8) CHECK(same_bits(*a.color8, *b.color8));
+    CHECK(same_bits(*a.depth, *b.depth));
+    CHECK(a.stats.fragments_shaded == b.stats.fragments_shaded);
+    CHECK(a.stats.fragments_written == b.stats.fragments_written);
+    CHECK(a.stats.fragments_depth_rejected == b.stats.fragments_depth_rejected);
+}
+
+template <class Fast, class General>
+void check_multisample_paths(int samples, bool rgba8, bool a2c, int threads) {
+    for (const auto& size : {std::pair{130, 98}, std::pair{256, 192}}) {
+        const int w = size.first, h = size.second;
+        INFO(w << "x" << h << " samples " << samples << (rgba8 ? " RGBA8" : " RGBA32F") << (a2c ? " a2c" : "")
+               << " threads " << threads);
+        const auto [ref, wide] = both_ways([&] { return render_multisample<Fast>(w, h, samples, rgba8, a2c, threads); });
+        check_multisample_equal(ref, wide);
+        CHECK(wide.stats.draws_general_blend == 0);
+        CHECK(wide.stats.fragments_written > 0);
+        // The general blend unit, both lane types: the same bits.
+        const auto [ref_general, wide_general] =
+            both_ways([&] { return render_multisample<General>(w, h, samples, rgba8, a2c, threads); });
+        check_multisample_equal(ref_general, wide_general);
+        check_multisample_equal(wide, wide_general);
+        CHECK(wide_general.stats.draws_general_blend == 1);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("multisample: wide lanes equal the reference, through the blend paths and the general blend") {
+    for (const int threads : {1, 2})
+        for (const int samples : {2, 4, 8})
+            for (const bool rgba8 : {false, true}) {
+                check_multisample_paths<MultisampleColorFS<over_path>, MultisampleColorFS<no_over_path>>(
+                    samples, rgba8, false, threads);
+                check_multisample_paths<MultisampleDiscardFS<over_path>, MultisampleDiscardFS<no_over_path>>(
+                    samples, rgba8, samples == 4, threads);
+            }
+}
+
+TEST_CASE("multisample: the switch selects different instantiations of the multisample stage") {
+    using FS = MultisampleColorFS<over_path>;
+    const auto pick = [](bool reference, bool multisample) {
+        const ReferenceLanes lanes(reference);
+        return tile_function<ColorVaryings, FS>(BlendPath::premultiplied_over, multisample);
+    };
+    CHECK((pick(true, true) != pick(false, true)));
+    CHECK((pick(false, true) != pick(false, false)));
+    CHECK((pick(false, true) != tile_function<ColorVaryings, FS>(BlendPath::general, true)));
 }

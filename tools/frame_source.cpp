@@ -133,6 +133,7 @@ FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& ao
     request.height = height;
     request.threads = a.threads;
     request.aovs = !aovs.empty();  // without --aov no file holds one (an EXR holds colour and Z)
+    request.samples = a.samples.value_or(1);
     return source;
 }
 

@@ -77,9 +77,6 @@ void check_flag_combinations(const RenderArgs& a, bool is_model) {
     }
     if (a.samples && !samples_supported(*a.samples))
         throw UsageError("--samples " + std::to_string(*a.samples) + ": expected 1, 2, 4 or 8 samples per pixel");
-    if (!is_model && a.samples && *a.samples != 1)
-        throw UsageError("--samples " + std::to_string(*a.samples) +
-                         " applies to --model (built-in scenes render one sample per pixel, as their figures)");
     if (a.alpha_to_coverage && !is_model)
         throw UsageError("--alpha-to-coverage applies to --model (its MASK materials)");
     if (a.alpha_to_coverage && a.samples.value_or(default_model_samples) == 1)
@@ -207,8 +204,9 @@ void check_memory(const RenderArgs& a, bool is_model, const std::vector<std::str
     const bool exr = std::any_of(a.outputs.begin(), a.outputs.end(),
                                  [](const std::string& p) { return has_extension(p, ".exr"); });
     // Multisampling adds the pass's images of `samples` values per pixel: colour, depth and
-    // the three RGBA32F draw buffers of the model's AOVs (16 + 4 + 48 B per sample).
-    const int samples = is_model ? a.samples.value_or(default_model_samples) : 1;
+    // the three RGBA32F draw buffers of the model's AOVs (16 + 4 + 48 B per sample; a scene's
+    // camera pass has at most as many).
+    const int samples = a.samples.value_or(is_model ? default_model_samples : 1);
     const std::uint64_t ms_bytes =
         samples > 1 ? std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(samples) *
                           (20u + (aov_channels > 0 ? 48u : 0u))
@@ -323,8 +321,8 @@ CLI::App* add_render_command(CLI::App& app, RenderArgs& a) {
     cmd->add_flag("--stats", a.stats, "print each pass's triangle and fragment counts and times to stderr")
         ->group("Other");
     cmd->add_option("--samples", a.samples,
-                    "multisample anti-aliasing: 1, 2, 4 or 8 samples per pixel (default 4 for --model; built-in "
-                    "scenes render 1)")
+                    "multisample anti-aliasing of the camera pass: 1, 2, 4 or 8 samples per pixel (default 4 for "
+                    "--model, 1 for a built-in scene: its figures)")
         ->type_name("N")
         ->group("Output");
     cmd->add_flag("--alpha-to-coverage", a.alpha_to_coverage,

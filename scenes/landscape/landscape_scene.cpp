@@ -12,6 +12,7 @@
 #include "scenes/landscape/terrain_patches.h"
 #include "scenes/landscape/terrain_textures.h"
 #include "scenes/particles.h"
+#include "scenes/sampled_attachment.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -159,6 +160,7 @@ struct HeightShader {
 };
 
 struct BlackShader {
+    static constexpr bool multisample = true;  // --samples
     template <class L>
     void operator()(const Lanes<TerrainVaryings, L>&, LaneOut<L>& out) const {
         out.color0 = Vec4<L>(L(0.0f), L(0.0f), L(0.0f), L(1.0f));
@@ -216,6 +218,10 @@ public:
 
     RenderedFrame render(const FrameRequest& req) const override {
         const FrameSpec& spec = find_frame(req.frame);
+        if (req.samples > 1 && (spec.kind == FrameKind::reflection_map || spec.kind == FrameKind::reflection_depth))
+            throw std::invalid_argument(std::string("landscape frame '") + spec.name +
+                                        "' is the reflection pass, which renders one sample per pixel (the water "
+                                        "reads it as a texture): --samples applies to the camera's view");
         const Camera cam = request_camera(req);
         const ReflectionMatrices m = reflection_matrices(cam, aspect(req), setup_.water_height);
         // One render at a time: the passes and targets are the scene's, kept between frames.
@@ -260,7 +266,7 @@ public:
         const ViewSetup camera_view = direct_view(m, cam);
         PassStats camera_stats;
         {
-            Framebuffer fb{&t.color, &t.depth};
+            Framebuffer fb = t.camera_framebuffer();
             if (aovs) fb.extra_color[0] = &t.path;
             RenderPass& pass = t.pass(t.terrain_pass[aovs], fb);
             pass.clear(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 1.0f);
@@ -273,9 +279,9 @@ public:
             pass.finish();
             camera_stats += pass.stats();
         }
-        if (aovs) add_rgb(f, "terrain", t.color);
+        if (aovs) add_rgb(f, "terrain", resolved(t.color, t.samples, Resolve::average));
         if (spec.water) {
-            Framebuffer fb{&t.color, &t.depth};
+            Framebuffer fb = t.camera_framebuffer();
             if (aovs) {
                 fb.extra_color[0] = &t.water_add;
                 fb.extra_color[1] = &t.water_mul;
@@ -286,7 +292,7 @@ public:
             camera_stats += pass.stats();
         }
         if (spec.kind == FrameKind::composite) {
-            RenderPass& pass = t.pass(t.overlay_pass, Framebuffer{&t.color, &t.depth});
+            RenderPass& pass = t.pass(t.overlay_pass, t.camera_framebuffer());
             draw_rocket(pass, camera_view);
             draw_sky(pass, camera_view);
             if (spec.trail) draw_trail(pass, camera_view, req.time, glm::vec2(req.width, req.height), t);
@@ -294,14 +300,18 @@ public:
             camera_stats += pass.stats();
         }
         f.passes.push_back({"camera", camera_stats});
-        f.color = t.color;
-        f.depth = t.depth;
+        // The view's samples resolved: colour averaged, depth and the data channels sample 0.
+        f.color = resolved(t.color, t.samples, Resolve::average);
+        f.depth = resolved(t.depth, t.samples, Resolve::first_sample);
 
         if (aovs) {
             add_rgb(f, "reflection", reflection);
-            add_channel_aovs(f, t.path, {"path.eye", "path.sun", "path.length"});
-            add_channel_aovs(f, t.water_add, {"water.add.R", "water.add.G", "water.add.B", "water.fresnel"});
-            add_channel_aovs(f, t.water_mul, {"water.mul.R", "water.mul.G", "water.mul.B"});
+            add_channel_aovs(f, resolved(t.path, t.samples, Resolve::first_sample),
+                             {"path.eye", "path.sun", "path.length"});
+            add_channel_aovs(f, resolved(t.water_add, t.samples, Resolve::first_sample),
+                             {"water.add.R", "water.add.G", "water.add.B", "water.fresnel"});
+            add_channel_aovs(f, resolved(t.water_mul, t.samples, Resolve::first_sample),
+                             {"water.mul.R", "water.mul.G", "water.mul.B"});
         }
         return f;
     }
@@ -608,9 +618,9 @@ private:
     // when it had the same (LandscapeTargets). Called with targets_mutex_ held.
     LandscapeTargets& targets(const FrameRequest& req) const {
         const int shadow = shadow_map_size(req);
-        if (!targets_ || !targets_->fits(req.width, req.height, req.threads, shadow)) {
+        if (!targets_ || !targets_->fits(req.width, req.height, req.threads, shadow, req.samples)) {
             targets_.reset();  // the old ones' memory first
-            targets_ = std::make_unique<LandscapeTargets>(req.width, req.height, req.threads, shadow);
+            targets_ = std::make_unique<LandscapeTargets>(req.width, req.height, req.threads, shadow, req.samples);
         }
         return *targets_;
     }

@@ -107,6 +107,7 @@ using TerrainShadowSampler =
 template <bool Discard>
 struct TerrainShader {
     static constexpr bool may_discard = Discard;
+    static constexpr bool multisample = !Discard;  // the camera pass, --samples
     const TerrainTextures* textures;
     TerrainSampler sampler;
     const ShadowMap* shadow;
@@ -220,6 +221,7 @@ struct SkyColors {
 // x, y and w rows, so it would give the same ray, but its skewed far plane can put z = 1 behind
 // the eye; the standard one is safe).
 struct SkyShader {
+    static constexpr bool multisample = true;  // --samples
     glm::mat4 inverse_view_projection;
     glm::vec3 eye;
     glm::vec3 toward_sun;
@@ -269,6 +271,7 @@ using WaterVertexShader = WorldPositionVertexShader;
 using ReflectionSampler = BilinearSampler<Wrap::clamp_to_edge, Wrap::clamp_to_edge>;
 
 struct WaterShader {
+    static constexpr bool multisample = true;  // --samples
     const Image2D<glm::vec4>* reflection;  // the reflection map (float RGBA)
     ReflectionSampler sampler;
     const TerrainTextures* textures;       // the wave normal map
@@ -332,6 +335,7 @@ template <class Inner>
 struct PlaneDiscard {
     static constexpr bool may_discard = true;
     static constexpr BlendPaths blend_paths = specialised_blend_paths<Inner>();  // the wrapped shader's
+    static constexpr bool multisample = multisample_shader<Inner>();
     Inner inner;
     glm::mat4 inverse_view_projection;
     glm::vec2 viewport_size;
@@ -377,6 +381,7 @@ struct LitVertexShader {
 };
 // A diffuse body lit by the sun and the sky (no shadow lookup: the rocket is high in the air).
 struct LitShader {
+    static constexpr bool multisample = true;  // --samples
     glm::vec3 albedo;
     SunLight sun;
     glm::vec3 emission{0.0f};

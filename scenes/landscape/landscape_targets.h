@@ -11,6 +11,7 @@
 
 #include "pipeline/render_pass.h"
 #include "pipeline/techniques/shadow_pass.h"
+#include "raster/multisample_resolve.h"
 #include "scenes/landscape/terrain_patches.h"
 #include "scenes/particles.h"
 
@@ -29,20 +30,29 @@ struct CasterVertex {
 struct LandscapeTargets {
     // What the targets were made for: a request with another size or thread count gets new ones.
     int width = 0, height = 0, threads = 0, shadow_size = 0;
+    int samples = 1;  // of the camera's view (FrameRequest::samples); the other passes have one
 
-    LandscapeTargets(int w, int h, int thread_count, int shadow_map_size)
+    LandscapeTargets(int w, int h, int thread_count, int shadow_map_size, int sample_count)
         : width(w),
           height(h),
           threads(thread_count),
           shadow_size(shadow_map_size),
+          samples(sample_count),
           reflection(w, h),
           reflection_depth(w, h),
-          color(w, h),
-          depth(w, h) {
+          color(multisample_image(w, h, sample_count, glm::vec4(0.0f))),
+          depth(multisample_image(w, h, sample_count, 0.0f)) {
         shadow.depth = Image2D<float>(shadow_map_size, shadow_map_size, 1.0f);
     }
-    bool fits(int w, int h, int thread_count, int shadow_map_size) const {
-        return w == width && h == height && thread_count == threads && shadow_map_size == shadow_size;
+    bool fits(int w, int h, int thread_count, int shadow_map_size, int sample_count) const {
+        return w == width && h == height && thread_count == threads && shadow_map_size == shadow_size &&
+               sample_count == samples;
+    }
+    // A framebuffer of the camera's view over colour and depth.
+    Framebuffer camera_framebuffer() {
+        Framebuffer fb{&color, &depth};
+        fb.samples = samples;
+        return fb;
     }
 
     // Pass 1: the sun's shadow map (its light matrices are set each frame).
@@ -57,7 +67,8 @@ struct LandscapeTargets {
     std::unique_ptr<RenderPass> reflection_pass;
     TerrainMesh reflection_mesh;
 
-    // Passes 3–5: the camera's view and the extra draw buffers of its EXR channels.
+    // Passes 3–5: the camera's view and the extra draw buffers of its EXR channels, `samples`
+    // values per pixel (raster/framebuffer.h), resolved into the frame by the scene.
     Image2D<glm::vec4> color;
     Image2D<float> depth;
     Image2D<glm::vec4> path, water_add, water_mul;  // made by the first frame that asks for AOVs
@@ -73,9 +84,9 @@ struct LandscapeTargets {
     // (at 1920×1080 they are 100 MB).
     void make_aov_buffers() {
         if (!path.empty()) return;
-        path = Image2D<glm::vec4>(width, height);
-        water_add = Image2D<glm::vec4>(width, height);
-        water_mul = Image2D<glm::vec4>(width, height);
+        path = multisample_image(width, height, samples, glm::vec4(0.0f));
+        water_add = multisample_image(width, height, samples, glm::vec4(0.0f));
+        water_mul = multisample_image(width, height, samples, glm::vec4(0.0f));
     }
 
     // The pass over `fb` in `slot`, made on first use.

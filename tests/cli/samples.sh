@@ -1,5 +1,6 @@
-# --samples: multisample anti-aliasing of model renders (default 4), one sample per pixel for the
-# built-in scenes; bad counts are a one-line usage error (exit 2). Pixels are read with oiiotool.
+# --samples: multisample anti-aliasing of model renders (default 4) and of the built-in scenes'
+# camera passes (default 1: their figures); bad counts and frames that are single-sample passes
+# are a one-line usage error (exit 2). Pixels are read with oiiotool.
 source "$(dirname "$0")/common.bash"
 
 M=$MODELS/spheres.glb
@@ -28,12 +29,35 @@ check "8 samples have partly covered pixels" test "$(edge_alphas "$S/s8.exr")" -
 check "the default is 4 samples" sh -c "oiiotool --diff '$S/default.exr' '$S/s4.exr' | grep -q PASS"
 check "4 samples differ from 1" files_differ "$S/s1.png" "$S/s4.png"
 
-# Built-in scenes stay single-sampled: --samples 1 is the default frame, more is refused.
+# Built-in scenes: --samples 1 is the default frame.
 run render --scene basic --size 32x32 --out "$S/basic.png"
 expect_status 0 "built-in scene"
 run render --scene basic --size 32x32 --samples 1 --out "$S/basic1.png"
 expect_status 0 "built-in scene, --samples 1"
 check "built-in scene: --samples 1 is the default" cmp -s "$S/basic.png" "$S/basic1.png"
+
+# Multisampled camera passes: the frame renders, its edges change (anti-aliased), and pixels
+# whose samples are all covered by one surface keep the 1-sample colour, the shader running
+# once per pixel at its centre: the fireplace's blend panels are whole squares (no edge inside),
+# so their 4-sample frame is the 1-sample frame.
+for scene in landscape shadow fireplace basic; do
+  run render --scene "$scene" --size 96x64 --out "$S/$scene-1.png"
+  expect_status 0 "$scene, 1 sample"
+  run render --scene "$scene" --size 96x64 --samples 4 --out "$S/$scene-4.png" --out "$S/$scene-4.exr"
+  expect_status 0 "$scene, --samples 4"
+  expect_file "$S/$scene-4.png" "$scene --samples 4 PNG"
+  check "$scene: 4 samples anti-alias edges (differ from 1)" files_differ "$S/$scene-1.png" "$S/$scene-4.png"
+done
+run render --scene fireplace --frame panels-alpha --size 192x64 --out "$S/panels-1.exr"
+expect_status 0 "fireplace panels, 1 sample"
+run render --scene fireplace --frame panels-alpha --size 192x64 --samples 4 --out "$S/panels-4.exr"
+expect_status 0 "fireplace panels, 4 samples"
+check "fireplace panels (no edges inside): 4 samples give the 1-sample frame" \
+  sh -c "oiiotool --diff '$S/panels-1.exr' '$S/panels-4.exr' | grep -q PASS"
+expect_error 2 "reflection pass, which renders one sample per pixel" "--samples 4 on a reflection-map frame" \
+  render --scene landscape --frame reflection-oblique --samples 4 --out "$O"
+expect_error 2 "single-sample rasterization" "--samples 4 on raster-stages" \
+  render --scene raster-stages --samples 4 --out "$O"
 
 expect_error 2 "expected 1, 2, 4 or 8" "--samples 3" render --model "$M" --samples 3 --out "$O"
 expect_error 2 "expected 1, 2, 4 or 8" "--samples 0" render --model "$M" --samples 0 --out "$O"
@@ -43,7 +67,6 @@ expect_error 2 "needs --samples 2, 4 or 8" "--alpha-to-coverage at one sample" \
   render --model "$M" --samples 1 --alpha-to-coverage --out "$O"
 expect_error 2 "applies to --model" "--alpha-to-coverage on a built-in scene" \
   render --scene basic --alpha-to-coverage --out "$O"
-expect_error 2 "applies to --model" "--samples 4 on a built-in scene" render --samples 4 --out "$O"
 
 run render --help
 expect_stdout_has "--samples" "--help lists --samples"

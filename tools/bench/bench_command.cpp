@@ -77,8 +77,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchArgs& a) {
         "bench", "time the benchmark workloads W0-W6, MSAA, the scenes' final frames and a model's, and verify them");
     cmd->add_option("--threads", a.threads, "worker threads (default 0 = one per core)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--only", a.only,
-                    "comma-separated groups: W0,W1,W1_8,W2,W3,W4,W5,W6,MSAA,CPU, scenes (all built-in scenes) or\n"
-                    "one scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
+                    "comma-separated groups: W0,W1,W1_8,W1_general,W2,W3,W4,W5,W6,MSAA,CPU, scenes (all\n"
+                    "built-in scenes) or one scene by name (basic, fireplace, shadow, landscape, raster-stages), model (default all)");
     cmd->add_option("--frames", a.frames, "timed frames per measurement (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--warmup", a.warmup, "untimed frames first (default 3)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--model", a.model,

@@ -23,6 +23,11 @@ struct ConstantColorFS {
         out.color0 = Vec4<L>(color);
     }
 };
+// W1's shader compiled without a path for W1's blend state: its draws take the general blend
+// unit (the bench's W1_general: what a blend state without a specialised path costs).
+struct GeneralBlendConstantColorFS : ConstantColorFS {
+    static constexpr BlendPaths blend_paths = {BlendPath::replace};
+};
 
 // ---- W2 and W3: identity-MVP colour triangles.
 template <class L>

@@ -49,7 +49,7 @@ std::vector<Measurement> make_w0(int threads) {
 // ---- W1: 16 full-screen premultiplied quads, dst = src + dst·(1 − src.a).
 
 
-template <class Texel>
+template <class Texel, class FS = ConstantColorFS>
 std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_mean) {
     auto image = std::make_shared<Image2D<Texel>>(W, H);
     Framebuffer fb;
@@ -65,7 +65,7 @@ std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_me
     m.frame = [pass, quad, state] {
         pass->clear_color(glm::vec4(0.0f));
         for (int i = 0; i < 16; ++i)
-            pass->draw(std::span<const glm::vec2>(*quad), {}, FullScreenVS{}, ConstantColorFS{w1_color(i)}, state);
+            pass->draw(std::span<const glm::vec2>(*quad), {}, FullScreenVS{}, FS{w1_color(i)}, state);
         pass->finish();
     };
     m.work1 = 16.0 * pixels / 1e6;
@@ -74,6 +74,8 @@ std::vector<Measurement> make_w1(int threads, const char* id, glm::dvec4 want_me
         const PassStats s = frame_stats(*pass, f);
         return first_failure(
             {check_count("fragments", s.fragments_shaded, 16ull * W * H),
+             check_count("draws through the general blend", s.draws_general_blend,
+                         std::is_same_v<FS, ConstantColorFS> ? 0u : 16u),
              check_mean("colour", mean_of(*image), want_mean, std::is_same_v<Texel, Rgba8> ? unorm8_step : 0.0)});
     };
     return {m};
@@ -173,6 +175,11 @@ std::vector<WorkloadGroup> bench_workloads() {
         {"W1_8",
          [](int t) {
              return make_w1<Rgba8>(t, "W1_fill_blend_rgba8", {0.61961, 0.44706, 0.28235, 1.00000});
+         }},
+        {"W1_general",
+         [](int t) {
+             return make_w1<glm::vec4, GeneralBlendConstantColorFS>(t, "W1_general_blend_rgba32f",
+                                                                    {0.62120, 0.44546, 0.28124, 0.99999});
          }},
         {"W2",
          [](int t) {
