@@ -14,7 +14,7 @@
 // ways); `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes
 // draws recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
 // shading them in any order, or together, leaves the same framebuffer. The multisample stage
-// (pipeline/multisample_stage.h) shades through the same lane form.
+// (pipeline/multisample_stage.h) is this body with per-sample coverage and depth (SampleLanes).
 #pragma once
 
 #include "pipeline/binned_draw.h"
@@ -70,15 +70,6 @@ FragmentContext make_context(const Framebuffer& fb, const RenderState& st) {
                            fb.height()};
 }
 
-// One 2×2 quad of a 4×4 block: its lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1).
-struct QuadLanes {
-    int qx, qy;
-    unsigned live;       // bit i: lane i is covered (and, after early depth, passed)
-    float dx[4], dy[4];  // pixel centres relative to the triangle's reference point
-    float z[4];          // window depth, clamped to the depth range
-    float* depth[4];     // the lanes' depth-buffer texels, or null without a depth test
-};
-
 static_assert(std::tuple_size_v<decltype(BlendState::extra_write_mask)> == Framebuffer::max_extra_color,
               "one write mask per extra draw buffer");
 
@@ -99,27 +90,6 @@ template <BlendPath P>
             glm::vec4& dst = image->at(px, py);
             dst = apply_write_mask(b.extra_write_mask[static_cast<std::size_t>(i)], out.extra_color[i], dst);
         }
-}
-
-// Stage: the late part of a fragment's life — discard, late depth test (if the shader may
-// discard or writes depth), then the colour output. `depth` points into the depth buffer, or
-// is null without a depth test.
-template <class FS, BlendPath P>
-[[gnu::always_inline]] inline void output_fragment(const FragmentContext& c, int px, int py, float z, float* depth,
-                                                   const FragmentOut& out, PassStats& stats) {
-    constexpr bool late_depth = may_discard<FS>() || writes_depth<FS>();
-    if constexpr (may_discard<FS>())
-        if (out.discarded) return;
-    if constexpr (late_depth) {
-        if constexpr (writes_depth<FS>()) z = std::clamp(out.depth, c.zmin, c.zmax);
-        if (c.depth_test && !depth_test_and_write(c.state.depth.func, c.depth_write, z, *depth)) {
-            ++stats.fragments_depth_rejected;
-            return;
-        }
-    }
-    if (!c.write_color) return;
-    write_color<P>(c, px, py, out);
-    ++stats.fragments_written;
 }
 
 // ---- The lane path ------------------------------------------------------------------------------

@@ -98,6 +98,23 @@ TEST_CASE("every built-in scene's frames: wide lanes equal the reference bit for
     }
 }
 
+TEST_CASE("built-in scenes at 4 samples per pixel (--samples 4): wide lanes equal the reference") {
+    for (const char* name : {"basic", "fireplace", "shadow", "landscape"}) {
+        const std::unique_ptr<Scene> scene = find_scene(name);
+        REQUIRE(scene);
+        for (const int threads : {1, 2}) {
+            INFO(name << " threads " << threads);
+            FrameRequest request;
+            request.width = 130, request.height = 98;
+            request.threads = threads;
+            request.samples = 4;
+            const auto [reference, wide] = both_ways([&] { return scene->render(request); });
+            check_frames_equal(reference, wide);
+            CHECK(wide.total().samples == 4);
+        }
+    }
+}
+
 TEST_CASE("loaded models: wide lanes equal the reference bit for bit") {
     for (const char* file : {"hierarchy.gltf", "primitives.gltf", "textured.glb", "panel.obj"}) {
         INFO(file);
