@@ -14,7 +14,7 @@
 // ways); `RASTERKIT_REFERENCE_LANES=1` in the environment, or set_reference_lanes(true), makes
 // draws recorded afterwards take the reference. Fragments of one triangle never share a pixel, so
 // shading them in any order, or together, leaves the same framebuffer. The multisample stage
-// (pipeline/multisample_stage.h) shades through the same lane form.
+// (pipeline/multisample_stage.h) is this body with per-sample coverage and depth (SampleLanes).
 #pragma once
 
 #include "pipeline/binned_draw.h"
@@ -72,15 +72,6 @@ FragmentContext make_context(const Framebuffer& fb, const RenderState& st) {
                            fb.height()};
 }
 
-// One 2×2 quad of a 4×4 block: its lanes (x, y), (x+1, y), (x, y+1), (x+1, y+1).
-struct QuadLanes {
-    int qx, qy;
-    unsigned live;       // bit i: lane i is covered (and, after early depth, passed)
-    float dx[4], dy[4];  // pixel centres relative to the triangle's reference point
-    float z[4];          // window depth, clamped to the depth range
-    float* depth[4];     // the lanes' depth-buffer texels, or null without a depth test
-};
-
 static_assert(std::tuple_size_v<decltype(BlendState::extra_write_mask)> == Framebuffer::max_extra_color,
               "one write mask per extra draw buffer");
 
@@ -101,27 +92,6 @@ template <BlendPath P>
             glm::vec4& dst = image->at(px, py);
             dst = apply_write_mask(b.extra_write_mask[static_cast<std::size_t>(i)], out.extra_color[i], dst);
         }
-}
-
-// Stage: the late part of a fragment's life — discard, late depth test (if the shader may
-// discard or writes depth), then the colour output. `depth` points into the depth buffer, or
-// is null without a depth test.
-template <class FS, BlendPath P>
-[[gnu::always_inline]] inline void output_fragment(const FragmentContext& c, int px, int py, float z, float* depth,
-                                                   const FragmentOut& out, PassStats& stats) {
-    constexpr bool late_depth = may_discard<FS>() || writes_depth<FS>();
-    if constexpr (may_discard<FS>())
-        if (out.discarded) return;
-    if constexpr (late_depth) {
-        if constexpr (writes_depth<FS>()) z = std::clamp(out.depth, c.zmin, c.zmax);
-        if (c.depth_test && !depth_test_and_write(c.state.depth.func, c.depth_write, z, *depth)) {
-            ++stats.fragments_depth_rejected;
-            return;
-        }
-    }
-    if (!c.write_color) return;
-    write_color<P>(c, px, py, out);
-    ++stats.fragments_written;
 }
 
 // ---- The lane path ------------------------------------------------------------------------------
@@ -282,38 +252,93 @@ template <BlendPath P, bool Packed, class L>
     }
 }
 
+// TriangleSetup::depth_at for lanes, then the clamp to the depth range [zmin, zmax].
+template <class L>
+[[gnu::always_inline]] inline L depth_at_lanes(const FragmentContext& c, const TriangleSetup& t, L dx, L dy) {
+    const L d = plane_at(t.z, dx, dy);
+    return clamp_lanes(select(d < L(t.z_min), L(t.z_min), select(d > L(t.z_max), L(t.z_max), d)) + L(t.z_offset),
+                       c.zmin, c.zmax);
+}
+
+// Single-sample coverage and depth of a lane group: each lane is one pixel, tested at its centre.
+// The multisample stage has the same interface with a depth per sample (SampleLanes,
+// pipeline/multisample_stage.h); shade_lanes is written once against it.
+template <class L>
+struct PixelLanes {
+    Mask<L> live;
+    unsigned bits;  // = live: the lanes still in the stage
+    L z;
+    // GL §17.3.5: the depth test (and write) of the live lanes; false when none passed. `seen`
+    // receives (fragment depth, stored depth, lanes passed): the trace policy's hook.
+    template <class Seen>
+    [[gnu::always_inline]] bool depth_test(const FragmentContext& c, const LaneGroup<L>& grp, PassStats& stats,
+                                           Seen&& seen) {
+        const L stored = grp.load(*c.fb.depth, bits);
+        const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
+        if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
+        const unsigned passed = mask_bits(pass);
+        seen(z, stored, passed);
+        stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
+        bits = passed;
+        live = pass;
+        return bits != 0;
+    }
+    // Keeps the lanes of `m` (the ones the shader did not discard); false when none is left.
+    [[gnu::always_inline]] bool keep(Mask<L> m) {
+        live = live & m;
+        bits = mask_bits(live);
+        return bits != 0;
+    }
+    [[gnu::always_inline]] void set_depth(L d) { z = d; }  // the shader's gl_FragDepth
+    // Alpha to coverage is a multisample operation (§17.3.1): nothing to do with one sample.
+    [[gnu::always_inline]] bool alpha_to_coverage(const FragmentContext&, LaneOut<L>&) { return true; }
+    template <BlendPath P, bool Packed>
+    [[gnu::always_inline]] void write(const FragmentContext& c, const LaneGroup<L>& grp, const LaneOut<L>& out,
+                                      PassStats& stats) {
+        write_color_lanes<P, Packed, L>(c, grp, bits, out);
+        stats.fragments_written += static_cast<unsigned>(std::popcount(bits));
+    }
+};
+
+// The covered pixels of a lane group, for a single-sample framebuffer.
+struct PixelCoverage {
+    unsigned bits;
+    template <class L>
+    [[gnu::always_inline]] PixelLanes<L> lanes(const FragmentContext&, const TriangleSetup&, const LaneGroup<L>&, L,
+                                               L, L z) const {
+        return {mask_from_bits<L>(bits), bits, z};
+    }
+};
+// The lane group `grp` of a 4×4 block's single-sample coverage mask.
+template <class L>
+[[gnu::always_inline]] inline PixelCoverage group_coverage(std::uint16_t mask, const LaneGroup<L>& grp) {
+    return {grp.bits(mask)};
+}
+
 // One group of lanes of a block through the whole fragment stage: position and depth, early
-// depth test (when the shader allows), interpolation, shading, discard, late depth test, colour.
-// Each step is the one-fragment stage's, per lane. `trace` is the trace policy
-// (pipeline/pixel_trace.h): NoTrace, whose hooks (`tl`) are empty, or FragmentTracer.
-template <class V, class FS, BlendPath P, bool Packed, class L, class Trace = NoTrace>
+// depth test (when the shader allows), interpolation, shading, discard, alpha to coverage, late
+// depth test, colour. Each step is the one-fragment stage's, per lane. `coverage` is the group's
+// (PixelCoverage, or SampleCoverage of a multisample framebuffer): it decides what a depth test
+// and a colour write are — per pixel, or per sample — while the shader runs once per pixel.
+// `trace` is the trace policy (pipeline/pixel_trace.h): NoTrace, whose hooks (`tl`) are empty, or
+// FragmentTracer (single-sample passes only).
+template <class V, class FS, BlendPath P, bool Packed, class L, class Coverage, class Trace = NoTrace>
 [[gnu::always_inline]] inline void shade_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
-                                               const Plane* planes, const LaneGroup<L>& grp, unsigned bits,
+                                               const Plane* planes, const LaneGroup<L>& grp, const Coverage& coverage,
                                                PassStats& stats, const Trace& trace = {}) {
     constexpr bool depth_only = std::is_same_v<FS, DepthOnly>;
     constexpr bool late_depth = !depth_only && (may_discard<FS>() || writes_depth<FS>());
-    Mask<L> live = mask_from_bits<L>(bits);
     const L cx = grp.centre_x(), cy = grp.centre_y();
     const L dx = cx - L(t.ref_x), dy = cy - L(t.ref_y);
-    // TriangleSetup::depth_at, then the clamp to the depth range.
-    const L d = plane_at(t.z, dx, dy);
-    L z = clamp_lanes(select(d < L(t.z_min), L(t.z_min), select(d > L(t.z_max), L(t.z_max), d)) + L(t.z_offset),
-                      c.zmin, c.zmax);
-    [[maybe_unused]] FragmentLaneTrace<L, Trace> tl(trace, c, t, grp, bits);
+    const L z = depth_at_lanes(c, t, dx, dy);
+    auto cov = coverage.lanes(c, t, grp, dx, dy, z);
+    [[maybe_unused]] FragmentLaneTrace<L, Trace> tl(trace, c, t, grp, cov.bits);
     tl.depth(z);
-    if constexpr (!late_depth) {
-        if (c.depth_test) {
-            const L stored = grp.load(*c.fb.depth, bits);
-            const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
-            if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
-            const unsigned passed = mask_bits(pass);
-            tl.early(z, stored, passed);
-            stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
-            bits = passed;
-            live = pass;
-            if (!bits) return;
-        }
-    }
+    if constexpr (!late_depth)
+        if (c.depth_test && !cov.depth_test(c, grp, stats, [&](L zt, L stored, unsigned passed) {
+                tl.early(zt, stored, passed);
+            }))
+            return;
     if constexpr (depth_only) {
         return;
     } else {
@@ -332,40 +357,32 @@ template <class V, class FS, BlendPath P, bool Packed, class L, class Trace = No
         }
         in.frag_coord = Vec4<L>(cx, cy, z, inv_w);
         in.front_facing = t.front_facing;
-        in.live = bits;
-        if constexpr (0 < varying_count<V>) tl.inputs(reinterpret_cast<const L*>(&in.v), varying_count<V>, inv_w, t.front_facing);
+        in.live = cov.bits;
+        if constexpr (0 < varying_count<V>)
+            tl.inputs(reinterpret_cast<const L*>(&in.v), varying_count<V>, inv_w, t.front_facing);
         LaneOut<L> out;
         out.depth = z;
         tl.shader_begin();
         fs(in, out);
         tl.shader_end(out);
-        stats.fragments_shaded += static_cast<unsigned>(std::popcount(bits));
-        if constexpr (may_discard<FS>()) {
-            live = live & !out.discarded;
-            bits = mask_bits(live);
-            if (!bits) return;
-        }
+        stats.fragments_shaded += static_cast<unsigned>(std::popcount(cov.bits));
+        if constexpr (may_discard<FS>())
+            if (!cov.keep(!out.discarded)) return;
+        if (!cov.alpha_to_coverage(c, out)) return;
         if constexpr (late_depth) {
-            if constexpr (writes_depth<FS>()) z = clamp_lanes(out.depth, c.zmin, c.zmax);
-            if (c.depth_test) {
-                const L stored = grp.load(*c.fb.depth, bits);
-                const Mask<L> pass = live & depth_compare<L>(c.state.depth.func, z, stored);
-                if (c.depth_write) grp.store(*c.fb.depth, pass, z, stored);
-                const unsigned passed = mask_bits(pass);
-                tl.late(z, stored, passed);
-                stats.fragments_depth_rejected += static_cast<unsigned>(std::popcount(bits) - std::popcount(passed));
-                bits = passed;
-                if (!bits) return;
-            }
+            if constexpr (writes_depth<FS>()) cov.set_depth(clamp_lanes(out.depth, c.zmin, c.zmax));
+            if (c.depth_test && !cov.depth_test(c, grp, stats, [&](L zt, L stored, unsigned passed) {
+                    tl.late(zt, stored, passed);
+                }))
+                return;
         }
         if (!c.write_color) {
             tl.no_color();
             return;
         }
         tl.before(c);
-        write_color_lanes<P, Packed, L>(c, grp, bits, out);
-        tl.after(c, bits);
-        stats.fragments_written += static_cast<unsigned>(std::popcount(bits));
+        cov.template write<P, Packed>(c, grp, out, stats);
+        tl.after(c, cov.bits);
     }
 }
 
@@ -374,19 +391,22 @@ template <class V, class FS, BlendPath P, bool Packed, class L, class Trace = No
 // not a multiple of 4 takes the reference instantiation, which gives the same result.
 // Flattened: the shader, its samplers and the pixel I/O are inlined into one loop body, so the
 // lanes' values stay in registers.
-template <class V, class FS, BlendPath P, bool Packed, class L, class Trace = NoTrace>
-[[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t, const Plane* planes,
-                              int bx, int by, std::uint16_t mask, PassStats& stats, const Trace& trace = {}) {
+template <class V, class FS, BlendPath P, bool Packed, class L, class Block, class Trace = NoTrace>
+[[gnu::flatten]] inline void shade_block_lanes(const FS& fs, const FragmentContext& c, const TriangleSetup& t,
+                                               const Plane* planes, int bx, int by, const Block& block,
+                                               PassStats& stats, const Trace& trace = {}) {
     if constexpr (!std::is_same_v<L, Quad>) {
         if (bx + block_size > c.width || by + block_size > c.height) {
-            shade_block_lanes<V, FS, P, false, Quad, Trace>(fs, c, t, planes, bx, by, mask, stats, trace);
+            shade_block_lanes<V, FS, P, false, Quad, Block, Trace>(fs, c, t, planes, bx, by, block, stats, trace);
             return;
         }
     }
     for (int g = 0; g < LaneGroup<L>::count; ++g) {
         const LaneGroup<L> grp{bx, by, g};
-        const unsigned bits = grp.bits(mask);
-        if (bits) shade_lanes<V, FS, P, Packed, L, Trace>(fs, c, t, planes, grp, bits, stats, trace);
+        const auto coverage = group_coverage(block, grp);
+        if (coverage.bits)
+            shade_lanes<V, FS, P, Packed, L, std::decay_t<decltype(coverage)>, Trace>(fs, c, t, planes, grp, coverage,
+                                                                                       stats, trace);
     }
 }
 
@@ -403,7 +423,8 @@ template <class V, class FS, BlendPath P, bool Packed, class L>
         for (int by = y16; by < y16 + 16; by += block_size)
             for (int bx = x16; bx < x16 + 16; bx += block_size)
                 for (int g = 0; g < LaneGroup<L>::count; ++g)
-                    shade_lanes<V, FS, P, Packed, L>(shader, c, t, planes, LaneGroup<L>{bx, by, g}, all_lanes, stats);
+                    shade_lanes<V, FS, P, Packed, L>(shader, c, t, planes, LaneGroup<L>{bx, by, g},
+                                                     PixelCoverage{all_lanes}, stats);
     };
     // A small shader is copied to the stack first: the compiler then knows that the colour
     // stores cannot change its uniforms (floats, like the pixels), and computes what depends
@@ -468,7 +489,7 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
             rasterize_area(
                 t, tile,
                 [&](int bx, int by, std::uint16_t mask) {
-                    detail::shade_block_lanes<V, LFS, P, packed_out, L, Trace>(fs, ctx, t, planes, bx, by, mask, local,
+                    detail::shade_block_lanes<V, LFS, P, packed_out, L, std::uint16_t, Trace>(fs, ctx, t, planes, bx, by, mask, local,
                                                                               trace);
                 },
                 [&](int x16, int y16) {
@@ -481,7 +502,7 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
                     }
                     for (int by = y16; by < y16 + 16; by += block_size)
                         for (int bx = x16; bx < x16 + 16; bx += block_size)
-                            detail::shade_block_lanes<V, LFS, P, packed_out, L, Trace>(
+                            detail::shade_block_lanes<V, LFS, P, packed_out, L, std::uint16_t, Trace>(
                                 fs, ctx, t, planes, bx, by, full_block_mask, local, trace);
                 });
         }
@@ -497,36 +518,6 @@ void rasterize_tile(const BinnedDraw& draw, const Framebuffer& fb, const PixelRe
     }
     run(std::false_type{});
     stats += local;
-}
-
-// The tile function for a draw with blend path `path`, chosen once per draw: the wide lane
-// path, or its reference instantiation when reference_lanes() is set.
-template <class V, class FS, BlendPath P>
-BinnedDraw::TileFunction tile_function_for() {
-    if (reference_lanes()) return &rasterize_tile<V, FS, P, Quad>;
-    return &rasterize_tile<V, FS, P, Pack>;
-}
-template <class V, class FS>
-BinnedDraw::TileFunction tile_function(BlendPath path) {
-    constexpr BlendPaths paths = specialised_blend_paths<FS>();
-    switch (path) {
-        case BlendPath::replace:
-            if constexpr (paths.contains(BlendPath::replace)) return tile_function_for<V, FS, BlendPath::replace>();
-            break;
-        case BlendPath::additive:
-            if constexpr (paths.contains(BlendPath::additive)) return tile_function_for<V, FS, BlendPath::additive>();
-            break;
-        case BlendPath::premultiplied_over:
-            if constexpr (paths.contains(BlendPath::premultiplied_over))
-                return tile_function_for<V, FS, BlendPath::premultiplied_over>();
-            break;
-        case BlendPath::alpha_over:
-            if constexpr (paths.contains(BlendPath::alpha_over))
-                return tile_function_for<V, FS, BlendPath::alpha_over>();
-            break;
-        case BlendPath::general: break;
-    }
-    return tile_function_for<V, FS, BlendPath::general>();
 }
 
 }  // namespace rk

@@ -33,6 +33,11 @@ struct FrameRequest {
     // Values for the scene's parameters (Scene::parameters; scenes/scene_parameters.h), by name;
     // those not given keep the frame's own.
     ParameterValues parameters;
+    // Samples per pixel of the camera pass (`--samples`): 1, or 2, 4 or 8 for a multisampled
+    // camera pass resolved into the frame (scenes/sampled_attachment.h). Every scene's figures
+    // are its 1-sample frames; a scene that cannot multisample a frame throws
+    // std::invalid_argument saying why.
+    int samples = 1;
 };
 
 // One pass's counters, for --stats.

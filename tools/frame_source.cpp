@@ -155,6 +155,7 @@ FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& ao
             throw UsageError("--set " + item + ": expected NAME=NUMBER, e.g. bias.constant=0");
         request.parameters[item.substr(0, eq)] = value;
     }
+    request.samples = a.samples.value_or(1);
     return source;
 }
 
