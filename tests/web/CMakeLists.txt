@@ -2,7 +2,7 @@
 # (test_wasm_frames.sh), and the page in headless Chromium (test_web_page.py). Both skip, saying
 # why, when emscripten or Chromium is not installed (tools/setup.sh web installs them).
 add_executable(web_frame_dump frame_dump.cpp ${PROJECT_SOURCE_DIR}/tools/web/web_api.cpp)
-target_link_libraries(web_frame_dump PRIVATE rasterkit_scenes rasterkit_image_files)
+target_link_libraries(web_frame_dump PRIVATE rasterkit_scenes rasterkit_output rasterkit_image_files)
 
 add_test(NAME web_wasm_frames COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_wasm_frames.sh $<TARGET_FILE:rasterkit>
          $<TARGET_FILE:web_frame_dump> ${CMAKE_CURRENT_BINARY_DIR}/wasm_frames)
