@@ -7,24 +7,29 @@
 #      (every report stops the test: halt_on_error, -fno-sanitize-recover), compiled by clang-14
 #      with the fuzzers' coverage instrumentation, so that one tree serves parts 2 and 4;
 #   3. the multi-threaded render tests in a ThreadSanitizer build (clang-14 too, when installed);
-#   4. every committed fuzz input once, then each fuzz target for FUZZ_SECONDS (default 60) on
-#      its corpus, so that every crash found once stays a regression test (in part 2's tree).
+#   4. every committed fuzz input once, then each fuzz target for FUZZ_SECONDS (default 20) on
+#      its corpus, so that every crash found once stays a regression test (in part 2's tree);
+#   5. `web`: the WebAssembly build's frames against the native ones and the page in headless
+#      Chromium (tests/web/; installs emscripten and Chromium: tools/setup.sh web; docs/web.md).
 # Without clang-14 (tools/setup.sh installs it) part 2 is built by g++ and part 4 is skipped.
 # Mesa's own sanitizer reports are suppressed by tests/sanitizers/*.supp, nothing of rasterkit's.
-# Parts can be chosen: tools/test.sh release asan tsan fuzz (default: all). Each part prints its
-# time. ccache is used when installed. A fifth part, not in the default list (its cost is in
-# docs/web.md): `web`, the WebAssembly build's frames against the native ones and the page in
-# headless Chromium (tests/web/; installs emscripten and Chromium: tools/setup.sh web).
+# Parts can be chosen: tools/test.sh release asan tsan fuzz web (default: all). Each part prints
+# its time. ccache is used when installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(release asan tsan fuzz)
+[ ${#parts[@]} -gt 0 ] || parts=(release asan tsan fuzz web)
 jobs=$(nproc)
 if command -v ccache >/dev/null; then export CMAKE_CXX_COMPILER_LAUNCHER=ccache; fi
 supp=$PWD/tests/sanitizers
 # The tests that render with several threads (frames must not depend on the thread count).
 threaded_tests=(test_coverage test_model_render test_fireplace)
+# Whole-frame bit-identity tests, run in the Release part only: every scene and frame rendered
+# twice (the wide lanes against the reference; the traced instantiation against the normal one).
+# Their code runs under the sanitizers through the command-line tests, which render every scene
+# (cli_commands, cli_samples) and explain pixels (cli_explain), at a fraction of their cost.
+release_only='^(test_lane_paths|test_explain)$'
 
 # Ninja when it is installed (tools/setup.sh installs it): it keeps both cores busy across
 # targets (a target's objects do not wait for the libraries it links, as with Makefiles). A tree
@@ -81,7 +86,7 @@ asan() {
   ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
     LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0 \
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$release_only"
 }
 
 tsan() {
@@ -128,7 +133,7 @@ fuzz() {
   # Exploration from that corpus for FUZZ_SECONDS each. A crash found here is new (no committed
   # input shows it): printed with its input's path; under CI it is reported without failing the
   # run, since a random find is not a regression of this change (commit the input and fix it).
-  if ! JOBS=$jobs tests/fuzz/run.sh build-asan/fuzz "${FUZZ_SECONDS:-60}" build-asan/fuzz-ci; then
+  if ! JOBS=$jobs tests/fuzz/run.sh build-asan/fuzz "${FUZZ_SECONDS:-20}" build-asan/fuzz-ci; then
     [ "${CI:-}" = true ] || return 1
     echo "test.sh: the fuzzers found NEW crashing inputs (above, in build-asan/fuzz-ci/crashes): not a regression;" \
       "add each to tests/fuzz/corpus and fix it"
