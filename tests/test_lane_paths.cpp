@@ -195,9 +195,13 @@ TEST_CASE("models on the stage (shadows), multisampled, with alpha to coverage, 
         {"features.glb", test_model("features.glb")},  {"hierarchy.gltf (MASK, BLEND)", test_model("hierarchy.gltf")},
         {"lights.glb", test_model("lights.glb")},      {"shadows.glb", test_model("shadows.glb")},
         {"spheres.glb", test_model("spheres.glb")},    {"material variations", material_variations()}};
-    for (const auto& [name, model] : models)
+    // Named members rather than structured bindings: clang 14 (the sanitizer trees) cannot capture
+    // a structured binding in a lambda, which INFO and both_ways use.
+    for (const auto& entry : models)
         for (const Look& look : looks)
             for (int threads : {1, 2}) {
+                const char* name = entry.first;
+                const Model& model = entry.second;
                 INFO(name << ", " << look.name << ", " << threads << " threads");
                 ModelRenderOptions options;
                 options.stage = look.stage;
@@ -209,7 +213,9 @@ TEST_CASE("models on the stage (shadows), multisampled, with alpha to coverage, 
                 request.width = 98, request.height = 74;
                 request.threads = threads;
                 // A scene per render: its shadow maps are rendered, not taken from the other's cache.
-                const auto [reference, wide] = both_ways([&] { return ModelScene(model, options).render(request); });
+                const auto frames = both_ways([&] { return ModelScene(model, options).render(request); });
+                const RenderedFrame& reference = frames.first;
+                const RenderedFrame& wide = frames.second;
                 check_frames_equal(reference, wide);
                 CHECK(reference.passes.size() == wide.passes.size());
                 for (std::size_t i = 0; i < reference.passes.size() && i < wide.passes.size(); ++i) {
