@@ -29,9 +29,10 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-// The whole of `s` as a float: any decimal or hexadecimal float strtof reads, including one
-// too small to be a normal float (1e-45 is the smallest subnormal; strtof reports ERANGE for
-// it, and std::stof throws), but not one too large (±HUGE_VALF) or not finite.
+}  // namespace
+
+// strtof reports ERANGE for a subnormal (1e-45 is the smallest) as for an overflow (±HUGE_VALF):
+// only the overflow is refused.
 bool parse_float(const std::string& s, float& out) {
     if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return false;
     char* end = nullptr;
@@ -42,8 +43,6 @@ bool parse_float(const std::string& s, float& out) {
     out = v;
     return true;
 }
-
-}  // namespace
 
 std::string format_number(double v) {
     char buf[32];
@@ -136,13 +135,7 @@ glm::vec4 parse_background(const std::string& text) {
     if (items.size() != 3 && items.size() != 4) throw fail();
     glm::vec4 c(0.0f, 0.0f, 0.0f, 1.0f);
     for (std::size_t i = 0; i < items.size(); ++i) {
-        std::size_t used = 0;
-        try {
-            c[int(i)] = std::stof(items[i], &used);
-        } catch (const std::exception&) {
-            used = std::string::npos;
-        }
-        if (used != items[i].size() || items[i].empty() || !(c[int(i)] >= 0.0f && c[int(i)] <= 1.0f)) throw fail();
+        if (!parse_float(items[i], c[int(i)]) || !(c[int(i)] >= 0.0f && c[int(i)] <= 1.0f)) throw fail();
     }
     return c;
 }

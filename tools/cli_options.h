@@ -10,6 +10,10 @@
 
 namespace rk::cli {
 
+// The whole of `s` as a finite float: any decimal or hexadecimal float strtof reads, subnormals
+// such as 1e-45 included (std::stof throws for them); false for anything else or an overflow.
+bool parse_float(const std::string& s, float& out);
+
 // A number as a message shows it: %g, "0.1" rather than "0.100000".
 std::string format_number(double v);
 

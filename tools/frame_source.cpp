@@ -144,14 +144,8 @@ FrameSource scene_source(const RenderArgs& a, const std::vector<std::string>& ao
     request.aovs = !aovs.empty();  // without --aov no file holds one (an EXR holds colour and Z)
     for (const std::string& item : a.set) {
         const std::size_t eq = item.find('=');
-        std::size_t used = 0;
         float value = 0.0f;
-        try {
-            if (eq != std::string::npos) value = std::stof(item.substr(eq + 1), &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (eq == std::string::npos || eq == 0 || used == 0 || used != item.size() - eq - 1 || !std::isfinite(value))
+        if (eq == std::string::npos || eq == 0 || !parse_float(item.substr(eq + 1), value))
             throw UsageError("--set " + item + ": expected NAME=NUMBER, e.g. bias.constant=0");
         request.parameters[item.substr(0, eq)] = value;
     }

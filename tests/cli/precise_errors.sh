@@ -38,6 +38,14 @@ expect_status 0 "--eye 1e-45,0,0 (the smallest subnormal float)"
 expect_file "$SCRATCH/tiny.png" "--eye 1e-45,0,0"
 expect_error 2 "--eye 1e39,0,0: expected three finite numbers" "an --eye beyond float" \
   render --model "$M" --eye 1e39,0,0 --out "$O"
+# The other flags that take numbers read them the same way.
+run render --model "$M" --background 1e-45,0,0 --size 8x8 --out "$SCRATCH/tiny_background.png"
+expect_status 0 "--background 1e-45,0,0 (the smallest subnormal float)"
+expect_file "$SCRATCH/tiny_background.png" "--background 1e-45,0,0"
+run render --scene shadow --set bias.constant=1e-45 --size 8x8 --out "$SCRATCH/tiny_set.png"
+expect_status 0 "--set bias.constant=1e-45 (the smallest subnormal float)"
+expect_error 2 "--set bias.constant=1e39: expected NAME=NUMBER" "a --set value beyond float" \
+  render --scene shadow --set bias.constant=1e39 --out "$O"
 
 # ---- EXR-only flags with no EXR output: both usage errors --------------------------------------
 expect_error 2 "--half applies to .exr output only" "--half with PNG" render --half --out "$O"
