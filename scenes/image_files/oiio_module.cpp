@@ -14,7 +14,7 @@ struct Loaded {
 };
 
 Loaded load() {
-    const LoadedModule found = load_project_module(oiio_module_file, oiio_module_variable, "rasterkit_oiio_module");
+    const LoadedModule found = load_project_module<RkOiioModule>(oiio_module_file, oiio_module_variable, "rasterkit_oiio_module");
     Loaded result{static_cast<const RkOiioModule*>(found.table), found.failure};
     if (result.module && result.module->abi_version != rk_oiio_abi_version) {
         result.module = nullptr;

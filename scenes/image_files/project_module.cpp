@@ -21,8 +21,7 @@ std::vector<fs::path> candidates(const char* file, const char* variable) {
 
 }  // namespace
 
-LoadedModule load_project_module(const char* file, const char* variable, const char* entry) {
-    LoadedModule result;
+void* find_project_module_entry(const char* file, const char* variable, const char* entry, std::string& failure) {
     std::string tried;
     for (const fs::path& place : candidates(file, variable)) {
         std::error_code ec;
@@ -34,24 +33,22 @@ LoadedModule load_project_module(const char* file, const char* variable, const c
         void* handle = ::dlopen(place.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
             const char* why = ::dlerror();
-            result.failure = why ? why : place.string() + ": dlopen failed";
+            failure = why ? why : place.string() + ": dlopen failed";
             // The loader's words for an mmap(2) refused under a memory limit (ulimit -v).
-            if (result.failure.find("failed to map segment") != std::string::npos ||
-                result.failure.find("cannot allocate memory") != std::string::npos ||
-                result.failure.find("Cannot allocate memory") != std::string::npos)
-                result.failure +=
+            if (failure.find("failed to map segment") != std::string::npos ||
+                failure.find("cannot allocate memory") != std::string::npos ||
+                failure.find("Cannot allocate memory") != std::string::npos)
+                failure +=
                     " (out of memory: the module and its libraries need more address space than "
                     "the memory limit leaves)";
-            return result;
+            return nullptr;
         }
-        using Entry = const void* (*)();
-        auto function = reinterpret_cast<Entry>(::dlsym(handle, entry));
-        result.table = function ? function() : nullptr;
-        if (!result.table) result.failure = place.string() + " is not a module of this version of rasterkit";
-        return result;
+        void* symbol = ::dlsym(handle, entry);
+        if (!symbol) failure = place.string() + " is not a module of this version of rasterkit";
+        return symbol;
     }
-    result.failure = "not found at " + tried;
-    return result;
+    failure = "not found at " + tried;
+    return nullptr;
 }
 
 }  // namespace rk

@@ -14,8 +14,21 @@ struct LoadedModule {
 };
 
 // Looks for `file` at $`variable` if set, else next to the executable, in its parent folder (the
-// build tree's tests) and in ../lib/rasterkit/ (an installation); opens it (never closed) and calls
-// its exported `entry` function (no arguments, returns a pointer).
-LoadedModule load_project_module(const char* file, const char* variable, const char* entry);
+// build tree's tests) and in ../lib/rasterkit/ (an installation); opens it (never closed) and
+// returns the address of its exported `entry` function, or null with `failure` saying why.
+void* find_project_module_entry(const char* file, const char* variable, const char* entry, std::string& failure);
+
+// The same, and calls `entry` (no arguments, returns a const Table*), through a pointer of the
+// function's own type: calling it through another type is undefined (UBSan's -fsanitize=function).
+template <class Table>
+LoadedModule load_project_module(const char* file, const char* variable, const char* entry) {
+    LoadedModule result;
+    void* symbol = find_project_module_entry(file, variable, entry, result.failure);
+    if (!symbol) return result;
+    using Entry = const Table* (*)();
+    result.table = reinterpret_cast<Entry>(symbol)();
+    if (!result.table) result.failure = std::string(file) + " is not a module of this version of rasterkit";
+    return result;
+}
 
 }  // namespace rk
